@@ -1,0 +1,61 @@
+//! [`Error`]: what was wrong with an input.
+
+use core::fmt;
+
+/// Why a checked constructor or conversion refused its input.
+///
+/// Every fallible function in versor returns `Result<_, Error>`; the variant says what was wrong
+/// so a caller can report it. The `Display` text is one lower-case sentence fragment suitable for
+/// an error line (`"matrix is not orthonormal (max |R^T R - I| = 3.2e-2)"`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input number was NaN or infinite.
+    NonFinite,
+    /// A vector or quaternion that must be normalised has zero length (no direction).
+    ZeroNorm,
+    /// An axis-angle pair had a zero axis but a non-zero angle: the rotation's axis is unknown.
+    ZeroAxis,
+    /// A matrix has no inverse (determinant zero, or inversion overflowed).
+    Singular,
+    /// A 4x4 matrix that had to be affine has a bottom row other than `[0, 0, 0, 1]`.
+    Projective,
+    /// A homogeneous point has `w = 0` (a point at infinity), so it has no Cartesian form.
+    PointAtInfinity,
+    /// A matrix that had to be a rotation is not orthonormal beyond the tolerance.
+    NotOrthonormal {
+        /// The largest element of `|R^T R - I|`.
+        deviation: f64,
+    },
+    /// A matrix is orthonormal but has determinant -1: a reflection, not a rotation.
+    Reflection,
+    /// An Euler axis sequence was malformed: it needs three axes from {x, y, z}, all lower case
+    /// (extrinsic) or all upper case (intrinsic), with no axis twice in a row.
+    InvalidEulerSequence,
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NonFinite => f.write_str("input is NaN or infinite"),
+            Error::ZeroNorm => f.write_str("input has zero norm"),
+            Error::ZeroAxis => f.write_str("axis is zero but the angle is not"),
+            Error::Singular => f.write_str("matrix is singular"),
+            Error::Projective => {
+                f.write_str("matrix is projective (bottom row is not [0, 0, 0, 1])")
+            }
+            Error::PointAtInfinity => f.write_str("point is at infinity (w = 0)"),
+            Error::NotOrthonormal { deviation } => write!(
+                f,
+                "matrix is not orthonormal (max |R^T R - I| = {deviation:.3e})"
+            ),
+            Error::Reflection => f.write_str("matrix is a reflection (determinant -1)"),
+            Error::InvalidEulerSequence => f.write_str(
+                "invalid Euler sequence (three axes x/y/z, all lower or all upper case, \
+                 no axis twice in a row)",
+            ),
+        }
+    }
+}
+
+impl core::error::Error for Error {}

@@ -1,0 +1,524 @@
+//! Euler angles: [`EulerConvention`] (24 of them) and [`EulerAngles`].
+
+use core::fmt;
+use core::str::FromStr;
+
+use crate::{Error, Quat, Real, RotationMatrix};
+
+/// A coordinate axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Axis {
+    /// The x axis.
+    X,
+    /// The y axis.
+    Y,
+    /// The z axis.
+    Z,
+}
+
+impl Axis {
+    /// 0, 1 or 2.
+    #[inline]
+    pub const fn index(self) -> usize {
+        match self {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        }
+    }
+
+    const fn from_index(i: usize) -> Self {
+        match i {
+            0 => Axis::X,
+            1 => Axis::Y,
+            _ => Axis::Z,
+        }
+    }
+}
+
+/// Whether the three elementary rotations are about the moving or the fixed axes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Frame {
+    /// About the moving (body) axes: each rotation is about an axis already turned by the
+    /// previous ones. Written in upper case: `"ZYX"`.
+    Intrinsic,
+    /// About the fixed (world) axes, in the order written. Written in lower case: `"xyz"`.
+    Extrinsic,
+}
+
+/// One of the 24 Euler angle conventions: three axes (no axis twice in a row) and a [`Frame`].
+///
+/// With angles `(a, b, c)` and axes `(i, j, k)`:
+///
+/// - **intrinsic** `IJK`: `R = R_i(a) R_j(b) R_k(c)`, rotate by `a` about `i`, then by `b` about
+///   the new `j`, then by `c` about the newest `k`;
+/// - **extrinsic** `ijk`: `R = R_k(c) R_j(b) R_i(a)`, rotate by `a` about the fixed `i`, then
+///   by `b` about the fixed `j`, then by `c` about the fixed `k`.
+///
+/// So the lecture's `R = R_z R_y R_x` is [`INTRINSIC_ZYX`](Self::INTRINSIC_ZYX) with angles
+/// `(z, y, x)` ("yaw, pitch, roll"), and equally [`EXTRINSIC_XYZ`](Self::EXTRINSIC_XYZ) with
+/// angles `(x, y, z)`. Sequences with the first and third axes equal (`ZXZ`, ...) are *proper*
+/// Euler angles; the others (all three axes distinct) are Tait-Bryan angles.
+///
+/// Names parse as in scipy: lower case extrinsic, upper case intrinsic.
+///
+/// ```
+/// use versor::{EulerAngles, EulerConvention, Mat3, Quat};
+/// let (yaw, pitch, roll) = (0.3, -0.2, 1.1);
+/// let lecture = Mat3::rotation_z(yaw) * Mat3::rotation_y(pitch) * Mat3::rotation_x(roll);
+/// let zyx = EulerAngles::new(EulerConvention::INTRINSIC_ZYX, [yaw, pitch, roll]);
+/// let xyz = EulerAngles::new("xyz".parse().unwrap(), [roll, pitch, yaw]);
+/// assert!(zyx.to_rotation_matrix().as_mat3().max_abs_diff(&lecture) < 1e-15);
+/// assert!(xyz.to_rotation_matrix().as_mat3().max_abs_diff(&lecture) < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EulerConvention {
+    axes: [Axis; 3],
+    frame: Frame,
+}
+
+macro_rules! conventions {
+    ($($name:ident = $frame:ident $a:ident $b:ident $c:ident;)*) => {
+        impl EulerConvention {
+            $(
+                #[doc = concat!("The ", stringify!($frame), " sequence ",
+                    stringify!($a), "-", stringify!($b), "-", stringify!($c), ".")]
+                pub const $name: Self = Self {
+                    axes: [Axis::$a, Axis::$b, Axis::$c],
+                    frame: Frame::$frame,
+                };
+            )*
+            /// All 24 conventions: the 12 intrinsic ones, then the 12 extrinsic ones.
+            pub const ALL: [Self; 24] = [$(Self::$name),*];
+        }
+    };
+}
+
+conventions! {
+    INTRINSIC_XYZ = Intrinsic X Y Z;
+    INTRINSIC_XZY = Intrinsic X Z Y;
+    INTRINSIC_YXZ = Intrinsic Y X Z;
+    INTRINSIC_YZX = Intrinsic Y Z X;
+    INTRINSIC_ZXY = Intrinsic Z X Y;
+    INTRINSIC_ZYX = Intrinsic Z Y X;
+    INTRINSIC_XYX = Intrinsic X Y X;
+    INTRINSIC_XZX = Intrinsic X Z X;
+    INTRINSIC_YXY = Intrinsic Y X Y;
+    INTRINSIC_YZY = Intrinsic Y Z Y;
+    INTRINSIC_ZXZ = Intrinsic Z X Z;
+    INTRINSIC_ZYZ = Intrinsic Z Y Z;
+    EXTRINSIC_XYZ = Extrinsic X Y Z;
+    EXTRINSIC_XZY = Extrinsic X Z Y;
+    EXTRINSIC_YXZ = Extrinsic Y X Z;
+    EXTRINSIC_YZX = Extrinsic Y Z X;
+    EXTRINSIC_ZXY = Extrinsic Z X Y;
+    EXTRINSIC_ZYX = Extrinsic Z Y X;
+    EXTRINSIC_XYX = Extrinsic X Y X;
+    EXTRINSIC_XZX = Extrinsic X Z X;
+    EXTRINSIC_YXY = Extrinsic Y X Y;
+    EXTRINSIC_YZY = Extrinsic Y Z Y;
+    EXTRINSIC_ZXZ = Extrinsic Z X Z;
+    EXTRINSIC_ZYZ = Extrinsic Z Y Z;
+}
+
+impl EulerConvention {
+    /// A convention from its frame and three axes.
+    ///
+    /// # Errors
+    /// [`Error::InvalidEulerSequence`] if two consecutive axes are equal.
+    pub const fn new(frame: Frame, a: Axis, b: Axis, c: Axis) -> Result<Self, Error> {
+        if a.index() == b.index() || b.index() == c.index() {
+            return Err(Error::InvalidEulerSequence);
+        }
+        Ok(Self {
+            axes: [a, b, c],
+            frame,
+        })
+    }
+
+    /// The three axes in the order written.
+    #[inline]
+    pub const fn axes(&self) -> [Axis; 3] {
+        self.axes
+    }
+
+    /// Intrinsic or extrinsic.
+    #[inline]
+    pub const fn frame(&self) -> Frame {
+        self.frame
+    }
+
+    /// Whether the first and third axes are equal (proper Euler angles, middle angle in
+    /// [0, pi]); otherwise Tait-Bryan (middle angle in [-pi/2, pi/2]).
+    #[inline]
+    pub const fn is_proper(&self) -> bool {
+        self.axes[0].index() == self.axes[2].index()
+    }
+
+    /// The middle-angle values where the convention is in gimbal lock: `[-pi/2, pi/2]` for
+    /// Tait-Bryan, `[0, pi]` for proper Euler angles (the ends of its range).
+    #[inline]
+    pub fn lock_angles<T: Real>(&self) -> [T; 2] {
+        if self.is_proper() {
+            [T::ZERO, T::PI]
+        } else {
+            [-T::FRAC_PI_2, T::FRAC_PI_2]
+        }
+    }
+
+    /// The scipy-style name: `"ZYX"` (intrinsic) or `"xyz"` (extrinsic).
+    pub const fn name(&self) -> &'static str {
+        let i = self.axes[0].index() * 9 + self.axes[1].index() * 3 + self.axes[2].index();
+        let intrinsic = matches!(self.frame, Frame::Intrinsic);
+        const UPPER: [&str; 27] = [
+            "XXX", "XXY", "XXZ", "XYX", "XYY", "XYZ", "XZX", "XZY", "XZZ", "YXX", "YXY", "YXZ",
+            "YYX", "YYY", "YYZ", "YZX", "YZY", "YZZ", "ZXX", "ZXY", "ZXZ", "ZYX", "ZYY", "ZYZ",
+            "ZZX", "ZZY", "ZZZ",
+        ];
+        const LOWER: [&str; 27] = [
+            "xxx", "xxy", "xxz", "xyx", "xyy", "xyz", "xzx", "xzy", "xzz", "yxx", "yxy", "yxz",
+            "yyx", "yyy", "yyz", "yzx", "yzy", "yzz", "zxx", "zxy", "zxz", "zyx", "zyy", "zyz",
+            "zzx", "zzy", "zzz",
+        ];
+        if intrinsic {
+            UPPER[i]
+        } else {
+            LOWER[i]
+        }
+    }
+
+    /// The same rotation written the other way: intrinsic `IJK` with angles `(a, b, c)` equals
+    /// extrinsic `kji` with angles `(c, b, a)`. Returns that convention (use
+    /// [`EulerAngles::to_dual`] to convert angles too).
+    #[inline]
+    pub const fn dual(&self) -> Self {
+        Self {
+            axes: [self.axes[2], self.axes[1], self.axes[0]],
+            frame: match self.frame {
+                Frame::Intrinsic => Frame::Extrinsic,
+                Frame::Extrinsic => Frame::Intrinsic,
+            },
+        }
+    }
+}
+
+impl fmt::Display for EulerConvention {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for EulerConvention {
+    type Err = Error;
+    /// Parses a scipy-style sequence: three letters from `xyz`, all lower case (extrinsic) or
+    /// all upper case (intrinsic), no letter twice in a row.
+    ///
+    /// # Errors
+    /// [`Error::InvalidEulerSequence`] for anything else (mixed case, other letters, wrong
+    /// length, repeated consecutive axes).
+    fn from_str(s: &str) -> Result<Self, Error> {
+        let b = s.as_bytes();
+        if b.len() != 3 {
+            return Err(Error::InvalidEulerSequence);
+        }
+        let upper = b.iter().all(|c| matches!(c, b'X' | b'Y' | b'Z'));
+        let lower = b.iter().all(|c| matches!(c, b'x' | b'y' | b'z'));
+        if !upper && !lower {
+            return Err(Error::InvalidEulerSequence);
+        }
+        let axis = |c: u8| Axis::from_index((c.to_ascii_lowercase() - b'x') as usize);
+        let frame = if upper {
+            Frame::Intrinsic
+        } else {
+            Frame::Extrinsic
+        };
+        Self::new(frame, axis(b[0]), axis(b[1]), axis(b[2]))
+    }
+}
+
+/// Three Euler angles (radians) in a stated [`EulerConvention`].
+///
+/// Any three finite angles are a valid rotation. Angles produced by
+/// [`Quat::to_euler`] are in the canonical ranges: first and third in [-pi, pi], the middle
+/// one in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler).
+///
+/// ```
+/// use versor::{EulerAngles, EulerConvention, Quat};
+/// let e = EulerAngles::new(EulerConvention::INTRINSIC_ZYX, [0.5, 0.25, -1.0]);
+/// let back = e.to_quat().to_euler(EulerConvention::INTRINSIC_ZYX);
+/// assert!((back.angles[0] - 0.5).abs() < 1e-15 && (back.angles[2] + 1.0).abs() < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerAngles<T> {
+    /// The convention the angles are in.
+    pub convention: EulerConvention,
+    /// The three angles in the order of the convention's axes, radians.
+    pub angles: [T; 3],
+}
+
+impl<T: Real> EulerAngles<T> {
+    /// Angles in a convention.
+    #[inline]
+    pub const fn new(convention: EulerConvention, angles: [T; 3]) -> Self {
+        Self { convention, angles }
+    }
+
+    /// The quaternion `q_i(a) q_j(b) q_k(c)` (intrinsic) or `q_k(c) q_j(b) q_i(a)`
+    /// (extrinsic), a product of three axis quaternions (`(sin(t/2) e, cos(t/2))`).
+    /// Unit to within a few ulps; not made canonical.
+    pub fn to_quat(&self) -> Quat<T> {
+        let [a, b, c] = self.convention.axes;
+        let [ta, tb, tc] = self.angles;
+        let qa = Quat::from_axis_index(a.index(), ta);
+        let qb = Quat::from_axis_index(b.index(), tb);
+        let qc = Quat::from_axis_index(c.index(), tc);
+        match self.convention.frame {
+            Frame::Intrinsic => qa * qb * qc,
+            Frame::Extrinsic => qc * qb * qa,
+        }
+    }
+
+    /// The rotation matrix, through [`to_quat`](Self::to_quat).
+    #[inline]
+    pub fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+        self.to_quat().to_rotation_matrix()
+    }
+
+    /// The same rotation in the dual convention (see [`EulerConvention::dual`]): the angles
+    /// reversed.
+    #[inline]
+    pub fn to_dual(&self) -> Self {
+        let [a, b, c] = self.angles;
+        Self::new(self.convention.dual(), [c, b, a])
+    }
+
+    /// Whether the middle angle is exactly (in floating point) at a gimbal-lock value
+    /// ([`EulerConvention::lock_angles`]): then only the sum or difference of the first and
+    /// third angles is determined by the rotation.
+    ///
+    /// [`Quat::to_euler`] returns such angles with the third angle zero.
+    #[inline]
+    pub fn is_gimbal_locked(&self) -> bool {
+        let [lo, hi] = self.convention.lock_angles::<T>();
+        self.angles[1] == lo || self.angles[1] == hi
+    }
+
+    /// How far the middle angle is from the nearest gimbal-lock value, radians. Near zero the
+    /// first and third angles are individually ill-conditioned (their split is decided by
+    /// rounding), though the rotation they represent stays exact.
+    #[inline]
+    pub fn distance_to_lock(&self) -> T {
+        let [lo, hi] = self.convention.lock_angles::<T>();
+        (self.angles[1] - lo).abs().min((self.angles[1] - hi).abs())
+    }
+
+    /// Among the angle triples equal to `self` as rotations, the one nearest `prev` (same
+    /// convention), for continuous animation curves (Blender's `compatible_eul`).
+    ///
+    /// Candidates are `self` and its alternative form `(a + pi, pi - b, c + pi)` (Tait-Bryan)
+    /// or `(a + pi, -b, c + pi)` (proper), each angle then shifted by the multiple of `2 pi`
+    /// nearest `prev`; the candidate with the smallest sum of absolute differences wins. The
+    /// result may leave the canonical ranges; that is the point. Near gimbal lock the one-
+    /// parameter family of equivalent triples is not searched.
+    pub fn make_compatible(&self, prev: &Self) -> Self {
+        let [a, b, c] = self.angles;
+        let alt_b = if self.convention.is_proper() {
+            -b
+        } else {
+            T::PI - b
+        };
+        let candidates = [[a, b, c], [a + T::PI, alt_b, c + T::PI]];
+        let mut best = self.angles;
+        let mut best_d = T::MAX;
+        for cand in candidates {
+            let mut x = cand;
+            let mut d = T::ZERO;
+            for i in 0..3 {
+                x[i] += T::TAU * ((prev.angles[i] - x[i]) / T::TAU).round();
+                d += (x[i] - prev.angles[i]).abs();
+            }
+            if d < best_d {
+                best_d = d;
+                best = x;
+            }
+        }
+        Self::new(self.convention, best)
+    }
+
+    /// The angles converted to degrees.
+    #[inline]
+    pub fn to_degrees(&self) -> [T; 3] {
+        self.angles.map(|a| a.to_degrees())
+    }
+}
+
+impl<T: Real> Quat<T> {
+    /// The rotation from Euler angles; see [`EulerAngles::to_quat`].
+    #[inline]
+    pub fn from_euler(convention: EulerConvention, angles: [T; 3]) -> Self {
+        EulerAngles::new(convention, angles).to_quat()
+    }
+
+    /// The Euler angles of the unit quaternion `q / |q|` in any of the 24 conventions.
+    ///
+    /// Method: Bernardes & Viollet 2022, "Quaternion to Euler angles conversion: a direct,
+    /// general and computationally efficient method" (PLoS ONE 17(11), e0276302). For an
+    /// intrinsic sequence `(i, j, k)` (an extrinsic one is reversed into its intrinsic dual)
+    /// with permutation sign `e`, the quaternion is rotated so that the middle angle and the
+    /// half sum and half difference of the outer angles come from two 2-vectors:
+    ///
+    /// - proper (`k` = the third axis): `C = (w, q_i)`, `S = (q_j, e q_k)`;
+    /// - Tait-Bryan: `C = (w - q_j, q_i - e q_k)`, `S = (w + q_j, q_i + e q_k)`;
+    ///
+    /// then `b = 2 atan2(|S|, |C|)` (minus `pi/2` for Tait-Bryan), and the outer angles are
+    /// `h+ +- h-` with `h+`, `h-` the polar angles of `C` and `S`. There is no threshold: near
+    /// gimbal lock the outer angles stay exact *as a rotation* (what is lost is only the
+    /// individually meaningless split between them), unlike methods that snap to lock within
+    /// 1e-7 (scipy). The rotation of the returned angles matches `q` to a few ulps everywhere.
+    ///
+    /// Ranges: first and third angles in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or
+    /// [0, pi] (proper). When the middle angle comes out exactly at a lock value
+    /// ([`EulerAngles::is_gimbal_locked`]), the third angle is set to zero and the whole
+    /// rotation about the locked axis goes to the first. A zero or non-finite quaternion gives
+    /// NaN angles.
+    pub fn to_euler(self, convention: EulerConvention) -> EulerAngles<T> {
+        let extrinsic = matches!(convention.frame, Frame::Extrinsic);
+        let [a0, a1, a2] = convention.axes;
+        // Work in the intrinsic form (i, j, k); for extrinsic that is the reversed sequence.
+        let (i, j, k_given) = if extrinsic {
+            (a2.index(), a1.index(), a0.index())
+        } else {
+            (a0.index(), a1.index(), a2.index())
+        };
+        let proper = i == k_given;
+        let k = if proper { 3 - i - j } else { k_given };
+        // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
+        let e = if (j + 3 - i) % 3 == 1 { T::ONE } else { -T::ONE };
+        let q = self.normalize();
+        let c4 = [q.x, q.y, q.z];
+        let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
+        let (cx, cy, sx, sy) = if proper {
+            (w, qi, qj, qk)
+        } else {
+            (w - qj, qi - qk, w + qj, qi + qk)
+        };
+        let c_len = cx.hypot(cy);
+        let s_len = sx.hypot(sy);
+        let mut middle = T::TWO * s_len.atan2(c_len);
+        let h_c = cy.atan2(cx);
+        let h_s = sy.atan2(sx);
+        // Half sum and half difference of the outer angles (intrinsic order).
+        let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
+        if !proper {
+            middle -= T::FRAC_PI_2;
+        }
+        let [lo, hi] = convention.lock_angles::<T>();
+        let locked = middle == lo || middle == hi;
+        let (first, third) = if locked {
+            // Only one half-angle is defined: the polar angle of the longer of C and S. The
+            // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
+            // means the intrinsic third for intrinsic conventions and the intrinsic first for
+            // extrinsic ones (which were reversed).
+            let h = if c_len >= s_len { h_c } else { h_s };
+            let defined_is_sum = if proper { c_len >= s_len } else { s_len >= c_len };
+            match (extrinsic, defined_is_sum) {
+                (false, _) => (T::TWO * h, T::ZERO),
+                (true, true) => (T::ZERO, T::TWO * h),
+                (true, false) => (T::ZERO, -T::TWO * h),
+            }
+        } else {
+            (half_sum + half_diff, half_sum - half_diff)
+        };
+        // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
+        let third = if proper { third } else { third * e };
+        let (first, third) = (first.wrap_angle(), third.wrap_angle());
+        let angles = if extrinsic {
+            [third, middle, first]
+        } else {
+            [first, middle, third]
+        };
+        EulerAngles::new(convention, angles)
+    }
+}
+
+impl<T: Real> RotationMatrix<T> {
+    /// The Euler angles of this rotation (through Shepperd's quaternion and
+    /// [`Quat::to_euler`]).
+    #[inline]
+    pub fn to_euler(&self, convention: EulerConvention) -> EulerAngles<T> {
+        self.to_quat().to_euler(convention)
+    }
+
+    /// The rotation matrix from Euler angles.
+    #[inline]
+    pub fn from_euler(convention: EulerConvention, angles: [T; 3]) -> Self {
+        EulerAngles::new(convention, angles).to_rotation_matrix()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator for the sweep below (the property tests use proptest).
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*state >> 11) as f64) / ((1u64 << 53) as f64)
+    }
+
+    #[test]
+    fn round_trip_every_convention() {
+        let mut s = 7u64;
+        for conv in EulerConvention::ALL {
+            for _ in 0..200 {
+                let q = Quat::new(
+                    lcg(&mut s) - 0.5,
+                    lcg(&mut s) - 0.5,
+                    lcg(&mut s) - 0.5,
+                    lcg(&mut s) - 0.5,
+                )
+                .normalize();
+                let e = q.to_euler(conv);
+                let back = e.to_quat();
+                assert!(back.eq_rotation(q, 1e-15), "{conv} {q:?} {e:?} {back:?}");
+                let [lo, hi] = if conv.is_proper() {
+                    [0.0, f64::PI]
+                } else {
+                    [-f64::FRAC_PI_2, f64::FRAC_PI_2]
+                };
+                assert!(e.angles[1] >= lo && e.angles[1] <= hi, "{conv} {e:?}");
+                assert!(e.angles[0].abs() <= f64::PI && e.angles[2].abs() <= f64::PI);
+            }
+        }
+    }
+
+    #[test]
+    fn exact_lock_sets_third_angle_zero() {
+        for conv in EulerConvention::ALL {
+            for lock in conv.lock_angles::<f64>() {
+                for first in [0.0, 0.7, -2.5, 3.0] {
+                    let q = EulerAngles::new(conv, [first, lock, 0.4]).to_quat();
+                    // The quaternion of (first, lock, 0.4) is within rounding of the lock;
+                    // extraction either reports the lock (third angle 0) or returns exact
+                    // outer angles; both must reproduce the rotation.
+                    let e = q.to_euler(conv);
+                    assert!(e.to_quat().eq_rotation(q, 2e-15), "{conv} {e:?}");
+                    if e.is_gimbal_locked() {
+                        assert_eq!(e.angles[2], 0.0, "{conv} {e:?}");
+                    }
+                }
+            }
+        }
+        // An exactly singular rotation: R_y(pi/2) as an exact matrix, ZYX and xyz.
+        let m = crate::Mat3::from_rows_array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]);
+        let r = RotationMatrix::from_mat3(m).unwrap();
+        for conv in [EulerConvention::INTRINSIC_ZYX, EulerConvention::EXTRINSIC_XYZ] {
+            let e = r.to_euler(conv);
+            assert!(e.is_gimbal_locked(), "{conv} {e:?}");
+            assert_eq!(e.angles[2], 0.0);
+            assert!(e.to_rotation_matrix().max_abs_diff(&r) < 1e-15, "{conv} {e:?}");
+        }
+    }
+}

@@ -1,0 +1,411 @@
+//! [`Mat3`]: a general 3x3 matrix.
+
+use core::ops::{Add, Index, Mul, Neg, Sub};
+
+use crate::{Error, Real, Shear, Vec3};
+
+/// A 3x3 matrix, stored column-major and applied to column vectors: `v' = M v`.
+///
+/// `cols[j]` is column `j`, so `m.cols[j][i]` is the element in row `i`, column `j`, also
+/// reachable as `m[(i, j)]` or [`m.get(i, j)`](Mat3::get). Storage is column-major like glam,
+/// nalgebra and GPU APIs; constructors that read like printed matrices take *rows*
+/// ([`Mat3::from_rows`], [`Mat3::from_rows_array`]).
+///
+/// The product `A * B` is the transform "first `B`, then `A`": `(A * B) v = A (B v)`.
+///
+/// ```
+/// use versor::{Mat3, Vec3};
+/// let m = Mat3::from_rows_array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 10.0]]);
+/// assert_eq!(m[(0, 1)], 2.0); // row 0, column 1
+/// assert_eq!(m * Vec3::new(1.0, 0.0, 0.0), Vec3::new(1.0, 4.0, 7.0)); // first column
+/// assert_eq!(m.determinant(), -3.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Mat3<T> {
+    /// The three columns.
+    pub cols: [Vec3<T>; 3],
+}
+
+impl<T: Real> Mat3<T> {
+    /// The zero matrix.
+    pub const ZERO: Self = Self::from_cols(Vec3::ZERO, Vec3::ZERO, Vec3::ZERO);
+    /// The identity matrix.
+    pub const IDENTITY: Self = Self::from_cols(Vec3::X, Vec3::Y, Vec3::Z);
+
+    /// Creates a matrix from its three columns.
+    #[inline]
+    pub const fn from_cols(c0: Vec3<T>, c1: Vec3<T>, c2: Vec3<T>) -> Self {
+        Self { cols: [c0, c1, c2] }
+    }
+
+    /// Creates a matrix from its three rows.
+    #[inline]
+    pub const fn from_rows(r0: Vec3<T>, r1: Vec3<T>, r2: Vec3<T>) -> Self {
+        Self::from_cols(
+            Vec3::new(r0.x, r1.x, r2.x),
+            Vec3::new(r0.y, r1.y, r2.y),
+            Vec3::new(r0.z, r1.z, r2.z),
+        )
+    }
+
+    /// Creates a matrix from a row-major array, written as the matrix is printed:
+    /// `a[i][j]` is row `i`, column `j`.
+    #[inline]
+    pub const fn from_rows_array(a: [[T; 3]; 3]) -> Self {
+        Self::from_rows(
+            Vec3::from_array(a[0]),
+            Vec3::from_array(a[1]),
+            Vec3::from_array(a[2]),
+        )
+    }
+
+    /// The matrix as a row-major array: `a[i][j]` is row `i`, column `j`.
+    #[inline]
+    pub fn to_rows_array(&self) -> [[T; 3]; 3] {
+        [
+            self.row(0).to_array(),
+            self.row(1).to_array(),
+            self.row(2).to_array(),
+        ]
+    }
+
+    /// A diagonal matrix `diag(d.x, d.y, d.z)`.
+    #[inline]
+    pub const fn from_diagonal(d: Vec3<T>) -> Self {
+        Self::from_cols(
+            Vec3::new(d.x, T::ZERO, T::ZERO),
+            Vec3::new(T::ZERO, d.y, T::ZERO),
+            Vec3::new(T::ZERO, T::ZERO, d.z),
+        )
+    }
+
+    /// A non-uniform scale `diag(s.x, s.y, s.z)`: `x' = s_x x`, and so on.
+    #[inline]
+    pub const fn from_scale(s: Vec3<T>) -> Self {
+        Self::from_diagonal(s)
+    }
+
+    /// The lecture's shear matrix, each factor `h_ab` in row `a`, column `b` (see [`Shear`]).
+    #[inline]
+    pub const fn from_shear(h: Shear<T>) -> Self {
+        Self::from_rows_array([
+            [T::ONE, h.xy, h.xz],
+            [h.yx, T::ONE, h.yz],
+            [h.zx, h.zy, T::ONE],
+        ])
+    }
+
+    /// Rotation by `theta` radians about the x axis (a "direction cosine" matrix):
+    ///
+    /// ```text
+    ///        [ 1  0   0 ]
+    /// R_x =  [ 0  c  -s ]     c = cos(theta), s = sin(theta)
+    ///        [ 0  s   c ]
+    /// ```
+    ///
+    /// Right-hand rule: a positive angle turns y towards z.
+    ///
+    /// ```
+    /// use versor::{Mat3, Vec3};
+    /// let r = Mat3::rotation_x(core::f64::consts::FRAC_PI_2);
+    /// assert!((r * Vec3::Y).max_abs_diff(Vec3::Z) < 1e-16);
+    /// ```
+    #[inline]
+    pub fn rotation_x(theta: T) -> Self {
+        let (s, c) = theta.sin_cos();
+        Self::from_rows_array([
+            [T::ONE, T::ZERO, T::ZERO],
+            [T::ZERO, c, -s],
+            [T::ZERO, s, c],
+        ])
+    }
+
+    /// Rotation by `theta` radians about the y axis:
+    ///
+    /// ```text
+    ///        [  c  0  s ]
+    /// R_y =  [  0  1  0 ]
+    ///        [ -s  0  c ]
+    /// ```
+    ///
+    /// Right-hand rule: a positive angle turns z towards x.
+    #[inline]
+    pub fn rotation_y(theta: T) -> Self {
+        let (s, c) = theta.sin_cos();
+        Self::from_rows_array([
+            [c, T::ZERO, s],
+            [T::ZERO, T::ONE, T::ZERO],
+            [-s, T::ZERO, c],
+        ])
+    }
+
+    /// Rotation by `theta` radians about the z axis:
+    ///
+    /// ```text
+    ///        [ c  -s  0 ]
+    /// R_z =  [ s   c  0 ]
+    ///        [ 0   0  1 ]
+    /// ```
+    ///
+    /// Right-hand rule: a positive angle turns x towards y.
+    #[inline]
+    pub fn rotation_z(theta: T) -> Self {
+        let (s, c) = theta.sin_cos();
+        Self::from_rows_array([
+            [c, -s, T::ZERO],
+            [s, c, T::ZERO],
+            [T::ZERO, T::ZERO, T::ONE],
+        ])
+    }
+
+    /// The cross-product (skew-symmetric) matrix `[v]x`, with `[v]x b = v x b`:
+    ///
+    /// ```text
+    ///         [  0   -v_z   v_y ]
+    /// [v]x =  [  v_z   0   -v_x ]
+    ///         [ -v_y  v_x    0  ]
+    /// ```
+    #[inline]
+    pub fn skew(v: Vec3<T>) -> Self {
+        Self::from_rows_array([
+            [T::ZERO, -v.z, v.y],
+            [v.z, T::ZERO, -v.x],
+            [-v.y, v.x, T::ZERO],
+        ])
+    }
+
+    /// The outer product `a b^T` (element `(i, j)` is `a_i b_j`).
+    #[inline]
+    pub fn outer(a: Vec3<T>, b: Vec3<T>) -> Self {
+        Self::from_cols(a * b.x, a * b.y, a * b.z)
+    }
+
+    /// Column `j` (0, 1 or 2).
+    ///
+    /// # Panics
+    /// If `j > 2`.
+    #[inline]
+    pub fn col(&self, j: usize) -> Vec3<T> {
+        self.cols[j]
+    }
+
+    /// Row `i` (0, 1 or 2).
+    ///
+    /// # Panics
+    /// If `i > 2`.
+    #[inline]
+    pub fn row(&self, i: usize) -> Vec3<T> {
+        Vec3::new(self.cols[0][i], self.cols[1][i], self.cols[2][i])
+    }
+
+    /// The element in row `i`, column `j`.
+    ///
+    /// # Panics
+    /// If `i > 2` or `j > 2`.
+    #[inline]
+    pub fn get(&self, i: usize, j: usize) -> T {
+        self.cols[j][i]
+    }
+
+    /// The transpose `M^T`. For a rotation matrix this is also its inverse.
+    #[inline]
+    pub fn transpose(&self) -> Self {
+        Self::from_rows(self.cols[0], self.cols[1], self.cols[2])
+    }
+
+    /// The determinant, as the scalar triple product `c0 . (c1 x c2)`.
+    ///
+    /// +1 for rotations, -1 for reflections, the volume scale factor in general.
+    #[inline]
+    pub fn determinant(&self) -> T {
+        self.cols[0].dot(self.cols[1].cross(self.cols[2]))
+    }
+
+    /// The trace `m00 + m11 + m22` (for a rotation by theta: `1 + 2 cos theta`).
+    #[inline]
+    pub fn trace(&self) -> T {
+        self.cols[0].x + self.cols[1].y + self.cols[2].z
+    }
+
+    /// The inverse `M^-1 = adj(M) / det(M)`, with the adjugate from cross products of columns.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
+    /// determinant is zero or the result is not finite (so nearly singular matrices whose
+    /// inverse overflows are refused rather than returned as infinities).
+    ///
+    /// See also [`transpose`](Self::transpose), the cheap inverse of a rotation.
+    #[inline]
+    pub fn inverse(&self) -> Result<Self, Error> {
+        if !self.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let [a, b, c] = self.cols;
+        let r0 = b.cross(c);
+        let r1 = c.cross(a);
+        let r2 = a.cross(b);
+        let det = a.dot(r0);
+        if det == T::ZERO {
+            return Err(Error::Singular);
+        }
+        let inv = Self::from_rows(r0, r1, r2) * (T::ONE / det);
+        if inv.is_finite() {
+            Ok(inv)
+        } else {
+            Err(Error::Singular)
+        }
+    }
+
+    /// Matrix times column vector `M v`.
+    #[inline]
+    pub fn mul_vec3(&self, v: Vec3<T>) -> Vec3<T> {
+        self.cols[0] * v.x + self.cols[1] * v.y + self.cols[2] * v.z
+    }
+
+    /// Whether every element is finite.
+    #[inline]
+    pub fn is_finite(&self) -> bool {
+        self.cols.iter().all(|c| c.is_finite())
+    }
+
+    /// The largest element difference `max_ij |m_ij - o_ij|`: the error measure of the accuracy
+    /// tests and of `ACCURACY.md`.
+    #[inline]
+    pub fn max_abs_diff(&self, o: &Self) -> T {
+        self.cols[0]
+            .max_abs_diff(o.cols[0])
+            .max(self.cols[1].max_abs_diff(o.cols[1]))
+            .max(self.cols[2].max_abs_diff(o.cols[2]))
+    }
+
+    /// The largest element of `|M^T M - I|`: zero exactly when the columns are orthonormal.
+    #[inline]
+    pub fn orthonormality_error(&self) -> T {
+        let [a, b, c] = self.cols;
+        let one = T::ONE;
+        (a.dot(a) - one)
+            .abs()
+            .max((b.dot(b) - one).abs())
+            .max((c.dot(c) - one).abs())
+            .max(a.dot(b).abs())
+            .max(a.dot(c).abs())
+            .max(b.dot(c).abs())
+    }
+
+    /// Converts each element to another precision.
+    #[inline]
+    pub fn cast<U: Real>(&self) -> Mat3<U> {
+        Mat3::from_cols(self.cols[0].cast(), self.cols[1].cast(), self.cols[2].cast())
+    }
+}
+
+impl<T: Real> Mul for Mat3<T> {
+    type Output = Self;
+    /// The product `self * o`: first `o`, then `self`.
+    #[inline]
+    fn mul(self, o: Self) -> Self {
+        Self::from_cols(
+            self.mul_vec3(o.cols[0]),
+            self.mul_vec3(o.cols[1]),
+            self.mul_vec3(o.cols[2]),
+        )
+    }
+}
+
+impl<T: Real> Mul<Vec3<T>> for Mat3<T> {
+    type Output = Vec3<T>;
+    #[inline]
+    fn mul(self, v: Vec3<T>) -> Vec3<T> {
+        self.mul_vec3(v)
+    }
+}
+
+impl<T: Real> Mul<T> for Mat3<T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, s: T) -> Self {
+        Self::from_cols(self.cols[0] * s, self.cols[1] * s, self.cols[2] * s)
+    }
+}
+
+impl<T: Real> Add for Mat3<T> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self::from_cols(
+            self.cols[0] + o.cols[0],
+            self.cols[1] + o.cols[1],
+            self.cols[2] + o.cols[2],
+        )
+    }
+}
+
+impl<T: Real> Sub for Mat3<T> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        Self::from_cols(
+            self.cols[0] - o.cols[0],
+            self.cols[1] - o.cols[1],
+            self.cols[2] - o.cols[2],
+        )
+    }
+}
+
+impl<T: Real> Neg for Mat3<T> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Self::from_cols(-self.cols[0], -self.cols[1], -self.cols[2])
+    }
+}
+
+impl<T: Real> Index<(usize, usize)> for Mat3<T> {
+    type Output = T;
+    /// The element in row `i`, column `j`.
+    ///
+    /// # Panics
+    /// If `i > 2` or `j > 2`.
+    #[inline]
+    fn index(&self, (i, j): (usize, usize)) -> &T {
+        &self.cols[j][i]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn skew_is_cross() {
+        let a = Vec3::new(1.0, -2.0, 0.5);
+        let b = Vec3::new(0.25, 3.0, -1.0);
+        assert_eq!(Mat3::skew(a) * b, a.cross(b));
+    }
+
+    #[test]
+    fn inverse_and_singular() {
+        let m = Mat3::from_rows_array([[2.0, 0.0, 1.0], [1.0, 3.0, 0.0], [0.0, 1.0, 4.0]]);
+        let p = m * m.inverse().unwrap();
+        assert!(p.max_abs_diff(&Mat3::IDENTITY) < 4.0 * f64::EPSILON, "{p:?}");
+        let s = Mat3::from_rows_array([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]]);
+        assert_eq!(s.inverse(), Err(Error::Singular));
+        assert_eq!(Mat3::<f32>::ZERO.inverse(), Err(Error::Singular));
+        let mut n = Mat3::<f64>::IDENTITY;
+        n.cols[1].z = f64::NAN;
+        assert_eq!(n.inverse(), Err(Error::NonFinite));
+        let tiny = Mat3::from_diagonal(Vec3::splat(1e-120f64));
+        assert_eq!(tiny.inverse(), Err(Error::Singular));
+    }
+
+    #[test]
+    fn rows_and_columns() {
+        let m = Mat3::from_rows_array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0f32]]);
+        assert_eq!(m.row(1), Vec3::new(4.0, 5.0, 6.0));
+        assert_eq!(m.col(1), Vec3::new(2.0, 5.0, 8.0));
+        assert_eq!(m.get(2, 0), 7.0);
+        assert_eq!(m.transpose().get(0, 2), 7.0);
+        assert_eq!(m.to_rows_array()[2], [7.0, 8.0, 9.0]);
+        assert_eq!(m.trace(), 15.0);
+    }
+}

@@ -1,0 +1,307 @@
+//! The scalar layer: [`Real`], implemented for `f32` and `f64` only.
+//!
+//! Every type in versor is generic over one scalar `T: Real`. The trait is *sealed*: it cannot be
+//! implemented outside this crate, so adding a method to it is never a breaking change and every
+//! algorithm knows exactly which two number types it must be correct for. We chose one small
+//! generic trait over two concrete copies of every type (as glam generates) so that each
+//! algorithm is written, documented and tested once; monomorphisation makes the generic code as
+//! fast as a concrete one.
+//!
+//! The transcendental functions come from `std` when the `std` feature is on (the default) and
+//! from the [`libm`](https://docs.rs/libm) crate otherwise, so the crate also builds for
+//! `no_std` targets with `--no-default-features --features libm`.
+
+use core::fmt::{Debug, Display};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, SubAssign};
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// A floating-point scalar: `f32` or `f64`.
+///
+/// Sealed: only the two IEEE binary floating-point types implement it. The methods are the
+/// standard library's functions of the same name (or `libm`'s under `no_std`), with their
+/// precision: correctly rounded `sqrt`, and about one ulp for the trigonometric functions.
+///
+/// ```
+/// use versor::Real;
+/// fn half_turn<T: Real>() -> T { T::PI }
+/// assert_eq!(half_turn::<f64>(), core::f64::consts::PI);
+/// assert_eq!(half_turn::<f32>(), core::f32::consts::PI);
+/// ```
+pub trait Real:
+    sealed::Sealed
+    + Copy
+    + Default
+    + PartialEq
+    + PartialOrd
+    + Debug
+    + Display
+    + Send
+    + Sync
+    + 'static
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Rem<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+{
+    /// Zero.
+    const ZERO: Self;
+    /// One.
+    const ONE: Self;
+    /// Two.
+    const TWO: Self;
+    /// One half.
+    const HALF: Self;
+    /// pi, the half turn.
+    const PI: Self;
+    /// pi / 2, the quarter turn.
+    const FRAC_PI_2: Self;
+    /// 2 pi, the full turn.
+    const TAU: Self;
+    /// Machine epsilon: the gap between 1 and the next larger number (2^-23 or 2^-52).
+    const EPSILON: Self;
+    /// The largest finite value.
+    const MAX: Self;
+    /// The smallest positive normal value.
+    const MIN_POSITIVE: Self;
+    /// Not a number.
+    const NAN: Self;
+
+    /// Converts from `f64`, rounding to nearest for `f32`.
+    fn from_f64(v: f64) -> Self;
+    /// Converts to `f64` (exact for both types).
+    fn to_f64(self) -> f64;
+    /// Square root, correctly rounded. NaN for negative input.
+    fn sqrt(self) -> Self;
+    /// Sine of an angle in radians.
+    fn sin(self) -> Self;
+    /// Cosine of an angle in radians.
+    fn cos(self) -> Self;
+    /// Sine and cosine together.
+    fn sin_cos(self) -> (Self, Self);
+    /// Tangent of an angle in radians.
+    fn tan(self) -> Self;
+    /// Four-quadrant arctangent of `self / x`, in [-pi, pi]; `atan2(0, 0) = 0`.
+    fn atan2(self, x: Self) -> Self;
+    /// Arcsine, in [-pi/2, pi/2]; NaN outside [-1, 1].
+    fn asin(self) -> Self;
+    /// Arccosine, in [0, pi]; NaN outside [-1, 1].
+    fn acos(self) -> Self;
+    /// `sqrt(self^2 + y^2)` without undue overflow or underflow.
+    fn hypot(self, y: Self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// Largest integer not greater than `self`.
+    fn floor(self) -> Self;
+    /// Nearest integer, halfway cases away from zero.
+    fn round(self) -> Self;
+    /// `self` with the sign of `sign`.
+    fn copysign(self, sign: Self) -> Self;
+    /// Whether the value is neither infinite nor NaN.
+    fn is_finite(self) -> bool;
+    /// Whether the value is NaN.
+    fn is_nan(self) -> bool;
+    /// Whether the sign bit is set (true for -0.0).
+    fn is_sign_negative(self) -> bool;
+    /// `self * a + b`. Not fused unless the target fuses it: plain multiply and add.
+    #[inline]
+    fn mul_add_plain(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+    /// The larger of two values; if one is NaN, the other.
+    fn max(self, other: Self) -> Self;
+    /// The smaller of two values; if one is NaN, the other.
+    fn min(self, other: Self) -> Self;
+    /// Degrees to radians.
+    fn to_radians(self) -> Self;
+    /// Radians to degrees.
+    fn to_degrees(self) -> Self;
+
+    /// Wraps an angle into [-pi, pi] (pi stays pi; -pi stays -pi).
+    ///
+    /// Computed as `self - TAU * round(self / TAU)`, which is exact for |self| <= 2 pi up to
+    /// the rounding of `TAU` itself. Non-finite input gives NaN.
+    #[inline]
+    fn wrap_angle(self) -> Self {
+        if self.abs() <= Self::PI {
+            return self;
+        }
+        self - Self::TAU * (self / Self::TAU).round()
+    }
+}
+
+macro_rules! real_impl {
+    ($t:ident, $libm_sqrt:ident, $libm_sin:ident, $libm_cos:ident, $libm_tan:ident,
+     $libm_atan2:ident, $libm_asin:ident, $libm_acos:ident, $libm_hypot:ident,
+     $libm_floor:ident, $libm_round:ident) => {
+        impl Real for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const TWO: Self = 2.0;
+            const HALF: Self = 0.5;
+            const PI: Self = core::$t::consts::PI;
+            const FRAC_PI_2: Self = core::$t::consts::FRAC_PI_2;
+            const TAU: Self = core::$t::consts::TAU;
+            const EPSILON: Self = $t::EPSILON;
+            const MAX: Self = $t::MAX;
+            const MIN_POSITIVE: Self = $t::MIN_POSITIVE;
+            const NAN: Self = $t::NAN;
+
+            #[inline]
+            fn from_f64(v: f64) -> Self {
+                v as $t
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline]
+            fn sqrt(self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::sqrt(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_sqrt(self);
+            }
+            #[inline]
+            fn sin(self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::sin(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_sin(self);
+            }
+            #[inline]
+            fn cos(self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::cos(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_cos(self);
+            }
+            #[inline]
+            fn sin_cos(self) -> (Self, Self) {
+                (Real::sin(self), Real::cos(self))
+            }
+            #[inline]
+            fn tan(self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::tan(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_tan(self);
+            }
+            #[inline]
+            fn atan2(self, x: Self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::atan2(self, x);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_atan2(self, x);
+            }
+            #[inline]
+            fn asin(self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::asin(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_asin(self);
+            }
+            #[inline]
+            fn acos(self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::acos(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_acos(self);
+            }
+            #[inline]
+            fn hypot(self, y: Self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::hypot(self, y);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_hypot(self, y);
+            }
+            #[inline]
+            fn abs(self) -> Self {
+                $t::abs(self)
+            }
+            #[inline]
+            fn floor(self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::floor(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_floor(self);
+            }
+            #[inline]
+            fn round(self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::round(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_round(self);
+            }
+            #[inline]
+            fn copysign(self, sign: Self) -> Self {
+                $t::copysign(self, sign)
+            }
+            #[inline]
+            fn is_finite(self) -> bool {
+                $t::is_finite(self)
+            }
+            #[inline]
+            fn is_nan(self) -> bool {
+                $t::is_nan(self)
+            }
+            #[inline]
+            fn is_sign_negative(self) -> bool {
+                $t::is_sign_negative(self)
+            }
+            #[inline]
+            fn max(self, other: Self) -> Self {
+                $t::max(self, other)
+            }
+            #[inline]
+            fn min(self, other: Self) -> Self {
+                $t::min(self, other)
+            }
+            #[inline]
+            fn to_radians(self) -> Self {
+                $t::to_radians(self)
+            }
+            #[inline]
+            fn to_degrees(self) -> Self {
+                $t::to_degrees(self)
+            }
+        }
+    };
+}
+
+real_impl!(f32, sqrtf, sinf, cosf, tanf, atan2f, asinf, acosf, hypotf, floorf, roundf);
+real_impl!(f64, sqrt, sin, cos, tan, atan2, asin, acos, hypot, floor, round);
+
+#[cfg(test)]
+mod tests {
+    use super::Real;
+
+    #[test]
+    fn wrap_angle_keeps_range() {
+        assert_eq!(Real::wrap_angle(3.0f64), 3.0);
+        assert_eq!(Real::wrap_angle(f64::PI), f64::PI);
+        assert_eq!(Real::wrap_angle(-f64::PI), -f64::PI);
+        let w = Real::wrap_angle(3.0 * f64::PI / 2.0);
+        assert!((w + f64::PI / 2.0).abs() < 1e-15, "{w}");
+        let w = Real::wrap_angle(-7.0f32);
+        assert!((w - (-7.0 + core::f32::consts::TAU)).abs() < 1e-6, "{w}");
+        assert!(Real::wrap_angle(f64::INFINITY).is_nan());
+    }
+
+    #[test]
+    fn constants_match_core() {
+        assert_eq!(<f64 as Real>::TAU, 2.0 * core::f64::consts::PI);
+        assert_eq!(<f32 as Real>::EPSILON, f32::EPSILON);
+        assert_eq!(<f32 as Real>::from_f64(0.1), 0.1f32);
+    }
+}

@@ -1,0 +1,390 @@
+//! [`RotationMatrix`]: a 3x3 matrix known to be a rotation.
+
+use core::ops::{Index, Mul};
+
+use crate::eigen::top_eigenvector4;
+use crate::{Error, Mat3, Quat, Real, Vec3};
+
+/// A 3x3 rotation matrix: orthonormal columns and determinant +1.
+///
+/// The columns are the images of the x, y and z axes ("direction cosines"), so
+/// `R = [R x̂ | R ŷ | R ẑ]`; it acts on column vectors, `v' = R v`, and `R1 * R2` is "first
+/// `R2`, then `R1`". The only ways to make one are the rotation constructors (exact up to
+/// rounding) and the checked ones, so every value is a rotation to within the documented
+/// tolerance:
+///
+/// - [`from_mat3`](Self::from_mat3): accepts a 3x3 within a tolerance of orthonormal, refuses
+///   non-finite input, non-orthonormal matrices and reflections with named errors;
+/// - [`from_mat3_nearest`](Self::from_mat3_nearest): the nearest rotation to any 3x3 (polar
+///   decomposition), for noisy input.
+///
+/// ```
+/// use versor::{Error, Mat3, RotationMatrix, Vec3};
+/// let r = RotationMatrix::rotation_z(core::f64::consts::FRAC_PI_2);
+/// assert!((r * Vec3::X).max_abs_diff(Vec3::Y) < 1e-16);
+/// assert_eq!(
+///     RotationMatrix::from_mat3(Mat3::from_scale(Vec3::new(1.0, 1.0, -1.0))),
+///     Err(Error::Reflection)
+/// );
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RotationMatrix<T> {
+    m: Mat3<T>,
+}
+
+impl<T: Real> Default for RotationMatrix<T> {
+    /// The identity.
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+impl<T: Real> RotationMatrix<T> {
+    /// The identity rotation.
+    pub const IDENTITY: Self = Self { m: Mat3::IDENTITY };
+
+    /// The tolerance of [`from_mat3`](Self::from_mat3): `1e-6` in f64, `1.2e-5` (100 ulps of
+    /// one) in f32, on the largest element of `|R^T R - I|`.
+    #[inline]
+    pub fn default_tolerance() -> T {
+        T::from_f64(1e-6).max(T::from_f64(100.0) * T::EPSILON)
+    }
+
+    /// Wraps a matrix the caller knows to be a rotation. Crate-internal: every public path
+    /// checks or constructs.
+    #[inline]
+    pub(crate) const fn from_orthonormal_unchecked(m: Mat3<T>) -> Self {
+        Self { m }
+    }
+
+    /// Checks that `m` is a rotation and wraps it, with the
+    /// [`default_tolerance`](Self::default_tolerance).
+    ///
+    /// The matrix is stored as given (it is not re-orthonormalised); conversions from it are
+    /// exact for an exact rotation and project onto the rotations otherwise.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinite element; [`Error::NotOrthonormal`] (with the
+    /// measured deviation) when the largest element of `|m^T m - I|` exceeds the tolerance;
+    /// [`Error::Reflection`] when `m` is orthonormal with determinant -1.
+    #[inline]
+    pub fn from_mat3(m: Mat3<T>) -> Result<Self, Error> {
+        Self::from_mat3_with_tolerance(m, Self::default_tolerance())
+    }
+
+    /// [`from_mat3`](Self::from_mat3) with an explicit tolerance on the largest element of
+    /// `|m^T m - I|`.
+    ///
+    /// # Errors
+    /// As [`from_mat3`](Self::from_mat3).
+    pub fn from_mat3_with_tolerance(m: Mat3<T>, tol: T) -> Result<Self, Error> {
+        if !m.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let deviation = m.orthonormality_error();
+        if !(deviation <= tol) {
+            return Err(Error::NotOrthonormal {
+                deviation: deviation.to_f64(),
+            });
+        }
+        if m.determinant() < T::ZERO {
+            return Err(Error::Reflection);
+        }
+        Ok(Self { m })
+    }
+
+    /// The rotation nearest to any 3x3 matrix `m` in the Frobenius norm, `argmax tr(m^T R)`
+    /// over proper rotations `R`.
+    ///
+    /// For `det m > 0` this is the orthogonal factor of the polar decomposition `m = R P`; for
+    /// `det m < 0` it is the best proper rotation (the special orthogonal Procrustes solution,
+    /// as SVD with the sign correction gives). Method: Bar-Itzhack 2000, "New method for
+    /// extracting the quaternion from a rotation matrix" (J. Guidance, Control, and Dynamics
+    /// 23(6)): the rotation is the unit eigenvector of the largest eigenvalue of a symmetric 4x4
+    /// matrix built from `m` (Horn 1987 uses the same matrix), found here by a Jacobi iteration
+    /// with a fixed cap on its sweeps. It always terminates. A scaled rotation `c R` (`c > 0`)
+    /// gives `R` exactly up to rounding. When the answer is not unique (rank-deficient `m`),
+    /// one of the nearest rotations is returned.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinite element; [`Error::ZeroNorm`] for the zero
+    /// matrix (every rotation is equally near).
+    ///
+    /// ```
+    /// use versor::{Mat3, RotationMatrix, Vec3};
+    /// let noisy = Mat3::rotation_x(0.3) * 2.0 + Mat3::from_scale(Vec3::splat(1e-9));
+    /// let r = RotationMatrix::from_mat3_nearest(noisy).unwrap();
+    /// assert!(r.as_mat3().max_abs_diff(&Mat3::rotation_x(0.3)) < 1e-9);
+    /// ```
+    pub fn from_mat3_nearest(m: Mat3<T>) -> Result<Self, Error> {
+        if !m.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let scale = m.cols[0]
+            .max_abs_element()
+            .max(m.cols[1].max_abs_element())
+            .max(m.cols[2].max_abs_element());
+        if scale == T::ZERO {
+            return Err(Error::ZeroNorm);
+        }
+        let a = m * (T::ONE / scale);
+        let g = |i, j| a.get(i, j);
+        let k = [
+            [
+                g(0, 0) - g(1, 1) - g(2, 2),
+                g(0, 1) + g(1, 0),
+                g(0, 2) + g(2, 0),
+                g(2, 1) - g(1, 2),
+            ],
+            [
+                g(0, 1) + g(1, 0),
+                g(1, 1) - g(0, 0) - g(2, 2),
+                g(1, 2) + g(2, 1),
+                g(0, 2) - g(2, 0),
+            ],
+            [
+                g(0, 2) + g(2, 0),
+                g(1, 2) + g(2, 1),
+                g(2, 2) - g(0, 0) - g(1, 1),
+                g(1, 0) - g(0, 1),
+            ],
+            [
+                g(2, 1) - g(1, 2),
+                g(0, 2) - g(2, 0),
+                g(1, 0) - g(0, 1),
+                g(0, 0) + g(1, 1) + g(2, 2),
+            ],
+        ];
+        let (v, _) = top_eigenvector4(k);
+        let q = Quat::from_array(v).try_normalize()?;
+        Ok(q.to_rotation_matrix())
+    }
+
+    /// Rotation by `theta` about the x axis ([`Mat3::rotation_x`]).
+    #[inline]
+    pub fn rotation_x(theta: T) -> Self {
+        Self::from_orthonormal_unchecked(Mat3::rotation_x(theta))
+    }
+
+    /// Rotation by `theta` about the y axis ([`Mat3::rotation_y`]).
+    #[inline]
+    pub fn rotation_y(theta: T) -> Self {
+        Self::from_orthonormal_unchecked(Mat3::rotation_y(theta))
+    }
+
+    /// Rotation by `theta` about the z axis ([`Mat3::rotation_z`]).
+    #[inline]
+    pub fn rotation_z(theta: T) -> Self {
+        Self::from_orthonormal_unchecked(Mat3::rotation_z(theta))
+    }
+
+    /// The matrix.
+    #[inline]
+    pub const fn as_mat3(&self) -> &Mat3<T> {
+        &self.m
+    }
+
+    /// The matrix, by value.
+    #[inline]
+    pub const fn to_mat3(self) -> Mat3<T> {
+        self.m
+    }
+
+    /// The inverse rotation: the transpose (exact, no arithmetic).
+    #[inline]
+    pub fn inverse(&self) -> Self {
+        Self::from_orthonormal_unchecked(self.m.transpose())
+    }
+
+    /// The element in row `i`, column `j`.
+    ///
+    /// # Panics
+    /// If `i > 2` or `j > 2`.
+    #[inline]
+    pub fn get(&self, i: usize, j: usize) -> T {
+        self.m.get(i, j)
+    }
+
+    /// Rotates a vector: `R v`.
+    #[inline]
+    pub fn rotate(&self, v: Vec3<T>) -> Vec3<T> {
+        self.m * v
+    }
+
+    /// The rotation angle in [0, pi], via [`to_quat`](Self::to_quat) and [`Quat::angle`]:
+    /// accurate to an ulp at small angles and at half turns alike (unlike `acos((tr - 1) / 2)`,
+    /// which loses half the digits near 0 and near pi).
+    #[inline]
+    pub fn angle(&self) -> T {
+        self.to_quat().angle()
+    }
+
+    /// The unit quaternion of the rotation, with `w >= 0`.
+    ///
+    /// Shepperd's method (Shepperd 1978, "Quaternion from rotation matrix", J. Guidance and
+    /// Control 1(3)): of the four squared components `4w^2 = 1 + tr`, `4x^2 = 1 + 2 m00 - tr`,
+    /// ... compute the largest from the diagonal and the other three from off-diagonal sums
+    /// and differences, so no square root is taken of a small number and the result is accurate
+    /// to a few ulps everywhere, including half turns. The result is normalised, so a matrix
+    /// accepted within a tolerance gives the quaternion of a nearby exact rotation.
+    pub fn to_quat(&self) -> Quat<T> {
+        let m = &self.m;
+        let (m00, m11, m22) = (m.get(0, 0), m.get(1, 1), m.get(2, 2));
+        let tr = m00 + m11 + m22;
+        let one = T::ONE;
+        let q = if tr >= m00 && tr >= m11 && tr >= m22 {
+            let w4 = (one + tr).sqrt() * T::TWO; // 4 w
+            Quat::new(
+                (m.get(2, 1) - m.get(1, 2)) / w4,
+                (m.get(0, 2) - m.get(2, 0)) / w4,
+                (m.get(1, 0) - m.get(0, 1)) / w4,
+                w4 / (T::TWO * T::TWO),
+            )
+        } else if m00 >= m11 && m00 >= m22 {
+            let x4 = (one + m00 - m11 - m22).sqrt() * T::TWO;
+            Quat::new(
+                x4 / (T::TWO * T::TWO),
+                (m.get(0, 1) + m.get(1, 0)) / x4,
+                (m.get(0, 2) + m.get(2, 0)) / x4,
+                (m.get(2, 1) - m.get(1, 2)) / x4,
+            )
+        } else if m11 >= m22 {
+            let y4 = (one + m11 - m00 - m22).sqrt() * T::TWO;
+            Quat::new(
+                (m.get(0, 1) + m.get(1, 0)) / y4,
+                y4 / (T::TWO * T::TWO),
+                (m.get(1, 2) + m.get(2, 1)) / y4,
+                (m.get(0, 2) - m.get(2, 0)) / y4,
+            )
+        } else {
+            let z4 = (one + m22 - m00 - m11).sqrt() * T::TWO;
+            Quat::new(
+                (m.get(0, 2) + m.get(2, 0)) / z4,
+                (m.get(1, 2) + m.get(2, 1)) / z4,
+                z4 / (T::TWO * T::TWO),
+                (m.get(1, 0) - m.get(0, 1)) / z4,
+            )
+        };
+        q.normalize().canonical()
+    }
+
+    /// The rotation matrix of a quaternion; see [`Quat::to_rotation_matrix`].
+    #[inline]
+    pub fn from_quat(q: Quat<T>) -> Self {
+        q.to_rotation_matrix()
+    }
+
+    /// The largest element difference `max_ij |r_ij - o_ij|` (the accuracy measure).
+    #[inline]
+    pub fn max_abs_diff(&self, o: &Self) -> T {
+        self.m.max_abs_diff(&o.m)
+    }
+}
+
+impl<T: Real> Mul for RotationMatrix<T> {
+    type Output = Self;
+    /// Composition: first `o`, then `self`.
+    #[inline]
+    fn mul(self, o: Self) -> Self {
+        Self::from_orthonormal_unchecked(self.m * o.m)
+    }
+}
+
+impl<T: Real> Mul<Vec3<T>> for RotationMatrix<T> {
+    type Output = Vec3<T>;
+    #[inline]
+    fn mul(self, v: Vec3<T>) -> Vec3<T> {
+        self.m * v
+    }
+}
+
+impl<T: Real> Index<(usize, usize)> for RotationMatrix<T> {
+    type Output = T;
+    /// The element in row `i`, column `j`.
+    ///
+    /// # Panics
+    /// If `i > 2` or `j > 2`.
+    #[inline]
+    fn index(&self, ij: (usize, usize)) -> &T {
+        &self.m[ij]
+    }
+}
+
+impl<T: Real> From<Quat<T>> for RotationMatrix<T> {
+    #[inline]
+    fn from(q: Quat<T>) -> Self {
+        q.to_rotation_matrix()
+    }
+}
+
+impl<T: Real> From<RotationMatrix<T>> for Mat3<T> {
+    #[inline]
+    fn from(r: RotationMatrix<T>) -> Self {
+        r.m
+    }
+}
+
+impl<T: Real> TryFrom<Mat3<T>> for RotationMatrix<T> {
+    type Error = Error;
+    /// [`RotationMatrix::from_mat3`].
+    #[inline]
+    fn try_from(m: Mat3<T>) -> Result<Self, Error> {
+        Self::from_mat3(m)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn checked_construction_errors() {
+        let mut m = Mat3::<f64>::IDENTITY;
+        m.cols[0].x = f64::NAN;
+        assert_eq!(RotationMatrix::from_mat3(m), Err(Error::NonFinite));
+        let s = Mat3::from_scale(Vec3::new(1.0, 1.0, 1.01f64));
+        match RotationMatrix::from_mat3(s) {
+            Err(Error::NotOrthonormal { deviation }) => {
+                assert!((deviation - 0.0201).abs() < 1e-12, "{deviation}")
+            }
+            other => panic!("{other:?}"),
+        }
+        let r = Mat3::from_scale(Vec3::new(-1.0, 1.0, 1.0f32));
+        assert_eq!(RotationMatrix::from_mat3(r), Err(Error::Reflection));
+        assert!(RotationMatrix::from_mat3(Mat3::rotation_y(2.0f64)).is_ok());
+    }
+
+    #[test]
+    fn nearest_handles_degenerate_input() {
+        assert_eq!(
+            RotationMatrix::<f64>::from_mat3_nearest(Mat3::ZERO),
+            Err(Error::ZeroNorm)
+        );
+        let mut nan = Mat3::<f64>::IDENTITY;
+        nan.cols[1].y = f64::NAN;
+        assert_eq!(RotationMatrix::from_mat3_nearest(nan), Err(Error::NonFinite));
+        // Rank one, rank two, a reflection and a huge scale all give some rotation.
+        let rank1 = Mat3::outer(Vec3::new(1.0, 2.0, 3.0f64), Vec3::new(0.5, -1.0, 2.0));
+        let rank2 = Mat3::from_scale(Vec3::new(2.0, 3.0, 0.0f64));
+        let refl = Mat3::from_scale(Vec3::new(-1.0, 1.0, 1.0f64));
+        let huge = Mat3::rotation_z(1.0f64) * 1e300;
+        for m in [rank1, rank2, refl, huge] {
+            let r = RotationMatrix::from_mat3_nearest(m).unwrap();
+            assert!(r.as_mat3().orthonormality_error() < 1e-15, "{m:?}");
+            assert!((r.as_mat3().determinant() - 1.0).abs() < 1e-15, "{m:?}");
+        }
+        let r = RotationMatrix::from_mat3_nearest(huge).unwrap();
+        assert!(r.as_mat3().max_abs_diff(&Mat3::rotation_z(1.0)) < 1e-15);
+        let r = RotationMatrix::from_mat3_nearest(rank2).unwrap();
+        assert!(r.as_mat3().max_abs_diff(&Mat3::IDENTITY) < 1e-15, "{r:?}");
+    }
+
+    #[test]
+    fn shepperd_at_half_turns() {
+        for axis in [Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(1.0, 1.0, 1.0f64).normalize()] {
+            let q = Quat::from_axis_angle(axis, core::f64::consts::PI).unwrap();
+            let back = q.to_rotation_matrix().to_quat();
+            assert!(back.eq_rotation(q, 4.0 * f64::EPSILON), "{q:?} {back:?}");
+        }
+    }
+}
