@@ -1,0 +1,1 @@
+//! Accuracy and speed comparisons of versor against other Rust math crates.
