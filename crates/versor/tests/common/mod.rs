@@ -97,18 +97,22 @@ pub fn t<T: Real>(v: f64) -> T {
 /// Asserts `max_diff(a, b) <= tol`, printing the difference, the tolerance and both values.
 #[macro_export]
 macro_rules! assert_close {
-    ($a:expr, $b:expr, $tol:expr $(, $($ctx:tt)+)?) => {{
-        let (a, b) = (&$a, &$b);
-        let d = $crate::common::MaxDiff::max_diff(a, b);
-        let tol: f64 = $tol;
-        if !(d <= tol) {
-            panic!(
-                "assert_close failed: max |{} - {}| = {:e} > {:e} ({:.1}x)\n  left: {:?}\n right: {:?}{}",
-                stringify!($a), stringify!($b), d, tol, d / tol, a, b,
-                { let _s = String::new(); $( let _s = format!("\n   ctx: {}", format!($($ctx)+)); )? _s }
-            );
+    ($a:expr, $b:expr, $tol:expr $(, $($ctx:tt)+)?) => {
+        // `match` keeps temporaries in `$a` and `$b` alive for the whole check.
+        match (&$a, &$b) {
+            (a, b) => {
+                let d = $crate::common::MaxDiff::max_diff(a, b);
+                let tol: f64 = $tol;
+                if !(d <= tol) {
+                    let ctx: String = <[String]>::concat(&[$(format!("\n   ctx: {}", format!($($ctx)+)))?]);
+                    panic!(
+                        "assert_close failed: max |{} - {}| = {:e} > {:e} ({:.1}x)\n  left: {:?}\n right: {:?}{}",
+                        stringify!($a), stringify!($b), d, tol, d / tol, a, b, ctx
+                    );
+                }
+            }
         }
-    }};
+    };
 }
 
 /// Runs generic test functions `fn name<T: Real>()` once for f32 and once for f64.
