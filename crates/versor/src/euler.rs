@@ -5,6 +5,11 @@ use core::str::FromStr;
 
 use crate::{Error, Quat, Real, RotationMatrix};
 
+/// How close (in machine epsilons, radians) the middle angle must come to a lock value for
+/// [`Quat::to_euler`] to treat the rotation as locked. Four ulps is the rounding level of a
+/// quaternion's components; it is far below the 1e-7 that scipy snaps at.
+const LOCK_SNAP_ULPS: f64 = 4.0;
+
 /// A coordinate axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Axis {
@@ -377,10 +382,16 @@ impl<T: Real> Quat<T> {
     /// 1e-7 (scipy). The rotation of the returned angles matches `q` to a few ulps everywhere.
     ///
     /// Ranges: first and third angles in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or
-    /// [0, pi] (proper). When the middle angle comes out exactly at a lock value
-    /// ([`EulerAngles::is_gimbal_locked`]), the third angle is set to zero and the whole
-    /// rotation about the locked axis goes to the first. A zero or non-finite quaternion gives
-    /// NaN angles.
+    /// [0, pi] (proper).
+    ///
+    /// Gimbal lock: when the middle angle comes out within 4 eps of a lock value (the rounding
+    /// level of the quaternion's components, so that exactly singular inputs are recognised
+    /// although their quaternion is rounded), it is set exactly to the lock value, the third
+    /// angle is set to zero and the whole rotation about the locked axis goes to the first
+    /// angle; [`EulerAngles::is_gimbal_locked`] then reports it. This moves the represented
+    /// rotation by at most 4 eps. Rotations farther from lock (1e-15 and beyond) are not
+    /// snapped: their angles reproduce the rotation exactly. A zero or non-finite quaternion
+    /// gives NaN angles.
     pub fn to_euler(self, convention: EulerConvention) -> EulerAngles<T> {
         let extrinsic = matches!(convention.frame, Frame::Extrinsic);
         let [a0, a1, a2] = convention.axes;
@@ -412,7 +423,16 @@ impl<T: Real> Quat<T> {
         if !proper {
             middle -= T::FRAC_PI_2;
         }
+        // Recognise the lock at the rounding level of the quaternion itself (an exactly
+        // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0), and snap
+        // the middle angle onto it: that moves the rotation by at most LOCK_SNAP.
         let [lo, hi] = convention.lock_angles::<T>();
+        let snap = T::from_f64(LOCK_SNAP_ULPS) * T::EPSILON;
+        if (middle - lo).abs() <= snap {
+            middle = lo;
+        } else if (middle - hi).abs() <= snap {
+            middle = hi;
+        }
         let locked = middle == lo || middle == hi;
         let (first, third) = if locked {
             // Only one half-angle is defined: the polar angle of the longer of C and S. The
