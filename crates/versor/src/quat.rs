@@ -381,8 +381,9 @@ impl<T: Real> Quat<T> {
     ///
     /// With unit `a`, `b` and `n = (a x b) / |a x b|`, the result is
     /// `(n |a - b| / 2, |a + b| / 2)`: the half-angle form `(n sin(theta/2), cos(theta/2))`
-    /// with both half-angle functions computed from well-conditioned lengths, so it is accurate
-    /// for parallel and for nearly antiparallel inputs. Parallel inputs give the identity;
+    /// with both half-angle functions computed from well-conditioned lengths, and `a x b` from
+    /// [`Vec3::cross_precise`] so the axis stays perpendicular to both inputs even when they
+    /// are nearly antiparallel. The result maps `a` onto `b` to a few ulps for any inputs. Parallel inputs give the identity;
     /// exactly antiparallel ones a half turn about [`Vec3::any_orthonormal`]`(a)` (the axis is
     /// then a free choice: any perpendicular one is correct).
     ///
@@ -399,7 +400,7 @@ impl<T: Real> Quat<T> {
     pub fn from_rotation_arc(from: Vec3<T>, to: Vec3<T>) -> Result<Self, Error> {
         let a = from.try_normalize()?;
         let b = to.try_normalize()?;
-        let c = a.cross(b);
+        let c = a.cross_precise(b);
         let cos_half = (a + b).length() * T::HALF;
         let sin_half = (a - b).length() * T::HALF;
         let q = match c.try_normalize() {

@@ -113,11 +113,10 @@ pub trait Real:
     fn is_nan(self) -> bool;
     /// Whether the sign bit is set (true for -0.0).
     fn is_sign_negative(self) -> bool;
-    /// `self * a + b`. Not fused unless the target fuses it: plain multiply and add.
-    #[inline]
-    fn mul_add_plain(self, a: Self, b: Self) -> Self {
-        self * a + b
-    }
+    /// The fused multiply-add `self * a + b` with a single rounding (in software where the CPU
+    /// has no FMA instruction: correct but slow). Used only where the single rounding matters
+    /// for accuracy, never for speed.
+    fn mul_add(self, a: Self, b: Self) -> Self;
     /// The larger of two values; if one is NaN, the other.
     fn max(self, other: Self) -> Self;
     /// The smaller of two values; if one is NaN, the other.
@@ -143,7 +142,7 @@ pub trait Real:
 macro_rules! real_impl {
     ($t:ident, $libm_sqrt:ident, $libm_sin:ident, $libm_cos:ident, $libm_tan:ident,
      $libm_atan2:ident, $libm_asin:ident, $libm_acos:ident, $libm_hypot:ident,
-     $libm_floor:ident, $libm_round:ident) => {
+     $libm_floor:ident, $libm_round:ident, $libm_fma:ident) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -226,6 +225,13 @@ macro_rules! real_impl {
                 return libm::$libm_hypot(self, y);
             }
             #[inline]
+            fn mul_add(self, a: Self, b: Self) -> Self {
+                #[cfg(feature = "std")]
+                return $t::mul_add(self, a, b);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_fma(self, a, b);
+            }
+            #[inline]
             fn abs(self) -> Self {
                 $t::abs(self)
             }
@@ -279,8 +285,8 @@ macro_rules! real_impl {
     };
 }
 
-real_impl!(f32, sqrtf, sinf, cosf, tanf, atan2f, asinf, acosf, hypotf, floorf, roundf);
-real_impl!(f64, sqrt, sin, cos, tan, atan2, asin, acos, hypot, floor, round);
+real_impl!(f32, sqrtf, sinf, cosf, tanf, atan2f, asinf, acosf, hypotf, floorf, roundf, fmaf);
+real_impl!(f64, sqrt, sin, cos, tan, atan2, asin, acos, hypot, floor, round, fma);
 
 #[cfg(test)]
 mod tests {

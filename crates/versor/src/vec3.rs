@@ -92,6 +92,31 @@ impl<T: Real> Vec3<T> {
         )
     }
 
+    /// The cross product with each component accurate to about an ulp of its exact value, even
+    /// when `self` and `o` are nearly parallel and the plain [`cross`](Self::cross) cancels.
+    ///
+    /// Each component `a b - c d` is computed by Kahan's difference of products with fused
+    /// multiply-adds (`w = c d; e = fma(-c, d, w); f = fma(a, b, -w); f + e`), which is within
+    /// 2 ulps of the exact value (Jeannerod, Louvet & Muller 2013, "Further analysis of Kahan's
+    /// algorithm for the accurate computation of 2x2 determinants", Math. Comp. 82). About
+    /// four times the cost of `cross`; use it where the direction of a tiny cross product
+    /// matters (the axis between nearly (anti)parallel vectors).
+    #[inline]
+    pub fn cross_precise(self, o: Self) -> Self {
+        #[inline]
+        fn dop<T: Real>(a: T, b: T, c: T, d: T) -> T {
+            let w = c * d;
+            let e = (-c).mul_add(d, w);
+            let f = a.mul_add(b, -w);
+            f + e
+        }
+        Self::new(
+            dop(self.y, o.z, self.z, o.y),
+            dop(self.z, o.x, self.x, o.z),
+            dop(self.x, o.y, self.y, o.x),
+        )
+    }
+
     /// Squared Euclidean length `x^2 + y^2 + z^2`. Overflows to infinity for |v| > ~1e154 (f64).
     #[inline]
     pub fn length_squared(self) -> T {
