@@ -44,7 +44,7 @@ pub struct Affine3<T> {
 ///     * Affine3::from_shear(Shear::upper(0.1, 0.2, 0.3));
 /// let d = m.decompose().unwrap();
 /// assert!(d.scale.max_abs_diff(Vec3::new(2.0, 3.0, 4.0)) < 1e-14);
-/// assert!((d.shear.xy - 0.1).abs() < 1e-14 && (d.shear.yz - 0.3).abs() < 1e-14);
+/// assert!((d.shear.xy - 0.1f64).abs() < 1e-14 && (d.shear.yz - 0.3f64).abs() < 1e-14);
 /// assert!(d.to_affine().linear.max_abs_diff(&m.linear) < 1e-14);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]

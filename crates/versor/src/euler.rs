@@ -251,7 +251,7 @@ impl FromStr for EulerConvention {
 /// use versor::{EulerAngles, EulerConvention, Quat};
 /// let e = EulerAngles::new(EulerConvention::INTRINSIC_ZYX, [0.5, 0.25, -1.0]);
 /// let back = e.to_quat().to_euler(EulerConvention::INTRINSIC_ZYX);
-/// assert!((back.angles[0] - 0.5).abs() < 1e-15 && (back.angles[2] + 1.0).abs() < 1e-15);
+/// assert!((back.angles[0] - 0.5f64).abs() < 1e-15 && (back.angles[2] + 1.0f64).abs() < 1e-15);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EulerAngles<T> {

@@ -69,7 +69,7 @@
 //! let v = RotationVector::from_quat(q);
 //! assert!(v.to_rotation_matrix().max_abs_diff(&r) < 1e-15);
 //! let e = r.to_euler(EulerConvention::INTRINSIC_ZYX);
-//! assert!((e.angles[0] - 0.3).abs() < 1e-15);
+//! assert!((e.angles[0] - 0.3f64).abs() < 1e-15);
 //! ```
 #![no_std]
 #![cfg_attr(docsrs, feature(doc_cfg))]

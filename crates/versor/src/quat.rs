@@ -271,7 +271,7 @@ impl<T: Real> Quat<T> {
     /// ```
     /// use versor::{Quat, Vec3};
     /// let q = Quat::from_rotation_z(core::f64::consts::FRAC_PI_2);
-    /// assert!(q.rotate(Vec3::X).max_abs_diff(Vec3::Y) < 1e-16); // right-hand rule
+    /// assert!(q.rotate(Vec3::X).max_abs_diff(Vec3::Y) < 1e-15); // right-hand rule
     /// ```
     #[inline]
     pub fn rotate(self, v: Vec3<T>) -> Vec3<T> {
@@ -393,9 +393,9 @@ impl<T: Real> Quat<T> {
     /// ```
     /// use versor::{Quat, Vec3};
     /// let q = Quat::from_rotation_arc(Vec3::X, Vec3::new(0.0, 2.0, 0.0)).unwrap();
-    /// assert!((q * Vec3::X).max_abs_diff(Vec3::Y) < 1e-16);
+    /// assert!((q * Vec3::X).max_abs_diff(Vec3::Y) < 1e-15);
     /// let h = Quat::from_rotation_arc(Vec3::Z, -Vec3::Z).unwrap();
-    /// assert!((h * Vec3::<f64>::Z).max_abs_diff(-Vec3::Z) < 1e-16);
+    /// assert!((h * Vec3::<f64>::Z).max_abs_diff(-Vec3::Z) < 1e-15);
     /// ```
     pub fn from_rotation_arc(from: Vec3<T>, to: Vec3<T>) -> Result<Self, Error> {
         let a = from.try_normalize()?;

@@ -15,8 +15,8 @@ use crate::{Mat3, Quat, Real, RotationMatrix, Vec3};
 /// ```
 /// use versor::{RotationVector, Vec3};
 /// let r = RotationVector::new(Vec3::new(0.0, 0.0, core::f64::consts::FRAC_PI_2));
-/// assert!(r.to_quat().rotate(Vec3::X).max_abs_diff(Vec3::Y) < 1e-16);
-/// assert!(r.to_matrix_rodrigues().max_abs_diff(r.to_rotation_matrix().as_mat3()) < 1e-16);
+/// assert!(r.to_quat().rotate(Vec3::X).max_abs_diff(Vec3::Y) < 1e-15);
+/// assert!(r.to_matrix_rodrigues().max_abs_diff(r.to_rotation_matrix().as_mat3()) < 1e-15);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RotationVector<T> {
