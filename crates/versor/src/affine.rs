@@ -64,7 +64,8 @@ impl<T: Real> Decomposition<T> {
     /// Composes the factors back: `T * R * S * H`.
     #[inline]
     pub fn to_affine(&self) -> Affine3<T> {
-        let linear = *self.rotation.as_mat3() * Mat3::from_scale(self.scale) * Mat3::from_shear(self.shear);
+        let linear =
+            *self.rotation.as_mat3() * Mat3::from_scale(self.scale) * Mat3::from_shear(self.shear);
         Affine3::new(linear, self.translation)
     }
 }
@@ -298,7 +299,9 @@ mod tests {
         let mut p = Mat4::<f64>::IDENTITY;
         p.cols[0].w = 0.5;
         assert_eq!(p.decompose(), Err(Error::Projective));
-        let tiny = Affine3::from_scale(Vec3::new(1.0, 1.0, 1e-20f64)).decompose().unwrap();
+        let tiny = Affine3::from_scale(Vec3::new(1.0, 1.0, 1e-20f64))
+            .decompose()
+            .unwrap();
         assert_eq!(tiny.scale, Vec3::new(1.0, 1.0, 1e-20));
     }
 }

@@ -145,12 +145,18 @@ mod tests {
             AxisAngle::new(Vec3::new(f64::NAN, 0.0, 0.0), 1.0),
             Err(Error::NonFinite)
         );
-        assert_eq!(AxisAngle::new(Vec3::X, f32::INFINITY), Err(Error::NonFinite));
+        assert_eq!(
+            AxisAngle::new(Vec3::X, f32::INFINITY),
+            Err(Error::NonFinite)
+        );
     }
 
     #[test]
     fn from_quat_identity_and_half_turn() {
-        assert_eq!(AxisAngle::from_quat(Quat::<f64>::IDENTITY), AxisAngle::IDENTITY);
+        assert_eq!(
+            AxisAngle::from_quat(Quat::<f64>::IDENTITY),
+            AxisAngle::IDENTITY
+        );
         let h = AxisAngle::from_quat(Quat::new(0.0, -1.0, 0.0, 0.0f64));
         assert_eq!(h.axis(), Vec3::Y);
         assert_eq!(h.angle(), core::f64::consts::PI);

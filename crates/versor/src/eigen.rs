@@ -33,7 +33,8 @@ pub(crate) fn sym_eigen4<T: Real>(mut a: [[T; 4]; 4]) -> ([T; 4], [[T; 4]; 4]) {
             }
         }
         // Stop once the off-diagonal part is negligible against the diagonal (or exactly 0).
-        if !(off > T::EPSILON * T::EPSILON * diag * T::from_f64(1e-4)) {
+        let threshold = T::EPSILON * T::EPSILON * diag * T::from_f64(1e-4);
+        if off <= threshold || off.is_nan() {
             break;
         }
         for p in 0..3 {
@@ -111,7 +112,10 @@ mod tests {
         for k in 0..4 {
             for i in 0..4 {
                 let av: f64 = (0..4).map(|j| a[i][j] * vecs[k][j]).sum();
-                assert!((av - vals[k] * vecs[k][i]).abs() < 1e-14, "pair {k} row {i}");
+                assert!(
+                    (av - vals[k] * vecs[k][i]).abs() < 1e-14,
+                    "pair {k} row {i}"
+                );
             }
             let n: f64 = vecs[k].iter().map(|x| x * x).sum();
             assert!((n - 1.0).abs() < 1e-15);

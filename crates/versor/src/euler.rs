@@ -404,7 +404,11 @@ impl<T: Real> Quat<T> {
         let proper = i == k_given;
         let k = if proper { 3 - i - j } else { k_given };
         // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
-        let e = if (j + 3 - i) % 3 == 1 { T::ONE } else { -T::ONE };
+        let e = if (j + 3 - i) % 3 == 1 {
+            T::ONE
+        } else {
+            -T::ONE
+        };
         let q = self.normalize();
         let c4 = [q.x, q.y, q.z];
         let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
@@ -440,7 +444,11 @@ impl<T: Real> Quat<T> {
             // means the intrinsic third for intrinsic conventions and the intrinsic first for
             // extrinsic ones (which were reversed).
             let h = if c_len >= s_len { h_c } else { h_s };
-            let defined_is_sum = if proper { c_len >= s_len } else { s_len >= c_len };
+            let defined_is_sum = if proper {
+                c_len >= s_len
+            } else {
+                s_len >= c_len
+            };
             match (extrinsic, defined_is_sum) {
                 (false, _) => (T::TWO * h, T::ZERO),
                 (true, true) => (T::ZERO, T::TWO * h),
@@ -534,11 +542,17 @@ mod tests {
         // An exactly singular rotation: R_y(pi/2) as an exact matrix, ZYX and xyz.
         let m = crate::Mat3::from_rows_array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]);
         let r = RotationMatrix::from_mat3(m).unwrap();
-        for conv in [EulerConvention::INTRINSIC_ZYX, EulerConvention::EXTRINSIC_XYZ] {
+        for conv in [
+            EulerConvention::INTRINSIC_ZYX,
+            EulerConvention::EXTRINSIC_XYZ,
+        ] {
             let e = r.to_euler(conv);
             assert!(e.is_gimbal_locked(), "{conv} {e:?}");
             assert_eq!(e.angles[2], 0.0);
-            assert!(e.to_rotation_matrix().max_abs_diff(&r) < 1e-15, "{conv} {e:?}");
+            assert!(
+                e.to_rotation_matrix().max_abs_diff(&r) < 1e-15,
+                "{conv} {e:?}"
+            );
         }
     }
 }

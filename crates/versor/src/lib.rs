@@ -108,3 +108,8 @@ pub use rotvec::RotationVector;
 pub use shear::Shear;
 pub use vec3::Vec3;
 pub use vec4::Vec4;
+
+/// The README's code blocks, compiled and run as doctests so the README cannot drift.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;

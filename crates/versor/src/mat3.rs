@@ -295,7 +295,11 @@ impl<T: Real> Mat3<T> {
     /// Converts each element to another precision.
     #[inline]
     pub fn cast<U: Real>(&self) -> Mat3<U> {
-        Mat3::from_cols(self.cols[0].cast(), self.cols[1].cast(), self.cols[2].cast())
+        Mat3::from_cols(
+            self.cols[0].cast(),
+            self.cols[1].cast(),
+            self.cols[2].cast(),
+        )
     }
 }
 
@@ -387,7 +391,10 @@ mod tests {
     fn inverse_and_singular() {
         let m = Mat3::from_rows_array([[2.0, 0.0, 1.0], [1.0, 3.0, 0.0], [0.0, 1.0, 4.0]]);
         let p = m * m.inverse().unwrap();
-        assert!(p.max_abs_diff(&Mat3::IDENTITY) < 4.0 * f64::EPSILON, "{p:?}");
+        assert!(
+            p.max_abs_diff(&Mat3::IDENTITY) < 4.0 * f64::EPSILON,
+            "{p:?}"
+        );
         let s = Mat3::from_rows_array([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]]);
         assert_eq!(s.inverse(), Err(Error::Singular));
         assert_eq!(Mat3::<f32>::ZERO.inverse(), Err(Error::Singular));

@@ -397,7 +397,11 @@ mod tests {
         };
         let expected = -m.get(3, 0) * minor(0) + m.get(3, 1) * minor(1) - m.get(3, 2) * minor(2)
             + m.get(3, 3) * minor(3);
-        assert!((m.determinant() - expected).abs() < 1e-14, "{}", m.determinant() - expected);
+        assert!(
+            (m.determinant() - expected).abs() < 1e-14,
+            "{}",
+            m.determinant() - expected
+        );
     }
 
     #[test]
@@ -416,8 +420,14 @@ mod tests {
         let mut p = Mat4::<f64>::IDENTITY;
         p.cols[2].w = 1.0; // w' = z
         p.cols[3].w = 0.0;
-        assert_eq!(p.project_point(Vec3::new(2.0, 4.0, 2.0)), Ok(Vec3::new(1.0, 2.0, 1.0)));
-        assert_eq!(p.project_point(Vec3::new(2.0, 4.0, 0.0)), Err(Error::PointAtInfinity));
+        assert_eq!(
+            p.project_point(Vec3::new(2.0, 4.0, 2.0)),
+            Ok(Vec3::new(1.0, 2.0, 1.0))
+        );
+        assert_eq!(
+            p.project_point(Vec3::new(2.0, 4.0, 0.0)),
+            Err(Error::PointAtInfinity)
+        );
         assert!(!p.is_affine());
     }
 }

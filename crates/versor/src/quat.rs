@@ -509,15 +509,30 @@ mod tests {
 
     #[test]
     fn canonical_rules() {
-        assert_eq!(Quat::new(1.0, 0.0, 0.0, -0.5).canonical(), Quat::new(-1.0, 0.0, 0.0, 0.5));
-        assert_eq!(Quat::new(0.0, -1.0, 0.0, 0.0).canonical(), Quat::new(0.0, 1.0, 0.0, 0.0));
-        assert_eq!(Quat::new(-1.0, 1.0, 0.0, 0.0).canonical(), Quat::new(1.0, -1.0, 0.0, 0.0));
+        assert_eq!(
+            Quat::new(1.0, 0.0, 0.0, -0.5).canonical(),
+            Quat::new(-1.0, 0.0, 0.0, 0.5)
+        );
+        assert_eq!(
+            Quat::new(0.0, -1.0, 0.0, 0.0).canonical(),
+            Quat::new(0.0, 1.0, 0.0, 0.0)
+        );
+        assert_eq!(
+            Quat::new(-1.0, 1.0, 0.0, 0.0).canonical(),
+            Quat::new(1.0, -1.0, 0.0, 0.0)
+        );
     }
 
     #[test]
     fn inverse_errors() {
-        assert_eq!(Quat::<f64>::new(0.0, 0.0, 0.0, 0.0).inverse(), Err(Error::ZeroNorm));
-        assert_eq!(Quat::new(f32::NAN, 0.0, 0.0, 1.0).inverse(), Err(Error::NonFinite));
+        assert_eq!(
+            Quat::<f64>::new(0.0, 0.0, 0.0, 0.0).inverse(),
+            Err(Error::ZeroNorm)
+        );
+        assert_eq!(
+            Quat::new(f32::NAN, 0.0, 0.0, 1.0).inverse(),
+            Err(Error::NonFinite)
+        );
         let q = Quat::new(1.0, 2.0, 3.0, 4.0f64);
         let p = q * q.inverse().unwrap();
         assert!(p.max_abs_diff(Quat::IDENTITY) < 4.0 * f64::EPSILON, "{p:?}");

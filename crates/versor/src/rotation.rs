@@ -82,7 +82,7 @@ impl<T: Real> RotationMatrix<T> {
             return Err(Error::NonFinite);
         }
         let deviation = m.orthonormality_error();
-        if !(deviation <= tol) {
+        if deviation > tol || deviation.is_nan() || tol.is_nan() {
             return Err(Error::NotOrthonormal {
                 deviation: deviation.to_f64(),
             });
@@ -362,7 +362,10 @@ mod tests {
         );
         let mut nan = Mat3::<f64>::IDENTITY;
         nan.cols[1].y = f64::NAN;
-        assert_eq!(RotationMatrix::from_mat3_nearest(nan), Err(Error::NonFinite));
+        assert_eq!(
+            RotationMatrix::from_mat3_nearest(nan),
+            Err(Error::NonFinite)
+        );
         // Rank one, rank two, a reflection and a huge scale all give some rotation.
         let rank1 = Mat3::outer(Vec3::new(1.0, 2.0, 3.0f64), Vec3::new(0.5, -1.0, 2.0));
         let rank2 = Mat3::from_scale(Vec3::new(2.0, 3.0, 0.0f64));
@@ -381,7 +384,12 @@ mod tests {
 
     #[test]
     fn shepperd_at_half_turns() {
-        for axis in [Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(1.0, 1.0, 1.0f64).normalize()] {
+        for axis in [
+            Vec3::X,
+            Vec3::Y,
+            Vec3::Z,
+            Vec3::new(1.0, 1.0, 1.0f64).normalize(),
+        ] {
             let q = Quat::from_axis_angle(axis, core::f64::consts::PI).unwrap();
             let back = q.to_rotation_matrix().to_quat();
             assert!(back.eq_rotation(q, 4.0 * f64::EPSILON), "{q:?} {back:?}");

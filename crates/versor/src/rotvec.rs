@@ -223,9 +223,15 @@ mod tests {
             let r = RotationVector::new(Vec3::new(theta, 0.0, 0.0));
             let q = r.to_quat();
             let exact_s = (theta / 2.0).sin();
-            assert!((q.x - exact_s).abs() <= exact_s * 2.0 * f64::EPSILON, "{theta} {q:?}");
+            assert!(
+                (q.x - exact_s).abs() <= exact_s * 2.0 * f64::EPSILON,
+                "{theta} {q:?}"
+            );
             let back = RotationVector::from_quat(q);
-            assert!((back.r.x - theta).abs() <= theta * 4.0 * f64::EPSILON, "{theta} {back:?}");
+            assert!(
+                (back.r.x - theta).abs() <= theta * 4.0 * f64::EPSILON,
+                "{theta} {back:?}"
+            );
         }
     }
 
@@ -237,7 +243,8 @@ mod tests {
         assert!(c.r.max_abs_diff(Vec3::new(0.0, -0.5 * pi, 0.0)) < 1e-15);
         let back = c.closest_to(&RotationVector::new(Vec3::new(0.0, 4.0, 0.0)));
         assert!(back.r.max_abs_diff(r.r) < 1e-15);
-        let id = RotationVector::<f64>::IDENTITY.closest_to(&RotationVector::new(Vec3::new(6.0, 0.0, 0.0)));
+        let id = RotationVector::<f64>::IDENTITY
+            .closest_to(&RotationVector::new(Vec3::new(6.0, 0.0, 0.0)));
         assert!(id.r.max_abs_diff(Vec3::new(2.0 * pi, 0.0, 0.0)) < 1e-15);
     }
 }

@@ -1,6 +1,8 @@
 //! [`Vec3`]: a 3-vector, used both for points and for directions.
 
-use core::ops::{Add, AddAssign, Div, DivAssign, Index, IndexMut, Mul, MulAssign, Neg, Sub, SubAssign};
+use core::ops::{
+    Add, AddAssign, Div, DivAssign, Index, IndexMut, Mul, MulAssign, Neg, Sub, SubAssign,
+};
 
 use crate::{Error, Real};
 
@@ -239,7 +241,11 @@ impl<T: Real> Vec3<T> {
         let sign = T::ONE.copysign(self.z);
         let a = -T::ONE / (sign + self.z);
         let b = self.x * self.y * a;
-        Self::new(T::ONE + sign * self.x * self.x * a, sign * b, -sign * self.x)
+        Self::new(
+            T::ONE + sign * self.x * self.x * a,
+            sign * b,
+            -sign * self.x,
+        )
     }
 
     /// The largest absolute coordinate difference `max_i |self_i - o_i|`.
@@ -394,20 +400,38 @@ mod tests {
     #[test]
     fn normalize_errors_and_tiny_inputs() {
         assert_eq!(Vec3::<f64>::ZERO.try_normalize(), Err(Error::ZeroNorm));
-        assert_eq!(Vec3::new(f32::NAN, 1.0, 0.0).try_normalize(), Err(Error::NonFinite));
-        assert_eq!(Vec3::new(f64::INFINITY, 1.0, 0.0).try_normalize(), Err(Error::NonFinite));
+        assert_eq!(
+            Vec3::new(f32::NAN, 1.0, 0.0).try_normalize(),
+            Err(Error::NonFinite)
+        );
+        assert_eq!(
+            Vec3::new(f64::INFINITY, 1.0, 0.0).try_normalize(),
+            Err(Error::NonFinite)
+        );
         let n = Vec3::new(1e-300, -1e-300, 0.0f64).try_normalize().unwrap();
         let h = core::f64::consts::FRAC_1_SQRT_2;
-        assert!(n.max_abs_diff(Vec3::new(h, -h, 0.0)) <= 2.0 * f64::EPSILON, "{n:?}");
+        assert!(
+            n.max_abs_diff(Vec3::new(h, -h, 0.0)) <= 2.0 * f64::EPSILON,
+            "{n:?}"
+        );
         assert!(Vec3::<f64>::ZERO.normalize().is_nan());
     }
 
     #[test]
     fn orthonormal_is_perpendicular() {
-        for v in [Vec3::X, Vec3::Y, Vec3::Z, -Vec3::Z, Vec3::new(0.6, 0.0, -0.8f64)] {
+        for v in [
+            Vec3::X,
+            Vec3::Y,
+            Vec3::Z,
+            -Vec3::Z,
+            Vec3::new(0.6, 0.0, -0.8f64),
+        ] {
             let p = v.any_orthonormal();
             assert!(p.dot(v).abs() <= 4.0 * f64::EPSILON, "{v:?} {p:?}");
-            assert!((p.length() - 1.0).abs() <= 4.0 * f64::EPSILON, "{v:?} {p:?}");
+            assert!(
+                (p.length() - 1.0).abs() <= 4.0 * f64::EPSILON,
+                "{v:?} {p:?}"
+            );
         }
     }
 }

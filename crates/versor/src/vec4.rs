@@ -183,7 +183,10 @@ mod tests {
             Vec4::new(1.0, 2.0, 3.0, 0.0).to_point(),
             Err(Error::PointAtInfinity)
         );
-        assert_eq!(Vec4::new(f64::NAN, 2.0, 3.0, 1.0).to_point(), Err(Error::NonFinite));
+        assert_eq!(
+            Vec4::new(f64::NAN, 2.0, 3.0, 1.0).to_point(),
+            Err(Error::NonFinite)
+        );
         assert_eq!(
             Vec4::new(-1.0, 2.0, 3.0, -0.5f32).to_point(),
             Ok(Vec3::new(2.0, -4.0, -6.0))

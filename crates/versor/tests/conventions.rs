@@ -92,7 +92,9 @@ fn euler_conventions_compose_as_documented() {
     let ry = Mat3::rotation_y;
     let rz = Mat3::rotation_z;
     let check = |conv: EulerConvention, expected: Mat3<f64>| {
-        let got = *EulerAngles::new(conv, [a, b, c]).to_rotation_matrix().as_mat3();
+        let got = *EulerAngles::new(conv, [a, b, c])
+            .to_rotation_matrix()
+            .as_mat3();
         assert_close!(got, expected, 1e-15, "{conv}");
     };
     // Intrinsic "ZYX": R = R_z(a) R_y(b) R_x(c), the lecture's R = R_z R_y R_x.
@@ -107,8 +109,14 @@ fn euler_conventions_compose_as_documented() {
     // Names: scipy's letters.
     assert_eq!(EulerConvention::INTRINSIC_ZYX.name(), "ZYX");
     assert_eq!(EulerConvention::EXTRINSIC_XYZ.to_string(), "xyz");
-    assert_eq!("zxz".parse::<EulerConvention>(), Ok(EulerConvention::EXTRINSIC_ZXZ));
-    assert_eq!("YZY".parse::<EulerConvention>(), Ok(EulerConvention::INTRINSIC_YZY));
+    assert_eq!(
+        "zxz".parse::<EulerConvention>(),
+        Ok(EulerConvention::EXTRINSIC_ZXZ)
+    );
+    assert_eq!(
+        "YZY".parse::<EulerConvention>(),
+        Ok(EulerConvention::INTRINSIC_YZY)
+    );
     // All 24, distinct, each parsing back from its name.
     for (k, conv) in EulerConvention::ALL.into_iter().enumerate() {
         assert_eq!(conv.name().parse::<EulerConvention>(), Ok(conv));
@@ -121,7 +129,9 @@ fn euler_conventions_compose_as_documented() {
 
 #[test]
 fn euler_sequence_errors() {
-    for bad in ["xyZ", "Xyz", "xxy", "XYY", "abc", "xy", "xyzx", "", "x y", "XXX"] {
+    for bad in [
+        "xyZ", "Xyz", "xxy", "XYY", "abc", "xy", "xyzx", "", "x y", "XXX",
+    ] {
         assert_eq!(
             bad.parse::<EulerConvention>(),
             Err(Error::InvalidEulerSequence),
@@ -155,7 +165,9 @@ fn checked_constructors_name_the_problem() {
         Err(Error::NotOrthonormal { deviation }) if deviation == 3.0
     ));
     assert_eq!(
-        RotationMatrix::from_mat3(Mat3::rotation_z(0.3) * Mat3::from_scale(Vec3::new(1.0, -1.0, 1.0))),
+        RotationMatrix::from_mat3(
+            Mat3::rotation_z(0.3) * Mat3::from_scale(Vec3::new(1.0, -1.0, 1.0))
+        ),
         Err(Error::Reflection)
     );
     // A matrix just within the tolerance is accepted; just beyond is refused.
@@ -166,15 +178,15 @@ fn checked_constructors_name_the_problem() {
     assert!(RotationMatrix::from_mat3(beyond).is_err());
     // Axis-angle.
     assert_eq!(AxisAngle::new(Vec3::ZERO, 1.0), Err(Error::ZeroAxis));
-    assert_eq!(Quat::from_axis_angle(Vec3::ZERO, -2.0), Err(Error::ZeroAxis));
+    assert_eq!(
+        Quat::from_axis_angle(Vec3::ZERO, -2.0),
+        Err(Error::ZeroAxis)
+    );
     assert_eq!(
         RotationVector::from_axis_angle(Vec3::ZERO, 1.0),
         Err(Error::ZeroAxis)
     );
-    assert_eq!(
-        AxisAngle::new(Vec3::X, f64::NAN),
-        Err(Error::NonFinite)
-    );
+    assert_eq!(AxisAngle::new(Vec3::X, f64::NAN), Err(Error::NonFinite));
     // Between two vectors.
     assert_eq!(
         Quat::<f64>::from_rotation_arc(Vec3::ZERO, Vec3::X),
@@ -193,7 +205,10 @@ fn checked_constructors_name_the_problem() {
         Err(Error::Singular)
     );
     // Messages are readable.
-    assert_eq!(Error::Reflection.to_string(), "matrix is a reflection (determinant -1)");
+    assert_eq!(
+        Error::Reflection.to_string(),
+        "matrix is a reflection (determinant -1)"
+    );
     assert!(Error::NotOrthonormal { deviation: 0.5 }
         .to_string()
         .contains("5.000e-1"));

@@ -7,8 +7,7 @@ use common::{t, tol};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 use versor::{
-    AxisAngle, EulerAngles, EulerConvention, Mat3, Quat, Real, RotationMatrix, RotationVector,
-    Vec3,
+    AxisAngle, EulerAngles, EulerConvention, Mat3, Quat, Real, RotationMatrix, RotationVector, Vec3,
 };
 
 /// A random quaternion to be normalised: four coordinates in [-1, 1] (covers the whole
@@ -32,7 +31,7 @@ fn v<T: Real>(a: [f64; 3]) -> Vec3<T> {
     Vec3::new(t(a[0]), t(a[1]), t(a[2]))
 }
 
-fn check<T: Real>(ok: bool, msg: impl FnOnce() -> String) -> Result<(), TestCaseError> {
+fn check(ok: bool, msg: impl FnOnce() -> String) -> Result<(), TestCaseError> {
     if ok {
         Ok(())
     } else {
@@ -45,11 +44,14 @@ fn check<T: Real>(ok: bool, msg: impl FnOnce() -> String) -> Result<(), TestCase
 fn product_laws<T: Real>(a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> Result<(), TestCaseError> {
     let (p, q_, r) = (q::<T>(a), q::<T>(b), q::<T>(c));
     let e = tol::<T>(8.0);
-    check::<T>(((p * q_) * r).max_abs_diff(p * (q_ * r)).to_f64() <= e, || {
-        format!("associativity {p:?} {q_:?} {r:?}")
+    check(
+        ((p * q_) * r).max_abs_diff(p * (q_ * r)).to_f64() <= e,
+        || format!("associativity {p:?} {q_:?} {r:?}"),
+    )?;
+    check(((p * q_).length() - T::ONE).abs().to_f64() <= e, || {
+        "norm".into()
     })?;
-    check::<T>(((p * q_).length() - T::ONE).abs().to_f64() <= e, || "norm".into())?;
-    check::<T>(
+    check(
         (p * q_)
             .conjugate()
             .max_abs_diff(q_.conjugate() * p.conjugate())
@@ -58,7 +60,7 @@ fn product_laws<T: Real>(a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> Result<(), Te
         || "conjugate of product".into(),
     )?;
     let pp = p * p.conjugate();
-    check::<T>(
+    check(
         pp.max_abs_diff(Quat::new(T::ZERO, T::ZERO, T::ZERO, p.length_squared()))
             .to_f64()
             <= e,
@@ -67,7 +69,7 @@ fn product_laws<T: Real>(a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> Result<(), Te
     // Non-commutative: pq - qp = 2 (z_p x z_q, 0).
     let comm = p * q_ - q_ * p;
     let expected = Quat::from_vector(p.vector().cross(q_.vector()) * T::TWO);
-    check::<T>(comm.max_abs_diff(expected).to_f64() <= e, || {
+    check(comm.max_abs_diff(expected).to_f64() <= e, || {
         format!("commutator {comm:?} vs {expected:?}")
     })
 }
@@ -81,15 +83,23 @@ fn rotation_laws<T: Real>(a: [f64; 4], x: [f64; 3]) -> Result<(), TestCaseError>
     let s = r.rotate_sandwich(x);
     let c = r.rotate(x);
     let m = r.to_rotation_matrix() * x;
-    check::<T>(s.max_abs_diff(c).to_f64() <= e, || format!("sandwich {s:?} vs {c:?}"))?;
-    check::<T>(m.max_abs_diff(c).to_f64() <= e, || format!("matrix {m:?} vs {c:?}"))?;
-    check::<T>((c.length() - x.length()).abs().to_f64() <= e, || "length".into())?;
+    check(s.max_abs_diff(c).to_f64() <= e, || {
+        format!("sandwich {s:?} vs {c:?}")
+    })?;
+    check(m.max_abs_diff(c).to_f64() <= e, || {
+        format!("matrix {m:?} vs {c:?}")
+    })?;
+    check((c.length() - x.length()).abs().to_f64() <= e, || {
+        "length".into()
+    })?;
     // The Rodrigues formula on the rotation vector gives the same.
     let rr = RotationVector::from_quat(r).rotate_rodrigues(x);
-    check::<T>(rr.max_abs_diff(c).to_f64() <= e, || format!("rodrigues {rr:?} vs {c:?}"))?;
+    check(rr.max_abs_diff(c).to_f64() <= e, || {
+        format!("rodrigues {rr:?} vs {c:?}")
+    })?;
     // The double cover: -r rotates the same way.
     let n = (-r).rotate(x);
-    check::<T>(n.max_abs_diff(c).to_f64() <= e, || "double cover".into())
+    check(n.max_abs_diff(c).to_f64() <= e, || "double cover".into())
 }
 
 /// r = r1 r2 is "first r2, then r1", for vectors and for matrices.
@@ -99,12 +109,12 @@ fn composition_laws<T: Real>(a: [f64; 4], b: [f64; 4], x: [f64; 3]) -> Result<()
     let e = tol::<T>(16.0) * x.length().to_f64().max(1.0);
     let composed = (r1 * r2).rotate(x);
     let stepwise = r1.rotate(r2.rotate(x));
-    check::<T>(composed.max_abs_diff(stepwise).to_f64() <= e, || {
+    check(composed.max_abs_diff(stepwise).to_f64() <= e, || {
         format!("{composed:?} vs {stepwise:?}")
     })?;
     let m = (r1 * r2).to_rotation_matrix();
     let mm = r1.to_rotation_matrix() * r2.to_rotation_matrix();
-    check::<T>(m.max_abs_diff(&mm).to_f64() <= tol::<T>(16.0), || {
+    check(m.max_abs_diff(&mm).to_f64() <= tol::<T>(16.0), || {
         "R(r1 r2) = R(r1) R(r2)".into()
     })
 }
@@ -115,21 +125,28 @@ fn conversion_laws<T: Real>(a: [f64; 4]) -> Result<(), TestCaseError> {
     let m = r.to_rotation_matrix();
     let e = tol::<T>(18.0);
     let close = |other: &RotationMatrix<T>| other.max_abs_diff(&m).to_f64() <= e;
-    check::<T>(close(&m.to_quat().to_rotation_matrix()), || "matrix".into())?;
-    check::<T>(close(&RotationVector::from_quat(r).to_rotation_matrix()), || {
-        "rotvec".into()
+    check(close(&m.to_quat().to_rotation_matrix()), || "matrix".into())?;
+    check(
+        close(&RotationVector::from_quat(r).to_rotation_matrix()),
+        || "rotvec".into(),
+    )?;
+    check(close(&r.to_axis_angle().to_rotation_matrix()), || {
+        "axis-angle".into()
     })?;
-    check::<T>(close(&r.to_axis_angle().to_rotation_matrix()), || "axis-angle".into())?;
     for conv in EulerConvention::ALL {
         let ang = r.to_euler(conv);
-        check::<T>(close(&ang.to_rotation_matrix()), || format!("{conv} {ang:?}"))?;
+        check(close(&ang.to_rotation_matrix()), || {
+            format!("{conv} {ang:?}")
+        })?;
         // The dual convention gives the same rotation with the angles reversed.
         let dual = r.to_euler(conv.dual());
-        check::<T>(close(&dual.to_rotation_matrix()), || format!("dual {conv}"))?;
+        check(close(&dual.to_rotation_matrix()), || format!("dual {conv}"))?;
     }
     // Canonical form: w >= 0, and the same rotation.
     let c = r.canonical();
-    check::<T>(c.w >= T::ZERO && c.eq_rotation(r, T::ZERO), || "canonical".into())
+    check(c.w >= T::ZERO && c.eq_rotation(r, T::ZERO), || {
+        "canonical".into()
+    })
 }
 
 /// The geodesic angle is symmetric, sign-blind and equals the angle of r1* r2.
@@ -137,11 +154,13 @@ fn angle_laws<T: Real>(a: [f64; 4], b: [f64; 4]) -> Result<(), TestCaseError> {
     let (r1, r2) = (q::<T>(a), q::<T>(b));
     let d = r1.angle_to(r2);
     let e = tol::<T>(16.0);
-    check::<T>((d - r2.angle_to(r1)).abs().to_f64() <= e, || "symmetric".into())?;
-    check::<T>((d - r1.angle_to(-r2)).abs().to_f64() <= e, || "sign".into())?;
+    check((d - r2.angle_to(r1)).abs().to_f64() <= e, || {
+        "symmetric".into()
+    })?;
+    check((d - r1.angle_to(-r2)).abs().to_f64() <= e, || "sign".into())?;
     let rel = (r1.conjugate() * r2).angle();
-    check::<T>((d - rel).abs().to_f64() <= e, || format!("{d} vs {rel}"))?;
-    check::<T>(d >= T::ZERO && d <= T::PI, || "range".into())
+    check((d - rel).abs().to_f64() <= e, || format!("{d} vs {rel}"))?;
+    check(d >= T::ZERO && d <= T::PI, || "range".into())
 }
 
 /// The shortest arc maps `a` onto `b`'s direction, including nearly antiparallel pairs.
@@ -158,12 +177,12 @@ fn arc_laws<T: Real>(a: [f64; 3], b: [f64; 3], flip: bool) -> Result<(), TestCas
     let q = Quat::from_rotation_arc(a, b).map_err(|e| TestCaseError::fail(format!("{e}")))?;
     let got = q.rotate(a.normalize());
     let want = b.normalize();
-    check::<T>(got.max_abs_diff(want).to_f64() <= tol::<T>(16.0), || {
+    check(got.max_abs_diff(want).to_f64() <= tol::<T>(16.0), || {
         format!("{got:?} vs {want:?}")
     })?;
     // Minimal: the rotation axis is perpendicular to both (unless antiparallel).
     let axis = q.vector();
-    check::<T>(
+    check(
         axis.dot(a.normalize()).abs().to_f64() <= tol::<T>(16.0),
         || "axis perpendicular to a".into(),
     )
@@ -174,19 +193,25 @@ fn nearest_laws<T: Real>(a: [f64; 4], scale: f64, noise: [f64; 3]) -> Result<(),
     let r = q::<T>(a).to_rotation_matrix();
     let m = *r.as_mat3() * t::<T>(scale);
     let near = RotationMatrix::from_mat3_nearest(m).unwrap();
-    check::<T>(near.max_abs_diff(&r).to_f64() <= tol::<T>(16.0), || {
+    check(near.max_abs_diff(&r).to_f64() <= tol::<T>(16.0), || {
         format!("scaled: {near:?} vs {r:?}")
     })?;
     // A small perturbation moves the answer by about as much, no more.
     let eps = 1e-3;
     let noisy = *r.as_mat3() + Mat3::outer(v::<T>(noise), Vec3::X) * t::<T>(eps);
     let near2 = RotationMatrix::from_mat3_nearest(noisy).unwrap();
-    check::<T>(near2.as_mat3().orthonormality_error().to_f64() <= tol::<T>(8.0), || {
-        "orthonormal".into()
+    check(
+        near2.as_mat3().orthonormality_error().to_f64() <= tol::<T>(8.0),
+        || "orthonormal".into(),
+    )?;
+    check(near2.max_abs_diff(&r).to_f64() <= 20.0 * eps, || {
+        "near".into()
     })?;
-    check::<T>(near2.max_abs_diff(&r).to_f64() <= 20.0 * eps, || "near".into())?;
     let again = RotationMatrix::from_mat3_nearest(*near2.as_mat3()).unwrap();
-    check::<T>(again.max_abs_diff(&near2).to_f64() <= tol::<T>(16.0), || "idempotent".into())
+    check(
+        again.max_abs_diff(&near2).to_f64() <= tol::<T>(16.0),
+        || "idempotent".into(),
+    )
 }
 
 /// Blender-style compatibility picks the same rotation, nearest the previous angles.
@@ -211,11 +236,12 @@ fn compatible_laws<T: Real>(a: [f64; 4], jitter: [f64; 3]) -> Result<(), TestCas
         );
         let c = e.make_compatible(&prev);
         let m = c.to_rotation_matrix();
-        check::<T>(m.max_abs_diff(&r.to_rotation_matrix()).to_f64() <= tol::<T>(64.0), || {
-            format!("{conv}: {c:?} not the same rotation")
-        })?;
+        check(
+            m.max_abs_diff(&r.to_rotation_matrix()).to_f64() <= tol::<T>(64.0),
+            || format!("{conv}: {c:?} not the same rotation"),
+        )?;
         for i in 0..3 {
-            check::<T>((c.angles[i] - prev.angles[i]).abs().to_f64() <= 0.2, || {
+            check((c.angles[i] - prev.angles[i]).abs().to_f64() <= 0.2, || {
                 format!("{conv}: {c:?} not near {prev:?}")
             })?;
         }
@@ -230,14 +256,17 @@ fn rotvec_laws<T: Real>(r: [f64; 3], turns: i32) -> Result<(), TestCaseError> {
     let m = r.to_rotation_matrix();
     let c = r.canonical();
     let e = tol::<T>(8.0) * r.angle().to_f64().max(1.0);
-    check::<T>(c.angle() <= T::PI * (T::ONE + T::EPSILON * t(4.0)), || "ball".into())?;
-    check::<T>(c.to_rotation_matrix().max_abs_diff(&m).to_f64() <= e, || {
-        "same rotation".into()
+    check(c.angle() <= T::PI * (T::ONE + T::EPSILON * t(4.0)), || {
+        "ball".into()
     })?;
+    check(
+        c.to_rotation_matrix().max_abs_diff(&m).to_f64() <= e,
+        || "same rotation".into(),
+    )?;
     if let Ok(n) = c.r.try_normalize() {
         let far = RotationVector::new(c.r + n * (T::TAU * t(turns as f64)));
         let back = c.closest_to(&far);
-        check::<T>(back.r.max_abs_diff(far.r).to_f64() <= e * 4.0, || {
+        check(back.r.max_abs_diff(far.r).to_f64() <= e * 4.0, || {
             format!("{back:?} vs {far:?}")
         })?;
     }
@@ -248,15 +277,20 @@ fn rotvec_laws<T: Real>(r: [f64; 3], turns: i32) -> Result<(), TestCaseError> {
 fn axis_angle_laws<T: Real>(axis: [f64; 3], angle: f64) -> Result<(), TestCaseError> {
     let axis = v::<T>(axis);
     let Ok(aa) = AxisAngle::new(axis, t(angle)) else {
-        return check::<T>(axis.length() == T::ZERO, || "only a zero axis fails".into());
+        return check(axis.length() == T::ZERO, || "only a zero axis fails".into());
     };
-    check::<T>(aa.angle() >= T::ZERO && aa.angle() <= T::PI, || "range".into())?;
-    check::<T>((aa.axis().length() - T::ONE).abs().to_f64() <= tol::<T>(2.0), || "unit".into())?;
+    check(aa.angle() >= T::ZERO && aa.angle() <= T::PI, || {
+        "range".into()
+    })?;
+    check(
+        (aa.axis().length() - T::ONE).abs().to_f64() <= tol::<T>(2.0),
+        || "unit".into(),
+    )?;
     let direct = Quat::from_parts(
         axis.normalize() * (t::<T>(angle) * T::HALF).sin(),
         (t::<T>(angle) * T::HALF).cos(),
     );
-    check::<T>(
+    check(
         aa.to_quat().rotation_diff(direct).to_f64() <= tol::<T>(8.0) * angle.abs().max(1.0),
         || format!("{aa:?} vs {direct:?}"),
     )

@@ -47,7 +47,12 @@ fn quat_to_matrix_matches_scipy() {
     assert_eq!(non_unit.len(), 30);
     for row in non_unit {
         let q = quat(&row[..4]);
-        assert_close!(*q.to_rotation_matrix().as_mat3(), mat(&row[4..]), TARGET, "{row:?}");
+        assert_close!(
+            *q.to_rotation_matrix().as_mat3(),
+            mat(&row[4..]),
+            TARGET,
+            "{row:?}"
+        );
         assert_close!(
             *q.try_normalize().unwrap().to_rotation_matrix().as_mat3(),
             mat(&row[4..]),
@@ -63,7 +68,12 @@ fn matrix_to_quat_matches_scipy() {
         let r = RotationMatrix::from_mat3(mat(&row[..9])).unwrap();
         let q = r.to_quat();
         assert!(q.w >= 0.0);
-        assert_close!(RotDiff(q), RotDiff(quat(&row[9..])), TARGET / 2.0, "{row:?}");
+        assert_close!(
+            RotDiff(q),
+            RotDiff(quat(&row[9..])),
+            TARGET / 2.0,
+            "{row:?}"
+        );
         assert_close!(q.to_rotation_matrix(), r, TARGET, "{row:?}");
         // f32 input gives the f32-accurate quaternion.
         let r32 = RotationMatrix::from_mat3(mat(&row[..9]).cast::<f32>()).unwrap();
@@ -140,7 +150,12 @@ fn euler_to_quat_matches_scipy_for_all_24_conventions() {
             let angles = [row[0], row[1], row[2]];
             let q = Quat::from_euler(conv, angles);
             let reference = quat(&row[3..]);
-            assert_close!(RotDiff(q), RotDiff(reference), TARGET / 2.0, "{conv} {row:?}");
+            assert_close!(
+                RotDiff(q),
+                RotDiff(reference),
+                TARGET / 2.0,
+                "{conv} {row:?}"
+            );
             assert_close!(
                 q.to_rotation_matrix(),
                 reference.to_rotation_matrix(),
@@ -191,7 +206,10 @@ fn quat_to_euler_matches_scipy_for_all_24_conventions() {
                     assert!(d < 1e-12, "{conv} angle {i}: {e:?} vs {row:?} ({d:e})");
                 }
             } else {
-                assert!((e.angles[1] - row[1]).abs() < 1e-6, "{conv} {e:?} vs {row:?}");
+                assert!(
+                    (e.angles[1] - row[1]).abs() < 1e-6,
+                    "{conv} {e:?} vs {row:?}"
+                );
             }
         }
     }
@@ -218,5 +236,8 @@ fn scipy_snaps_near_lock_but_versor_does_not() {
             }
         }
     }
-    assert!(scipy_worse > 0, "expected scipy's near-lock snapping to show");
+    assert!(
+        scipy_worse > 0,
+        "expected scipy's near-lock snapping to show"
+    );
 }

@@ -7,8 +7,7 @@ mod common;
 
 use common::{t, tol, RotDiff};
 use versor::{
-    AxisAngle, EulerAngles, EulerConvention, Mat3, Quat, Real, RotationMatrix, RotationVector,
-    Vec3,
+    AxisAngle, EulerAngles, EulerConvention, Mat3, Quat, Real, RotationMatrix, RotationVector, Vec3,
 };
 
 const ANGLES: [f64; 7] = [
@@ -49,8 +48,18 @@ fn round_trips_at_special_angles<T: Real>() {
             assert!(m.as_mat3().orthonormality_error().to_f64() <= tol::<T>(6.0));
             // quat -> matrix -> quat
             let q2 = m.to_quat();
-            assert_close!(RotDiff(q2), RotDiff(q), target::<T>() / 2.0, "{axis:?} {angle}");
-            assert_close!(q2.to_rotation_matrix(), m, target::<T>(), "{axis:?} {angle}");
+            assert_close!(
+                RotDiff(q2),
+                RotDiff(q),
+                target::<T>() / 2.0,
+                "{axis:?} {angle}"
+            );
+            assert_close!(
+                q2.to_rotation_matrix(),
+                m,
+                target::<T>(),
+                "{axis:?} {angle}"
+            );
             // quat -> rotation vector -> quat
             let r = RotationVector::from_quat(q);
             assert!(r.angle().to_f64() <= core::f64::consts::PI * (1.0 + tol::<T>(2.0)));
@@ -63,7 +72,12 @@ fn round_trips_at_special_angles<T: Real>() {
             );
             // matrix -> rotation vector
             let rm = RotationVector::from_rotation_matrix(&m);
-            assert_close!(rm.to_rotation_matrix(), m, target::<T>(), "{axis:?} {angle}");
+            assert_close!(
+                rm.to_rotation_matrix(),
+                m,
+                target::<T>(),
+                "{axis:?} {angle}"
+            );
             // The angle survives (a small-angle rotation vector keeps its size, not just
             // its matrix): relative accuracy at tiny angles.
             if angle > 0.0 && angle < 1.0 {
@@ -72,7 +86,12 @@ fn round_trips_at_special_angles<T: Real>() {
             }
             // quat -> axis-angle -> quat
             let aa = q.to_axis_angle();
-            assert_close!(aa.to_rotation_matrix(), m, target::<T>(), "{axis:?} {angle}");
+            assert_close!(
+                aa.to_rotation_matrix(),
+                m,
+                target::<T>(),
+                "{axis:?} {angle}"
+            );
             if angle == 0.0 {
                 assert_eq!(aa.axis(), Vec3::X, "documented axis at angle 0");
                 assert_eq!(aa.angle(), T::ZERO);
@@ -87,7 +106,12 @@ fn round_trips_at_special_angles<T: Real>() {
                     "{conv} {axis:?} {angle} {e:?}"
                 );
                 let em = m.to_euler(conv);
-                assert_close!(em.to_rotation_matrix(), m, target::<T>(), "{conv} {axis:?} {angle}");
+                assert_close!(
+                    em.to_rotation_matrix(),
+                    m,
+                    target::<T>(),
+                    "{conv} {axis:?} {angle}"
+                );
             }
         }
     }
@@ -104,9 +128,21 @@ fn exact_axis_matrix<T: Real>(axis: usize, angle_quarter_turns: i32) -> Mat3<T> 
     };
     let (s, c) = (t::<T>(s), t::<T>(c));
     match axis {
-        0 => Mat3::from_rows_array([[T::ONE, T::ZERO, T::ZERO], [T::ZERO, c, -s], [T::ZERO, s, c]]),
-        1 => Mat3::from_rows_array([[c, T::ZERO, s], [T::ZERO, T::ONE, T::ZERO], [-s, T::ZERO, c]]),
-        _ => Mat3::from_rows_array([[c, -s, T::ZERO], [s, c, T::ZERO], [T::ZERO, T::ZERO, T::ONE]]),
+        0 => Mat3::from_rows_array([
+            [T::ONE, T::ZERO, T::ZERO],
+            [T::ZERO, c, -s],
+            [T::ZERO, s, c],
+        ]),
+        1 => Mat3::from_rows_array([
+            [c, T::ZERO, s],
+            [T::ZERO, T::ONE, T::ZERO],
+            [-s, T::ZERO, c],
+        ]),
+        _ => Mat3::from_rows_array([
+            [c, -s, T::ZERO],
+            [s, c, T::ZERO],
+            [T::ZERO, T::ZERO, T::ONE],
+        ]),
     }
 }
 
@@ -139,7 +175,10 @@ fn gimbal_lock_exact<T: Real>() {
                     };
                     let r = RotationMatrix::from_mat3(m).unwrap();
                     let e = r.to_euler(conv);
-                    assert!(e.is_gimbal_locked(), "{conv} lock {lock} {first} {third}: {e:?}");
+                    assert!(
+                        e.is_gimbal_locked(),
+                        "{conv} lock {lock} {first} {third}: {e:?}"
+                    );
                     assert_eq!(e.angles[2], T::ZERO, "{conv}: third angle at exact lock");
                     let expected_mid = t::<T>(lock as f64) * T::FRAC_PI_2;
                     assert_eq!(e.angles[1], expected_mid, "{conv}");
@@ -219,7 +258,10 @@ fn half_turns_exact<T: Real>() {
         let back = RotationVector::from_quat(q).to_quat();
         assert_close!(RotDiff(back), RotDiff(q), tol::<T>(4.0));
     }
-    assert_eq!(Quat::<T>::from_axis_angle(Vec3::Z, T::ZERO).unwrap(), Quat::IDENTITY);
+    assert_eq!(
+        Quat::<T>::from_axis_angle(Vec3::Z, T::ZERO).unwrap(),
+        Quat::IDENTITY
+    );
     assert_eq!(RotationVector::<T>::IDENTITY.to_quat(), Quat::IDENTITY);
     assert_eq!(RotationVector::from_quat(Quat::<T>::IDENTITY).r, Vec3::ZERO);
 }

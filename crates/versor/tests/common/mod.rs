@@ -103,7 +103,7 @@ macro_rules! assert_close {
             (a, b) => {
                 let d = $crate::common::MaxDiff::max_diff(a, b);
                 let tol: f64 = $tol;
-                if !(d <= tol) {
+                if d > tol || d.is_nan() {
                     let ctx: String = <[String]>::concat(&[$(format!("\n   ctx: {}", format!($($ctx)+)))?]);
                     panic!(
                         "assert_close failed: max |{} - {}| = {:e} > {:e} ({:.1}x)\n  left: {:?}\n right: {:?}{}",
@@ -164,7 +164,10 @@ pub fn read_reference(file: &str) -> Vec<Block> {
         }
         let row: Vec<f64> = line
             .split_whitespace()
-            .map(|v| v.parse().unwrap_or_else(|_| panic!("{path}: bad number {v}")))
+            .map(|v| {
+                v.parse()
+                    .unwrap_or_else(|_| panic!("{path}: bad number {v}"))
+            })
             .collect();
         blocks.last_mut().unwrap().rows.push(row);
     }
