@@ -32,6 +32,29 @@ pub enum Error {
     /// An Euler axis sequence was malformed: it needs three axes from {x, y, z}, all lower case
     /// (extrinsic) or all upper case (intrinsic), with no axis twice in a row.
     InvalidEulerSequence,
+    /// A keyframe track was given no keyframes.
+    EmptyTrack,
+    /// Two lists that must pair up (times and rotations) have different lengths.
+    LengthMismatch,
+    /// Keyframe `index` has the same time as the one before it.
+    DuplicateTime {
+        /// The index of the second of the two equal times.
+        index: usize,
+    },
+    /// Keyframe `index` has an earlier time than the one before it.
+    UnsortedTimes {
+        /// The index of the first key out of order.
+        index: usize,
+    },
+    /// A time outside the keyframes' range was asked for.
+    OutOfRange {
+        /// The time asked for.
+        t: f64,
+        /// The first key time.
+        start: f64,
+        /// The last key time.
+        end: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -54,6 +77,23 @@ impl fmt::Display for Error {
                 "invalid Euler sequence (three axes x/y/z, all lower or all upper case, \
                  no axis twice in a row)",
             ),
+            Error::EmptyTrack => f.write_str("no keyframes"),
+            Error::LengthMismatch => f.write_str("lists of different lengths"),
+            Error::DuplicateTime { index } => {
+                write!(f, "keyframe {index} has the same time as the one before")
+            }
+            Error::UnsortedTimes { index } => {
+                write!(
+                    f,
+                    "keyframe {index} is earlier than the one before (times must increase)"
+                )
+            }
+            Error::OutOfRange { t, start, end } => {
+                write!(
+                    f,
+                    "time {t} is outside the keyframes' range [{start}, {end}]"
+                )
+            }
         }
     }
 }

@@ -45,6 +45,7 @@
 //! ## Features
 //!
 //! - `std` (default): float functions from the standard library.
+//! - `alloc` (default, implied by `std`): types that own heap memory ([`KeyframeTrack`]).
 //! - `libm`: float functions from the `libm` crate, for `#![no_std]` targets
 //!   (`--no-default-features --features libm`).
 //!
@@ -77,6 +78,9 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("versor needs either the `std` feature (default) or the `libm` feature");
 
@@ -92,6 +96,9 @@ mod real;
 mod rotation;
 mod rotvec;
 mod shear;
+mod slerp;
+#[cfg(feature = "alloc")]
+mod track;
 mod vec3;
 mod vec4;
 
@@ -106,6 +113,8 @@ pub use real::Real;
 pub use rotation::RotationMatrix;
 pub use rotvec::RotationVector;
 pub use shear::Shear;
+#[cfg(feature = "alloc")]
+pub use track::KeyframeTrack;
 pub use vec3::Vec3;
 pub use vec4::Vec4;
 

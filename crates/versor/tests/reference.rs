@@ -241,3 +241,21 @@ fn scipy_snaps_near_lock_but_versor_does_not() {
         "expected scipy's near-lock snapping to show"
     );
 }
+
+#[test]
+fn slerp_matches_scipy() {
+    let blocks = read_reference("slerp.txt");
+    let rows = block(&blocks, "slerp");
+    assert_eq!(rows.len(), 330);
+    for row in rows {
+        let (a, b, t) = (quat(&row[..4]), quat(&row[4..8]), row[8]);
+        let q = a.slerp(b, t);
+        assert_close!(
+            RotDiff(q),
+            RotDiff(quat(&row[9..])),
+            TARGET / 2.0,
+            "{row:?}"
+        );
+        assert!((q.length() - 1.0).abs() <= 4.0 * f64::EPSILON);
+    }
+}

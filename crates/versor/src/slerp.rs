@@ -1,0 +1,135 @@
+//! Spherical linear interpolation of quaternions ([`Quat::slerp`]) and its relatives.
+
+use crate::{Error, Quat, Real};
+
+impl<T: Real> Quat<T> {
+    /// Spherical linear interpolation along the shortest arc: the rotation a fraction `t` of the
+    /// way from `self` (at `t = 0`) to `other` (at `t = 1`), at constant angular speed.
+    ///
+    /// Shoemake 1985, "Animating rotation with quaternion curves" (SIGGRAPH), eq. for Slerp:
+    /// `slerp(a, b; t) = a sin((1 - t) phi) / sin(phi) + b sin(t phi) / sin(phi)`, with `phi`
+    /// the angle between `a` and `b` on the unit 3-sphere (half the rotation angle between them).
+    /// `other` is first negated if `a . b < 0`, so the path is the shorter of the two arcs
+    /// between the rotations (`phi <= pi/2`).
+    ///
+    /// Precision: `phi` is computed as `2 atan2(|a - b|, |a + b|)`, accurate to an ulp for
+    /// tiny and large angles alike (the usual `acos(a . b)` loses half the digits near 0), so
+    /// the weights are accurate without any small-angle threshold. Identical inputs (`phi = 0`)
+    /// return `self`; antipodal inputs (`b = -a`, the same rotation) also return `self`.
+    /// `t = 0` gives `self` and `t = 1` gives `other` (possibly negated) exactly. `t` outside
+    /// [0, 1] extrapolates along the same great circle. Inputs should be unit quaternions; the
+    /// result is unit to a few ulps. Non-finite input or `t` gives NaN; see
+    /// [`try_slerp`](Self::try_slerp).
+    ///
+    /// ```
+    /// use versor::{Quat, Vec3};
+    /// let a = Quat::IDENTITY;
+    /// let b = Quat::from_rotation_z(core::f64::consts::FRAC_PI_2);
+    /// let mid = a.slerp(b, 0.5);
+    /// assert!(mid.eq_rotation(Quat::from_rotation_z(core::f64::consts::FRAC_PI_4), 1e-15));
+    /// ```
+    pub fn slerp(self, other: Self, t: T) -> Self {
+        let b = if self.dot(other) < T::ZERO {
+            -other
+        } else {
+            other
+        };
+        self.slerp_arc(b, t)
+    }
+
+    /// [`slerp`](Self::slerp) that reports bad input instead of returning NaN.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] if `t` or a coefficient is NaN or infinite; [`Error::ZeroNorm`] if
+    /// either quaternion is zero.
+    pub fn try_slerp(self, other: Self, t: T) -> Result<Self, Error> {
+        if !t.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let a = self.try_normalize()?;
+        let b = other.try_normalize()?;
+        Ok(a.slerp(b, t))
+    }
+
+    /// Slerp along the great circle from `self` to `other` exactly as given, without the sign
+    /// flip: when `self . other < 0` this is the *long way* round (a rotation by more than
+    /// half a turn). Antipodal inputs (`other = -self`: a full turn, whose plane is undefined)
+    /// return `self` for every `t`; nearly antipodal ones are ill-conditioned (the plane of the
+    /// turn is barely determined) and lose accuracy in proportion to `1 / |self + other|`.
+    pub fn slerp_long(self, other: Self, t: T) -> Self {
+        self.slerp_arc(other, t)
+    }
+
+    /// The slerp formula between `self` and `b` as given.
+    #[inline]
+    fn slerp_arc(self, b: Self, t: T) -> Self {
+        let (d, m) = ((self - b).length(), (self + b).length());
+        if d == T::ZERO || m == T::ZERO {
+            // Identical (the arc is empty) or antipodal (the great circle is undefined): self
+            // is the answer for every t.
+            return self;
+        }
+        let phi = T::TWO * d.atan2(m);
+        // sin(phi) = 2 sin(phi/2) cos(phi/2) = |a - b| |a + b| / 2 (for unit a, b): accurate
+        // also near phi = pi, where sin(fl(phi)) would lose everything.
+        let s = d * m * T::HALF;
+        if t == T::ONE {
+            return b;
+        }
+        let wa = ((T::ONE - t) * phi).sin() / s;
+        let wb = (t * phi).sin() / s;
+        self * wa + b * wb
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Vec3;
+
+    #[test]
+    fn endpoints_exact_and_constant_speed() {
+        let a = Quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0f64), 0.4).unwrap();
+        let b = Quat::from_axis_angle(Vec3::new(-1.0, 0.5, 0.0), 2.0).unwrap();
+        assert_eq!(a.slerp(b, 0.0), a);
+        assert_eq!(a.slerp(b, 1.0), b);
+        let total = a.angle_to(b);
+        for k in 1..10 {
+            let t = k as f64 / 10.0;
+            let q = a.slerp(b, t);
+            assert!((q.length() - 1.0).abs() < 4e-16);
+            assert!((a.angle_to(q) - t * total).abs() < 1e-14, "{t}");
+        }
+    }
+
+    #[test]
+    fn degenerate_inputs_are_nan_free() {
+        let a = Quat::from_rotation_x(0.7f64);
+        assert_eq!(a.slerp(a, 0.3), a);
+        assert_eq!(a.slerp(-a, 0.3), a);
+        assert_eq!(a.slerp_long(-a, 0.3), a);
+        let near = Quat::from_rotation_x(0.7 + 1e-12);
+        let q = a.slerp(near, 0.5);
+        assert!((q.angle_to(a) - 0.5e-12).abs() < 1e-16, "{q:?}");
+        let q = a.slerp(-near, 0.5);
+        assert!(!q.is_nan());
+        assert_eq!(a.try_slerp(a, f64::NAN), Err(Error::NonFinite));
+        assert_eq!(
+            a.try_slerp(Quat::new(0.0, 0.0, 0.0, 0.0), 0.5),
+            Err(Error::ZeroNorm)
+        );
+    }
+
+    #[test]
+    fn long_way_goes_round() {
+        let a = Quat::IDENTITY;
+        let b = -Quat::from_rotation_z(0.5f64); // same rotation as +0.5, opposite sheet
+        let short = a.slerp(b, 0.5);
+        let long = a.slerp_long(b, 0.5);
+        assert!((short.angle() - 0.25).abs() < 1e-15);
+        assert!(
+            (long.angle() - (core::f64::consts::PI - 0.25)).abs() < 1e-14,
+            "{long:?}"
+        );
+    }
+}
