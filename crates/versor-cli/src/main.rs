@@ -1,12 +1,266 @@
-//! The `versor` command line.
+//! The `versor` command line: see one rotation in every representation, convert streams of them.
 
-use clap::Parser;
+use std::io::{self, BufWriter, Write};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use versor_cli::error::{Failure, Location};
+use versor_cli::interpolate::Method;
+use versor_cli::rep::{Options, Rep};
+use versor_cli::{apply, compose, convert, interpolate, show};
 
 /// See one rotation in every representation, and convert streams of them.
+///
+/// REP is quat (x y z w), matrix (9 numbers, row-major), rotvec (x y z), axis-angle
+/// (x y z angle) or euler:SEQ (three angles; SEQ as in scipy: lower case extrinsic, e.g.
+/// euler:xyz, upper case intrinsic, e.g. euler:ZYX). Numbers are separated by spaces and/or
+/// commas. Angles are radians unless --degrees. Conventions: Hamilton quaternions, active
+/// rotations, column vectors, right-handed frames.
 #[derive(Parser, Debug)]
-#[command(name = "versor", version, about)]
-struct Cli {}
+#[command(name = "versor", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-fn main() {
-    let _cli = Cli::parse();
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Print one rotation in every representation: quaternion, matrix, rotation vector,
+    /// axis-angle and all 24 Euler conventions (gimbal lock marked).
+    #[command(allow_negative_numbers = true)]
+    Show {
+        /// The representation of VALUES.
+        rep: String,
+        /// The rotation's numbers.
+        #[arg(required = true)]
+        values: Vec<String>,
+        /// Angle inputs and outputs in degrees.
+        #[arg(long)]
+        degrees: bool,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Accept a non-orthonormal matrix by taking the nearest rotation.
+        #[arg(long)]
+        nearest: bool,
+    },
+    /// Convert one rotation (VALUES), or one rotation per line of standard input, from one
+    /// representation to another. Streams: one output line per input line.
+    #[command(allow_negative_numbers = true)]
+    Convert {
+        /// The input representation.
+        #[arg(long)]
+        from: String,
+        /// The output representation.
+        #[arg(long)]
+        to: String,
+        /// The rotation's numbers; without them, read standard input.
+        values: Vec<String>,
+        /// Angle inputs and outputs in degrees.
+        #[arg(long)]
+        degrees: bool,
+        /// Accept a non-orthonormal matrix by taking the nearest rotation.
+        #[arg(long)]
+        nearest: bool,
+    },
+    /// Print the product A B C ... of the rotations (the last is applied first, as with
+    /// matrices). Each argument is one rotation (quote it or separate its numbers with
+    /// commas); without arguments, one rotation per line of standard input.
+    #[command(allow_negative_numbers = true)]
+    Compose {
+        /// The representation of the inputs.
+        #[arg(long)]
+        from: String,
+        /// The output representation (default: the input one).
+        #[arg(long)]
+        to: Option<String>,
+        /// The rotations, in product order.
+        rotations: Vec<String>,
+        /// Angle inputs and outputs in degrees.
+        #[arg(long)]
+        degrees: bool,
+        /// Accept non-orthonormal matrices by taking the nearest rotation.
+        #[arg(long)]
+        nearest: bool,
+    },
+    /// Print the inverse rotation of VALUES, or of each line of standard input.
+    #[command(allow_negative_numbers = true)]
+    Inverse {
+        /// The input representation.
+        #[arg(long)]
+        from: String,
+        /// The output representation (default: the input one).
+        #[arg(long)]
+        to: Option<String>,
+        /// The rotation's numbers; without them, read standard input.
+        values: Vec<String>,
+        /// Angle inputs and outputs in degrees.
+        #[arg(long)]
+        degrees: bool,
+        /// Accept a non-orthonormal matrix by taking the nearest rotation.
+        #[arg(long)]
+        nearest: bool,
+    },
+    /// Rotate or transform points read from standard input (one `x y z` per line).
+    ///
+    /// The transform is a rotation in any REP, `affine` (12 numbers: the rows of [A | t]) or
+    /// `matrix4` (16 numbers, row-major, with the homogeneous divide).
+    #[command(allow_negative_numbers = true)]
+    Apply {
+        /// The representation of the transform.
+        #[arg(long)]
+        from: String,
+        /// The transform's numbers.
+        #[arg(required = true)]
+        values: Vec<String>,
+        /// Angle inputs in degrees.
+        #[arg(long)]
+        degrees: bool,
+        /// Accept a non-orthonormal rotation matrix by taking the nearest rotation.
+        #[arg(long)]
+        nearest: bool,
+    },
+    /// Interpolate keyframes `time x y z w` from standard input (strictly increasing times) at
+    /// the requested times; prints `time x y z w` per requested time.
+    #[command(allow_negative_numbers = true)]
+    Interpolate {
+        /// The interpolation method.
+        #[arg(long, value_enum, default_value = "slerp")]
+        method: Method,
+        /// The times, comma-separated: T1,T2,...
+        #[arg(long, required = true)]
+        at: String,
+    },
+}
+
+fn rep(s: &str) -> Result<Rep, Failure> {
+    s.parse::<Rep>()
+        .map_err(|e| Failure::Input(e.at(Location::Args)))
+}
+
+fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
+    let stdin = io::stdin().lock();
+    match cli.command {
+        Command::Show {
+            rep: r,
+            values,
+            degrees,
+            json,
+            nearest,
+        } => show::show(rep(&r)?, &values, Options { degrees, nearest }, json, out),
+        Command::Convert {
+            from,
+            to,
+            values,
+            degrees,
+            nearest,
+        } => {
+            let (from, to) = (rep(&from)?, rep(&to)?);
+            let opts = Options { degrees, nearest };
+            let t = convert::Transform::Identity;
+            if values.is_empty() {
+                convert::convert_stream(stdin, from, to, opts, t, out)
+            } else {
+                convert::convert_values(&values, from, to, opts, t, out)
+            }
+        }
+        Command::Compose {
+            from,
+            to,
+            rotations,
+            degrees,
+            nearest,
+        } => {
+            let f = rep(&from)?;
+            let t = to.as_deref().map(rep).transpose()?.unwrap_or(f);
+            compose::compose(f, t, &rotations, Options { degrees, nearest }, stdin, out)
+        }
+        Command::Inverse {
+            from,
+            to,
+            values,
+            degrees,
+            nearest,
+        } => {
+            let f = rep(&from)?;
+            let t = to.as_deref().map(rep).transpose()?.unwrap_or(f);
+            let opts = Options { degrees, nearest };
+            let inv = convert::Transform::Inverse;
+            if values.is_empty() {
+                convert::convert_stream(stdin, f, t, opts, inv, out)
+            } else {
+                convert::convert_values(&values, f, t, opts, inv, out)
+            }
+        }
+        Command::Apply {
+            from,
+            values,
+            degrees,
+            nearest,
+        } => {
+            let what = from
+                .parse::<apply::Transformer>()
+                .map_err(|e| Failure::Input(e.at(Location::Args)))?;
+            apply::apply(what, &values, Options { degrees, nearest }, stdin, out)
+        }
+        Command::Interpolate { method, at } => {
+            let times = interpolate::parse_times(&at)?;
+            interpolate::interpolate(method, &times, stdin, out)
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            // --help and --version.
+            print!("{e}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            // One line: clap's first line, which names the problem.
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or("error: bad arguments");
+            eprintln!("{first}");
+            return ExitCode::from(2);
+        }
+    };
+    let stdout = io::stdout().lock();
+    let mut out = BufWriter::with_capacity(1 << 16, stdout);
+    let result = run(cli, &mut out);
+    let flushed = out.flush();
+    match result.and(flushed.map_err(Failure::Io)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(Failure::Io(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Input(e)) => {
+            eprintln!("{e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use versor_cli::error::CliError;
+
+    #[test]
+    fn cli_definition_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn args_error_location() {
+        let e = rep("nope").unwrap_err();
+        match e {
+            Failure::Input(CliError { location, .. }) => assert_eq!(location, Location::Args),
+            Failure::Io(_) => panic!("not an I/O error"),
+        }
+    }
 }

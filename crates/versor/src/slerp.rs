@@ -73,6 +73,9 @@ impl<T: Real> Quat<T> {
         // sin(phi) = 2 sin(phi/2) cos(phi/2) = |a - b| |a + b| / 2 (for unit a, b): accurate
         // also near phi = pi, where sin(fl(phi)) would lose everything.
         let s = d * m * T::HALF;
+        if t == T::ZERO {
+            return self;
+        }
         if t == T::ONE {
             return b;
         }

@@ -1,0 +1,233 @@
+//! [`Rep`]: the rotation representations of the command line, and their number formats.
+
+use std::fmt;
+use std::str::FromStr;
+
+use versor::{
+    AxisAngle, Error, EulerAngles, EulerConvention, Mat3, Quat, RotationMatrix, RotationVector,
+    Vec3,
+};
+
+use crate::error::CliError;
+
+/// The tolerance a `matrix` input must meet to be accepted as a rotation (largest element of
+/// `|R^T R - I|`), unless `--nearest` is given.
+pub const MATRIX_TOLERANCE: f64 = 1e-6;
+
+/// A rotation representation as written on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rep {
+    /// `quat`: `x y z w` (vector part first).
+    Quat,
+    /// `matrix`: 9 numbers, row-major.
+    Matrix,
+    /// `rotvec`: `x y z`, the rotation vector (angle = length).
+    Rotvec,
+    /// `axis-angle`: `x y z angle`.
+    AxisAngle,
+    /// `euler:SEQ`: three angles in the convention SEQ (scipy's letters).
+    Euler(EulerConvention),
+}
+
+/// How numbers are read and written.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Options {
+    /// Angles (Euler angles, the axis-angle angle, the rotation vector's length) in degrees.
+    pub degrees: bool,
+    /// Project a non-orthonormal `matrix` input onto the nearest rotation instead of refusing it.
+    pub nearest: bool,
+}
+
+impl Rep {
+    /// How many numbers the representation takes.
+    pub fn arity(self) -> usize {
+        match self {
+            Rep::Quat | Rep::AxisAngle => 4,
+            Rep::Matrix => 9,
+            Rep::Rotvec | Rep::Euler(_) => 3,
+        }
+    }
+
+    /// What the numbers are, for error messages.
+    pub fn layout(self) -> &'static str {
+        match self {
+            Rep::Quat => "x y z w",
+            Rep::Matrix => "9 numbers, row-major",
+            Rep::Rotvec => "x y z",
+            Rep::AxisAngle => "x y z angle",
+            Rep::Euler(_) => "three angles",
+        }
+    }
+
+    /// Reads one rotation from its numbers.
+    ///
+    /// # Errors
+    /// Wrong count of numbers, a zero quaternion, a zero axis with a non-zero angle, a matrix
+    /// that is not a rotation within [`MATRIX_TOLERANCE`] (not orthonormal, or a reflection)
+    /// unless `opts.nearest`. The location is added by the caller.
+    pub fn read(self, v: &[f64], opts: Options) -> Result<Quat<f64>, CliError> {
+        if v.len() != self.arity() {
+            return Err(CliError::args(format!(
+                "expected {} numbers for {self} ({}), got {}",
+                self.arity(),
+                self.layout(),
+                v.len()
+            )));
+        }
+        let angle = |a: f64| if opts.degrees { a.to_radians() } else { a };
+        let q = match self {
+            Rep::Quat => Quat::new(v[0], v[1], v[2], v[3])
+                .try_normalize()
+                .map_err(|e| describe(e, "quaternion"))?,
+            Rep::Matrix => {
+                let m = Mat3::from_rows_array([
+                    [v[0], v[1], v[2]],
+                    [v[3], v[4], v[5]],
+                    [v[6], v[7], v[8]],
+                ]);
+                let r = if opts.nearest {
+                    RotationMatrix::from_mat3_nearest(m)
+                } else {
+                    RotationMatrix::from_mat3_with_tolerance(m, MATRIX_TOLERANCE)
+                };
+                r.map_err(|e| describe(e, "matrix"))?.to_quat()
+            }
+            Rep::Rotvec => {
+                RotationVector::new(Vec3::new(angle(v[0]), angle(v[1]), angle(v[2]))).to_quat()
+            }
+            Rep::AxisAngle => AxisAngle::new(Vec3::new(v[0], v[1], v[2]), angle(v[3]))
+                .map_err(|e| describe(e, "axis"))?
+                .to_quat(),
+            Rep::Euler(conv) => {
+                EulerAngles::new(conv, [angle(v[0]), angle(v[1]), angle(v[2])]).to_quat()
+            }
+        };
+        Ok(q.normalize())
+    }
+
+    /// Writes a rotation in this representation, canonical: quaternion with `w >= 0` and unit
+    /// norm; rotation vector with `|r| <= pi`; axis-angle with a unit axis and the angle in
+    /// [0, pi]; Euler angles in their canonical ranges (third angle zero at gimbal lock).
+    pub fn write(self, q: Quat<f64>, opts: Options, out: &mut Vec<f64>) {
+        out.clear();
+        let angle = |a: f64| if opts.degrees { a.to_degrees() } else { a };
+        match self {
+            Rep::Quat => out.extend(q.canonical().to_array()),
+            Rep::Matrix => {
+                for row in q.to_rotation_matrix().as_mat3().to_rows_array() {
+                    out.extend(row);
+                }
+            }
+            Rep::Rotvec => out.extend(RotationVector::from_quat(q).r.to_array().map(angle)),
+            Rep::AxisAngle => {
+                let aa = q.to_axis_angle();
+                out.extend(aa.axis().to_array());
+                out.push(angle(aa.angle()));
+            }
+            Rep::Euler(conv) => out.extend(q.to_euler(conv).angles.map(angle)),
+        }
+    }
+}
+
+/// Turns a library error into the command line's wording.
+fn describe(e: Error, what: &str) -> CliError {
+    let msg = match e {
+        Error::ZeroNorm if what == "quaternion" => "zero quaternion (it has no direction)".into(),
+        Error::ZeroNorm if what == "matrix" => "zero matrix (no nearest rotation)".into(),
+        Error::ZeroAxis => "zero axis with a non-zero angle".into(),
+        Error::Reflection => "matrix is a reflection (determinant -1), not a rotation".into(),
+        Error::NotOrthonormal { deviation } => format!(
+            "matrix is not orthonormal (max |R^T R - I| = {deviation:.3e} > {MATRIX_TOLERANCE:e}); \
+             use --nearest for the nearest rotation"
+        ),
+        Error::NonFinite => "NaN or infinity is not allowed".into(),
+        other => other.to_string(),
+    };
+    CliError::args(msg)
+}
+
+impl FromStr for Rep {
+    type Err = CliError;
+    fn from_str(s: &str) -> Result<Self, CliError> {
+        match s {
+            "quat" => Ok(Rep::Quat),
+            "matrix" => Ok(Rep::Matrix),
+            "rotvec" => Ok(Rep::Rotvec),
+            "axis-angle" => Ok(Rep::AxisAngle),
+            _ => match s.strip_prefix("euler:") {
+                Some(seq) => seq.parse().map(Rep::Euler).map_err(|_| {
+                    CliError::args(format!(
+                        "invalid Euler sequence {seq:?}: three axes from x, y, z, all lower case \
+                         (extrinsic) or all upper case (intrinsic), no axis twice in a row"
+                    ))
+                }),
+                None => Err(CliError::args(format!(
+                    "unknown representation {s:?} (expected quat, matrix, rotvec, axis-angle or \
+                     euler:SEQ)"
+                ))),
+            },
+        }
+    }
+}
+
+impl fmt::Display for Rep {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Rep::Quat => f.write_str("quat"),
+            Rep::Matrix => f.write_str("matrix"),
+            Rep::Rotvec => f.write_str("rotvec"),
+            Rep::AxisAngle => f.write_str("axis-angle"),
+            Rep::Euler(c) => write!(f, "euler:{c}"),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parse_names() {
+        assert_eq!("quat".parse::<Rep>().unwrap(), Rep::Quat);
+        assert_eq!(
+            "euler:ZYX".parse::<Rep>().unwrap(),
+            Rep::Euler(EulerConvention::INTRINSIC_ZYX)
+        );
+        for bad in [
+            "euler:xYz",
+            "euler:xxy",
+            "euler:abc",
+            "euler:",
+            "quaternion",
+            "Quat",
+        ] {
+            assert!(bad.parse::<Rep>().is_err(), "{bad}");
+        }
+        assert_eq!(
+            Rep::Euler(EulerConvention::EXTRINSIC_ZXZ).to_string(),
+            "euler:zxz"
+        );
+    }
+
+    #[test]
+    fn read_write_degrees() {
+        let o = Options {
+            degrees: true,
+            nearest: false,
+        };
+        let q = Rep::AxisAngle.read(&[0.0, 0.0, 2.0, 90.0], o).unwrap();
+        let mut out = Vec::new();
+        Rep::Rotvec.write(q, o, &mut out);
+        assert!((out[2] - 90.0).abs() < 1e-13, "{out:?}");
+        assert!(Rep::Quat
+            .read(&[0.0; 4], o)
+            .unwrap_err()
+            .message
+            .contains("zero quaternion"));
+        assert!(Rep::Quat
+            .read(&[0.0; 3], o)
+            .unwrap_err()
+            .message
+            .contains("expected 4 numbers"));
+    }
+}
