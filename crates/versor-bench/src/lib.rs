@@ -1,1 +1,18 @@
 //! Accuracy and speed comparisons of versor against other Rust math crates.
+//!
+//! The accuracy report (`ACCURACY.md` at the repository root) is written by
+//! `cargo run --release -p versor-bench --bin accuracy`; its pieces live here:
+//! double-double arithmetic ([`dd`]), reference rotations ([`reference`]), the seeded
+//! generator ([`rng`]), the input sets ([`inputs`]), the libraries behind one interface
+//! ([`libraries`]), the measurement ([`accuracy`]) and the Markdown ([`report`]).
+
+pub mod accuracy;
+pub mod cargo_lock;
+pub mod document;
+pub mod dd;
+pub mod inputs;
+pub mod libraries;
+pub mod precision;
+pub mod reference;
+pub mod report;
+pub mod rng;

@@ -4,7 +4,7 @@
 use std::hint::black_box;
 use std::io::Cursor;
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{criterion_main, Criterion, Throughput};
 use versor_cli::convert::{convert_stream, Transform};
 use versor_cli::lines::for_each_line;
 use versor_cli::numbers::push_numbers;
@@ -105,5 +105,10 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+// criterion_group! expands to an undocumented `pub fn benches`.
+#[allow(missing_docs)]
+mod group {
+    criterion::criterion_group!(benches, super::bench);
+}
+use group::benches;
 criterion_main!(benches);
