@@ -191,7 +191,9 @@ impl<T: Real> Affine3<T> {
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinite element. [`Error::Singular`] when a column of
     /// `A` lies in the span of the previous ones to within rounding: its component orthogonal to
-    /// them is at most `8 eps` times its length (this includes a zero column). Columns of very
+    /// them is at most `8 eps` times its length plus the rounding carried over from the earlier
+    /// columns (`8 eps |r12| |c1| / n1` for the third column), so a zero scale is reported even
+    /// when the other two columns are nearly parallel; this includes a zero column. Columns of very
     /// different lengths are fine: `diag(1, 1, 1e-20)` decomposes exactly.
     pub fn decompose(&self) -> Result<Decomposition<T>, Error> {
         if !self.is_finite() {
@@ -227,7 +229,9 @@ impl<T: Real> Affine3<T> {
         r02 += d0;
         r12 += d1;
         let n2 = u2.length();
-        if n2 <= tiny * c2.length() {
+        // The rounding of q1 (tilted when c1 is nearly parallel to c0) leaves a residual of
+        // about eps |r12| |c1| / n1 in u2 on top of eps |c2|: below that, c2 is in the span.
+        if n2 <= tiny * (c2.length() + r12.abs() * c1.length() / n1) {
             return Err(Error::Singular);
         }
         let q2 = u2 / n2;

@@ -350,6 +350,28 @@ impl<T: Real> EulerAngles<T> {
         Self::new(self.convention, best)
     }
 
+    /// Naive linear interpolation of the three angles (after
+    /// [`make_compatible`](Self::make_compatible) brings `other` near `self`), the way many
+    /// animation tools interpolate Euler curves.
+    ///
+    /// It is shown to let users see why it misbehaves: the path is not the shortest, the
+    /// angular speed is not constant, and near gimbal lock a small change of orientation can
+    /// need a large change of angles. Exact at `t = 0` and `t = 1` as rotations. `other` must
+    /// be in the same convention (if not, it is converted through its quaternion first).
+    pub fn lerp(&self, other: &Self, t: T) -> Self {
+        let other = if other.convention == self.convention {
+            *other
+        } else {
+            other.to_quat().to_euler(self.convention)
+        };
+        let b = other.make_compatible(self);
+        let mut angles = self.angles;
+        for i in 0..3 {
+            angles[i] += (b.angles[i] - angles[i]) * t;
+        }
+        Self::new(self.convention, angles)
+    }
+
     /// The angles converted to degrees.
     #[inline]
     pub fn to_degrees(&self) -> [T; 3] {

@@ -99,6 +99,17 @@ mod shear;
 mod slerp;
 #[cfg(feature = "alloc")]
 mod track;
+#[cfg(feature = "alloc")]
+mod bezier;
+#[cfg(feature = "alloc")]
+mod bspline;
+mod integrate;
+mod motion;
+mod numdiff;
+#[cfg(feature = "alloc")]
+mod spline;
+#[cfg(feature = "alloc")]
+mod squad;
 mod vec3;
 mod vec4;
 
@@ -113,6 +124,15 @@ pub use real::Real;
 pub use rotation::RotationMatrix;
 pub use rotvec::RotationVector;
 pub use shear::Shear;
+#[cfg(feature = "alloc")]
+pub use bezier::BezierSpline;
+#[cfg(feature = "alloc")]
+pub use bspline::CumulativeBSpline;
+pub use motion::Motion;
+#[cfg(feature = "alloc")]
+pub use spline::RotationSpline;
+#[cfg(feature = "alloc")]
+pub use squad::Squad;
 #[cfg(feature = "alloc")]
 pub use track::KeyframeTrack;
 pub use vec3::Vec3;

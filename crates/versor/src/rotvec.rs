@@ -190,6 +190,21 @@ impl<T: Real> RotationVector<T> {
         }
     }
 
+    /// Linear interpolation in exponential coordinates: `r(t) = r0 + t (r1' - r0)`, where
+    /// `r1'` is the rotation vector of `other` nearest `self` ([`closest_to`](Self::closest_to)).
+    ///
+    /// This is *not* the geodesic (slerp is): unless both rotations share an axis, the path
+    /// bends and the angular speed varies. It is shown beside slerp to let users see the
+    /// difference; it is exact at `t = 0` and `t = 1`.
+    #[inline]
+    pub fn lerp(&self, other: &Self, t: T) -> Self {
+        let b = other.closest_to(self);
+        if t == T::ONE {
+            return b;
+        }
+        Self::new(self.r + (b.r - self.r) * t)
+    }
+
     /// Whether every coordinate is finite.
     #[inline]
     pub fn is_finite(&self) -> bool {

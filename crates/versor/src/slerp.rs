@@ -60,6 +60,41 @@ impl<T: Real> Quat<T> {
         self.slerp_arc(other, t)
     }
 
+    /// Linear interpolation of the coefficients, `(1 - t) a + t b`, *not* normalised: the
+    /// chord through the 4D sphere. Its norm dips below one in the middle (to `cos(phi/2)` for
+    /// the 4D angle `phi`), so use [`nlerp`](Self::nlerp) or [`slerp`](Self::slerp) for
+    /// rotations. Exact at `t = 0` and `t = 1`; no sign flip.
+    #[inline]
+    pub fn lerp(self, other: Self, t: T) -> Self {
+        if t == T::ONE {
+            return other;
+        }
+        self + (other - self) * t
+    }
+
+    /// Normalised lerp along the shorter arc: `(a (1 - t) + b' t) / |...|` with `b' = +-b`
+    /// chosen so `a . b' >= 0`.
+    ///
+    /// The same path as slerp but not at constant speed: it moves fastest in the middle, by up
+    /// to a factor `1 / cos(phi/2)` (about 1.17 for a quarter turn, 2 for a half turn). Cheap
+    /// (no trigonometry) and exact at the endpoints; the midpoint is the same as slerp's. Never
+    /// NaN for unit inputs: the chord between `a` and `b'` never passes through zero.
+    #[inline]
+    pub fn nlerp(self, other: Self, t: T) -> Self {
+        let b = if self.dot(other) < T::ZERO {
+            -other
+        } else {
+            other
+        };
+        if t == T::ZERO {
+            return self;
+        }
+        if t == T::ONE {
+            return b;
+        }
+        self.lerp(b, t).normalize()
+    }
+
     /// The slerp formula between `self` and `b` as given.
     #[inline]
     fn slerp_arc(self, b: Self, t: T) -> Self {

@@ -2,7 +2,7 @@
 
 use alloc::vec::Vec;
 
-use crate::{Error, Quat, Real};
+use crate::{Error, Motion, Quat, Real, RotationVector};
 
 /// Orientation keyframes: unit quaternions at strictly increasing times.
 ///
@@ -150,6 +150,27 @@ impl<T: Real> KeyframeTrack<T> {
             return Ok(self.rotations[0]);
         }
         Ok(self.rotations[i].slerp(self.rotations[i + 1], u))
+    }
+}
+
+impl<T: Real> KeyframeTrack<T> {
+    /// Piecewise slerp with its derivatives: on segment `i` the body angular velocity is the
+    /// constant `log(q_i^-1 q_i+1) / dt_i` (the same vector in the world frame: slerp turns
+    /// about a fixed axis), and the angular acceleration is zero. At a key time, the segment
+    /// starting there.
+    ///
+    /// # Errors
+    /// As [`segment`](Self::segment).
+    pub fn slerp_motion(&self, t: T) -> Result<Motion<T>, Error> {
+        let q = self.slerp(t)?;
+        if self.times.len() == 1 {
+            return Ok(Motion::at_rest(q));
+        }
+        let (i, _) = self.segment(t)?;
+        let r = &self.rotations;
+        let w = RotationVector::from_quat(r[i].conjugate() * r[i + 1]).r;
+        let dt = self.times[i + 1] - self.times[i];
+        Ok(Motion::from_body_per_u(q, w, crate::Vec3::ZERO, dt))
     }
 }
 

@@ -1,0 +1,209 @@
+//! [`BezierSpline`]: piecewise cubic quaternion Bezier curves through keyframes, evaluated by
+//! de Casteljau's construction with slerp; control points from Shoemake's construction, or
+//! from Catmull-Rom / Kochanek-Bartels tangents.
+
+use alloc::vec::Vec;
+
+use crate::numdiff::body_rates;
+use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector, Vec3};
+
+/// A C1 curve through every keyframe made of cubic spherical Bezier segments.
+///
+/// Segment `i` runs from key `q_i` to key `q_i+1` with inner control points `a_i`, `b_i`, and
+/// is evaluated by de Casteljau's algorithm with slerp in place of linear interpolation
+/// (Shoemake 1985, "Animating rotation with quaternion curves", SIGGRAPH): three rounds of
+/// slerps between neighbouring points at the local parameter `u`. The constructors differ in
+/// how they place the control points:
+///
+/// - [`shoemake`](Self::shoemake): Shoemake's 1985 construction in quaternion space,
+///   `a_n = Bisect(Double(q_n-1, q_n), q_n+1)` (the Catmull-Rom direction), taken a third of
+///   the way from `q_n`, and `b_n` its mirror image through `q_n`; uniform in the parameter
+///   (key times only choose the segment);
+/// - [`catmull_rom`](Self::catmull_rom) and [`kochanek_bartels`](Self::kochanek_bartels):
+///   tangents in the keys' tangent spaces from rotation-vector differences, with Kochanek &
+///   Bartels's tension, continuity and bias (Kochanek & Bartels 1984, "Interpolating splines
+///   with local tension, continuity, and bias control", SIGGRAPH), scaled for uneven key
+///   spacing as in that paper; control points `a_i = q_i exp(T_i^out / 3)` and
+///   `b_i = q_i+1 exp(-T_i+1^in / 3)`.
+///
+/// Derivatives are computed numerically (central differences with Richardson extrapolation,
+/// about 1e-10 relative in f64); at a key time they are those of the segment starting there.
+///
+/// ```
+/// use versor::{BezierSpline, KeyframeTrack, Quat};
+/// let keys = vec![Quat::IDENTITY, Quat::from_rotation_x(1.0), Quat::from_rotation_y(1.0)];
+/// let track = KeyframeTrack::new(vec![0.0, 1.0, 3.0], keys).unwrap();
+/// let cr = BezierSpline::catmull_rom(track);
+/// assert!(cr.eval(1.0).unwrap().eq_rotation(Quat::from_rotation_x(1.0), 1e-15));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct BezierSpline<T> {
+    track: KeyframeTrack<T>,
+    /// Per segment: the two inner control points.
+    controls: Vec<[Quat<T>; 2]>,
+}
+
+/// `Double(p, q) = 2 (p . q) q - p`: `p` reflected through `q` on the 3-sphere.
+fn double<T: Real>(p: Quat<T>, q: Quat<T>) -> Quat<T> {
+    q * (T::TWO * p.dot(q)) - p
+}
+
+/// `Bisect(p, q) = (p + q) / |p + q|`: the midpoint on the 3-sphere.
+fn bisect<T: Real>(p: Quat<T>, q: Quat<T>) -> Quat<T> {
+    (p + q).normalize()
+}
+
+fn align<T: Real>(q: Quat<T>, to: Quat<T>) -> Quat<T> {
+    if q.dot(to) < T::ZERO {
+        -q
+    } else {
+        q
+    }
+}
+
+impl<T: Real> BezierSpline<T> {
+    /// Shoemake's 1985 control points (see the type's docs). At the first and last key the
+    /// control point lies a third of the way towards the neighbouring key.
+    pub fn shoemake(track: KeyframeTrack<T>) -> Self {
+        let q = track.rotations();
+        let n = q.len();
+        let third = T::ONE / T::from_f64(3.0);
+        // Outgoing control point at each key; the incoming one is its mirror image.
+        let mut out = Vec::with_capacity(n);
+        for i in 0..n {
+            let a = if n == 1 {
+                q[0]
+            } else if i == 0 {
+                q[0].slerp_long(q[1], third)
+            } else if i + 1 == n {
+                // Mirror of the point a third of the way back to the previous key.
+                double(q[i].slerp_long(q[i - 1], third), q[i])
+            } else {
+                q[i].slerp_long(bisect(double(q[i - 1], q[i]), q[i + 1]), third)
+            };
+            out.push(align(a, q[i]));
+        }
+        let controls = (0..n.saturating_sub(1))
+            .map(|i| [out[i], align(double(out[i + 1], q[i + 1]), q[i + 1])])
+            .collect();
+        Self { track, controls }
+    }
+
+    /// Catmull-Rom: Kochanek-Bartels with zero tension, continuity and bias.
+    pub fn catmull_rom(track: KeyframeTrack<T>) -> Self {
+        Self::kochanek_bartels(track, T::ZERO, T::ZERO, T::ZERO)
+    }
+
+    /// Kochanek-Bartels tangents with `tension`, `continuity` and `bias` (each usually in
+    /// [-1, 1]; all zero is Catmull-Rom).
+    ///
+    /// With `d_in = log(q_i-1^-1 q_i)` and `d_out = log(q_i^-1 q_i+1)` as rotation vectors,
+    /// the outgoing and incoming tangents at key `i` are
+    ///
+    /// ```text
+    /// T_out = (1-t)(1+c)(1+b)/2 d_in + (1-t)(1-c)(1-b)/2 d_out
+    /// T_in  = (1-t)(1-c)(1+b)/2 d_in + (1-t)(1+c)(1-b)/2 d_out
+    /// ```
+    ///
+    /// scaled by `2 dt_out / (dt_in + dt_out)` and `2 dt_in / (dt_in + dt_out)` for uneven key
+    /// spacing. At the first key `T = d_out`, at the last `T = d_in` (scaled by `1 - t`).
+    pub fn kochanek_bartels(track: KeyframeTrack<T>, tension: T, continuity: T, bias: T) -> Self {
+        let q = track.rotations();
+        let times = track.times();
+        let n = q.len();
+        let half = T::HALF;
+        let one = T::ONE;
+        let (t, c, b) = (tension, continuity, bias);
+        let log = |a: Quat<T>, b: Quat<T>| RotationVector::from_quat(a.conjugate() * b).r;
+        let mut t_out: Vec<Vec3<T>> = Vec::with_capacity(n);
+        let mut t_in: Vec<Vec3<T>> = Vec::with_capacity(n);
+        for i in 0..n {
+            if n == 1 {
+                t_out.push(Vec3::ZERO);
+                t_in.push(Vec3::ZERO);
+            } else if i == 0 {
+                let d = log(q[0], q[1]) * (one - t);
+                t_out.push(d);
+                t_in.push(d);
+            } else if i + 1 == n {
+                let d = log(q[i - 1], q[i]) * (one - t);
+                t_out.push(d);
+                t_in.push(d);
+            } else {
+                let d_in = log(q[i - 1], q[i]);
+                let d_out = log(q[i], q[i + 1]);
+                let dt_in = times[i] - times[i - 1];
+                let dt_out = times[i + 1] - times[i];
+                let s_out = T::TWO * dt_out / (dt_in + dt_out);
+                let s_in = T::TWO * dt_in / (dt_in + dt_out);
+                let o = d_in * ((one - t) * (one + c) * (one + b) * half)
+                    + d_out * ((one - t) * (one - c) * (one - b) * half);
+                let n_ = d_in * ((one - t) * (one - c) * (one + b) * half)
+                    + d_out * ((one - t) * (one + c) * (one - b) * half);
+                t_out.push(o * s_out);
+                t_in.push(n_ * s_in);
+            }
+        }
+        let third = T::ONE / T::from_f64(3.0);
+        let controls = (0..n.saturating_sub(1))
+            .map(|i| {
+                let a = q[i] * RotationVector::new(t_out[i] * third).to_quat();
+                let b = q[i + 1] * RotationVector::new(-(t_in[i + 1] * third)).to_quat();
+                [align(a, q[i]), align(b, q[i + 1])]
+            })
+            .collect();
+        Self { track, controls }
+    }
+
+    /// The keyframes.
+    #[inline]
+    pub fn track(&self) -> &KeyframeTrack<T> {
+        &self.track
+    }
+
+    /// The inner control points `[a_i, b_i]` of each segment.
+    #[inline]
+    pub fn controls(&self) -> &[[Quat<T>; 2]] {
+        &self.controls
+    }
+
+    fn segment_eval(&self, i: usize, u: T) -> Quat<T> {
+        let q = self.track.rotations();
+        let [a, b] = self.controls[i];
+        let p = [q[i], a, b, q[i + 1]];
+        let l1 = [
+            p[0].slerp_long(p[1], u),
+            p[1].slerp_long(p[2], u),
+            p[2].slerp_long(p[3], u),
+        ];
+        let l2 = [l1[0].slerp_long(l1[1], u), l1[1].slerp_long(l1[2], u)];
+        l2[0].slerp_long(l2[1], u)
+    }
+
+    /// The rotation at time `t` (exactly the keyframe at a key time).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] outside the keys' times, [`Error::NonFinite`] for a non-finite `t`.
+    pub fn eval(&self, t: T) -> Result<Quat<T>, Error> {
+        let (i, u) = self.track.segment(t)?;
+        if self.track.len() == 1 {
+            return Ok(self.track.rotations()[0]);
+        }
+        Ok(self.segment_eval(i, u))
+    }
+
+    /// The rotation with its angular velocity and acceleration at time `t` (numerical).
+    ///
+    /// # Errors
+    /// As [`eval`](Self::eval).
+    pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
+        let (i, u) = self.track.segment(t)?;
+        if self.track.len() == 1 {
+            return Ok(Motion::at_rest(self.track.rotations()[0]));
+        }
+        let q = self.segment_eval(i, u);
+        let (w, a) = body_rates(|x| self.segment_eval(i, x), u);
+        let dt = self.track.times()[i + 1] - self.track.times()[i];
+        Ok(Motion::from_body_per_u(q, w, a, dt))
+    }
+}

@@ -1,0 +1,269 @@
+//! [`RotationSpline`]: a C2 cubic spline in rotation-vector coordinates, equivalent to scipy's
+//! `RotationSpline`.
+
+use alloc::vec::Vec;
+
+use crate::{Error, KeyframeTrack, Mat3, Motion, Quat, Real, RotationVector, Vec3};
+
+/// Below this rotation angle the Jacobian coefficients use their Taylor series (to `x^6`,
+/// truncation below `1e-15` relative); above it, the closed forms, whose cancellation error is
+/// at most `eps / x^4` (2e-12 relative at the threshold, in terms that are themselves
+/// `O(x^2)`-small there).
+const SERIES_BELOW: f64 = 0.1;
+
+/// Largest number of fixed-point iterations for the angular rates at the knots, and their
+/// relative tolerance: scipy's `MAX_ITER = 10`, `TOL = 1e-9`.
+const MAX_ITER: usize = 10;
+const TOL: f64 = 1e-9;
+
+/// An interpolating C2 spline through keyframes: continuous angular velocity *and* angular
+/// acceleration, built exactly as scipy's `RotationSpline` (scipy 1.17,
+/// `scipy/spatial/transform/_rotation_spline.py`, after Kozlov's note "Smooth attitude
+/// interpolation" referenced there).
+///
+/// On segment `i` the rotation is `q_i exp(theta(s))` with `s = t - t_i` and `theta` a cubic
+/// polynomial in rotation-vector coordinates, `theta(0) = 0`, `theta(dt_i) = log(q_i^-1 q_i+1)`.
+/// Its end slopes come from the angular rates `w_k` at the knots: `theta'(0) = w_i`,
+/// `theta'(dt_i) = J_r^-1(theta_i) w_i+1` (`J_r` the right Jacobian of SO(3)). The interior
+/// rates solve the block-tridiagonal system that makes the angular acceleration continuous,
+///
+/// ```text
+/// 2 J_r(th_k-1) w_k-1 / dt_k-1 + 4 (1/dt_k-1 + 1/dt_k) w_k + 2 J_r^-1(th_k) w_k+1 / dt_k
+///     = 6 th_k-1 / dt_k-1^2 + 6 th_k / dt_k^2 - N(th_k-1, theta'_end,k-1)
+/// ```
+///
+/// (`N` the quadratic term of the angular acceleration), by scipy's fixed-point iteration
+/// (at most 10 passes, relative tolerance 1e-9) and a block Thomas elimination. The end rates
+/// are fixed to the average rates of the first and last segments, as scipy does. Two keys give
+/// slerp.
+///
+/// Angular rates are in the body frame (`R^T dR/dt`), which is what scipy's
+/// `RotationSpline(t, 1)` returns; [`Motion`] also gives them in the world frame.
+///
+/// ```
+/// use versor::{KeyframeTrack, Quat, RotationSpline};
+/// let keys = vec![Quat::IDENTITY, Quat::from_rotation_x(1.0), Quat::from_rotation_y(1.0)];
+/// let s = RotationSpline::new(KeyframeTrack::new(vec![0.0, 1.0, 3.0], keys).unwrap()).unwrap();
+/// assert!(s.eval(1.0).unwrap().eq_rotation(Quat::from_rotation_x(1.0), 1e-15));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct RotationSpline<T> {
+    track: KeyframeTrack<T>,
+    /// Per segment: `theta(s) = c[0] s^3 + c[1] s^2 + c[2] s`.
+    coeffs: Vec<[Vec3<T>; 3]>,
+}
+
+/// `x^2`-series or closed form, by the threshold.
+fn small<T: Real>(x: T) -> bool {
+    x < T::from_f64(SERIES_BELOW)
+}
+
+fn poly<T: Real>(x2: T, c: [f64; 4]) -> T {
+    T::from_f64(c[0]) + x2 * (T::from_f64(c[1]) + x2 * (T::from_f64(c[2]) + x2 * T::from_f64(c[3])))
+}
+
+/// `J_r(v) = I - k1 [v]x + k2 [v]x^2`: rotation-vector rate to body angular rate.
+/// `k1 = (1 - cos x) / x^2`, `k2 = (x - sin x) / x^3`.
+fn right_jacobian<T: Real>(v: Vec3<T>) -> Mat3<T> {
+    let x = v.length();
+    let x2 = x * x;
+    let (k1, k2) = if small(x) {
+        (
+            poly(x2, [0.5, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40320.0]),
+            poly(x2, [1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0]),
+        )
+    } else {
+        let h = (x * T::HALF).sin();
+        (T::TWO * h * h / x2, (x - x.sin()) / (x2 * x))
+    };
+    let k = Mat3::skew(v);
+    Mat3::IDENTITY - k * k1 + (k * k) * k2
+}
+
+/// `J_r^-1(v) = I + [v]x / 2 + k [v]x^2`, `k = (1 - (x/2) cot(x/2)) / x^2`.
+fn right_jacobian_inv<T: Real>(v: Vec3<T>) -> Mat3<T> {
+    let x = v.length();
+    let x2 = x * x;
+    let k = if small(x) {
+        poly(x2, [1.0 / 12.0, 1.0 / 720.0, 1.0 / 30240.0, 1.0 / 1209600.0])
+    } else {
+        let h = x * T::HALF;
+        (T::ONE - h * h.cos() / h.sin()) / x2
+    };
+    let s = Mat3::skew(v);
+    Mat3::IDENTITY + s * T::HALF + (s * s) * k
+}
+
+/// The quadratic term of the body angular acceleration of `exp(theta)`:
+/// `alpha = J_r(theta) theta'' + N(theta, theta')` with
+/// `N = (th . th') (n1 (th x th') + n2 (th x (th x th'))) + k2 (th' x (th x th'))`,
+/// `n1 = (2 - 2 cos x - x sin x) / x^4`, `n2 = (3 sin x - x cos x - 2x) / x^5`.
+fn accel_term<T: Real>(th: Vec3<T>, dth: Vec3<T>) -> Vec3<T> {
+    let x = th.length();
+    let x2 = x * x;
+    let (n1, n2, k2) = if small(x) {
+        (
+            poly(x2, [1.0 / 12.0, -1.0 / 180.0, 1.0 / 6720.0, -1.0 / 453600.0]),
+            poly(x2, [-1.0 / 60.0, 1.0 / 1260.0, -1.0 / 60480.0, 1.0 / 4989600.0]),
+            poly(x2, [1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0]),
+        )
+    } else {
+        let (s, c) = x.sin_cos();
+        (
+            (T::TWO - T::TWO * c - x * s) / (x2 * x2),
+            (T::from_f64(3.0) * s - x * c - T::TWO * x) / (x2 * x2 * x),
+            (x - s) / (x2 * x),
+        )
+    };
+    let dp = th.dot(dth);
+    let cp = th.cross(dth);
+    (cp * n1 + th.cross(cp) * n2) * dp + dth.cross(cp) * k2
+}
+
+impl<T: Real> RotationSpline<T> {
+    /// Fits the spline to the keyframes.
+    ///
+    /// # Errors
+    /// [`Error::Singular`] if the linear system for the knot rates is singular (it is not for
+    /// any keyframes we know of; the check guards against overflow on absurd time spacing).
+    pub fn new(track: KeyframeTrack<T>) -> Result<Self, Error> {
+        let q = track.rotations();
+        let times = track.times();
+        let n = q.len();
+        if n == 1 {
+            return Ok(Self {
+                track,
+                coeffs: Vec::new(),
+            });
+        }
+        let m = n - 1;
+        let dt: Vec<T> = (0..m).map(|k| times[k + 1] - times[k]).collect();
+        let th: Vec<Vec3<T>> = (0..m)
+            .map(|k| RotationVector::from_quat(q[k].conjugate() * q[k + 1]).r)
+            .collect();
+        // rates[k]: the angular rate at the *end* of segment k (knot k + 1); the first knot's
+        // rate is fixed separately.
+        let mut rates: Vec<Vec3<T>> = (0..m).map(|k| th[k] / dt[k]).collect();
+        let first = rates[0];
+        let jinv: Vec<Mat3<T>> = th.iter().map(|&v| right_jacobian_inv(v)).collect();
+        if n > 2 {
+            let jr: Vec<Mat3<T>> = th.iter().map(|&v| right_jacobian(v)).collect();
+            let unknowns = n - 2;
+            let six = T::from_f64(6.0);
+            let four = T::from_f64(4.0);
+            let mut b0: Vec<Vec3<T>> = (0..unknowns)
+                .map(|j| th[j] * (six / (dt[j] * dt[j])) + th[j + 1] * (six / (dt[j + 1] * dt[j + 1])))
+                .collect();
+            b0[0] -= (jr[0] * first) * (T::TWO / dt[0]);
+            let last = rates[m - 1];
+            b0[unknowns - 1] -= (jinv[m - 1] * last) * (T::TWO / dt[m - 1]);
+            let diag: Vec<T> = (0..unknowns)
+                .map(|j| four * (T::ONE / dt[j] + T::ONE / dt[j + 1]))
+                .collect();
+            // Row j: sub-diagonal 2 J_r(th_j) / dt_j (j >= 1), super-diagonal
+            // 2 J_r^-1(th_j+1) / dt_j+1 (j + 1 < unknowns).
+            let sub: Vec<Mat3<T>> = (0..unknowns).map(|j| jr[j] * (T::TWO / dt[j])).collect();
+            let sup: Vec<Mat3<T>> = (0..unknowns)
+                .map(|j| jinv[j + 1] * (T::TWO / dt[j + 1]))
+                .collect();
+            for _ in 0..MAX_ITER {
+                let b: Vec<Vec3<T>> = (0..unknowns)
+                    .map(|j| b0[j] - accel_term(th[j], jinv[j] * rates[j]))
+                    .collect();
+                let x = solve_block_tridiagonal(&sub, &diag, &sup, &b)?;
+                let mut converged = true;
+                for j in 0..unknowns {
+                    let d = (x[j] - rates[j]).abs();
+                    let lim = (x[j].abs() + Vec3::splat(T::ONE)) * T::from_f64(TOL);
+                    if !(d.x < lim.x && d.y < lim.y && d.z < lim.z) {
+                        converged = false;
+                    }
+                    rates[j] = x[j];
+                }
+                if converged {
+                    break;
+                }
+            }
+        }
+        let coeffs = (0..m)
+            .map(|k| {
+                let start = if k == 0 { first } else { rates[k - 1] };
+                let end_dot = jinv[k] * rates[k];
+                let h = dt[k];
+                let three = T::from_f64(3.0);
+                let c0 = (th[k] * -T::TWO + start * h + end_dot * h) / (h * h * h);
+                let c1 = (th[k] * three - start * (T::TWO * h) - end_dot * h) / (h * h);
+                [c0, c1, start]
+            })
+            .collect();
+        Ok(Self { track, coeffs })
+    }
+
+    /// The keyframes.
+    #[inline]
+    pub fn track(&self) -> &KeyframeTrack<T> {
+        &self.track
+    }
+
+    /// The rotation at time `t` (exactly the keyframe at a key time, up to rounding).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] outside the keys' times, [`Error::NonFinite`] for a non-finite `t`.
+    pub fn eval(&self, t: T) -> Result<Quat<T>, Error> {
+        Ok(self.motion(t)?.rotation)
+    }
+
+    /// The rotation with its angular velocity and acceleration at time `t` (analytic:
+    /// `omega_body = J_r(theta) theta'`, `alpha_body = J_r(theta) theta'' + N(theta, theta')`).
+    ///
+    /// # Errors
+    /// As [`eval`](Self::eval).
+    pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
+        let (i, _) = self.track.segment(t)?;
+        if self.track.len() == 1 {
+            return Ok(Motion::at_rest(self.track.rotations()[0]));
+        }
+        let s = t - self.track.times()[i];
+        let [c0, c1, c2] = self.coeffs[i];
+        let three = T::from_f64(3.0);
+        let th = ((c0 * s + c1) * s + c2) * s;
+        let dth = (c0 * (three * s) + c1 * T::TWO) * s + c2;
+        let ddth = c0 * (T::from_f64(6.0) * s) + c1 * T::TWO;
+        let q = self.track.rotations()[i] * RotationVector::new(th).to_quat();
+        let jr = right_jacobian(th);
+        let wb = jr * dth;
+        let ab = jr * ddth + accel_term(th, dth);
+        Ok(Motion::from_body_per_u(q, wb, ab, T::ONE))
+    }
+}
+
+/// Solves the block-tridiagonal system `sub_j x_j-1 + diag_j x_j + sup_j x_j+1 = b_j` (3x3
+/// blocks, scalar diagonal blocks) by block Gaussian elimination without pivoting (the block
+/// Thomas algorithm); `sub[0]` and `sup[last]` are ignored.
+fn solve_block_tridiagonal<T: Real>(
+    sub: &[Mat3<T>],
+    diag: &[T],
+    sup: &[Mat3<T>],
+    b: &[Vec3<T>],
+) -> Result<Vec<Vec3<T>>, Error> {
+    let n = b.len();
+    let mut c: Vec<Mat3<T>> = Vec::with_capacity(n);
+    let mut d: Vec<Vec3<T>> = Vec::with_capacity(n);
+    for j in 0..n {
+        let mut pivot = Mat3::from_diagonal(Vec3::splat(diag[j]));
+        let mut rhs = b[j];
+        if j > 0 {
+            pivot = pivot - sub[j] * c[j - 1];
+            rhs -= sub[j] * d[j - 1];
+        }
+        let inv = pivot.inverse()?;
+        c.push(if j + 1 < n { inv * sup[j] } else { Mat3::ZERO });
+        d.push(inv * rhs);
+    }
+    let mut x = d;
+    for j in (0..n.saturating_sub(1)).rev() {
+        let next = x[j + 1];
+        x[j] -= c[j] * next;
+    }
+    Ok(x)
+}
