@@ -61,7 +61,11 @@ fn basis<T: Real>(u: T) -> [[T; 3]; 3] {
         (three + six * u - six * u2) / six,
         three * u2 / six,
     ];
-    let dd = [(six * u - six) / six, (six - T::from_f64(12.0) * u) / six, u];
+    let dd = [
+        (six * u - six) / six,
+        (six - T::from_f64(12.0) * u) / six,
+        u,
+    ];
     [b, d, dd]
 }
 
@@ -73,7 +77,11 @@ impl<T: Real> CumulativeBSpline<T> {
         let log = |a: Quat<T>, b: Quat<T>| RotationVector::from_quat(a.conjugate() * b).r;
         let exp = |r: Vec3<T>| RotationVector::new(r).to_quat();
         let mut ctrl = Vec::with_capacity(n + 2);
-        let first = if n > 1 { q[0] * exp(-log(q[0], q[1])) } else { q[0] };
+        let first = if n > 1 {
+            q[0] * exp(-log(q[0], q[1]))
+        } else {
+            q[0]
+        };
         let last = if n > 1 {
             q[n - 1] * exp(log(q[n - 2], q[n - 1]))
         } else {

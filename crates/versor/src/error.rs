@@ -55,6 +55,15 @@ pub enum Error {
         /// The last key time.
         end: f64,
     },
+    /// An estimate (a mean of rotations, an alignment of vectors) was given no input.
+    EmptyInput,
+    /// Weight `index` is negative (weights must be zero or positive).
+    NegativeWeight {
+        /// The index of the first negative weight.
+        index: usize,
+    },
+    /// Every weight is zero, so the weighted estimate is undefined.
+    ZeroWeights,
 }
 
 impl fmt::Display for Error {
@@ -94,6 +103,9 @@ impl fmt::Display for Error {
                     "time {t} is outside the keyframes' range [{start}, {end}]"
                 )
             }
+            Error::EmptyInput => f.write_str("no input to estimate from"),
+            Error::NegativeWeight { index } => write!(f, "weight {index} is negative"),
+            Error::ZeroWeights => f.write_str("all weights are zero"),
         }
     }
 }

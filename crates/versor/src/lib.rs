@@ -86,11 +86,18 @@ compile_error!("versor needs either the `std` feature (default) or the `libm` fe
 
 mod affine;
 mod axis_angle;
+#[cfg(feature = "alloc")]
+mod bezier;
+#[cfg(feature = "alloc")]
+mod bspline;
 mod eigen;
 mod error;
 mod euler;
+mod integrate;
 mod mat3;
 mod mat4;
+mod motion;
+mod numdiff;
 mod quat;
 mod real;
 mod rotation;
@@ -98,37 +105,30 @@ mod rotvec;
 mod shear;
 mod slerp;
 #[cfg(feature = "alloc")]
-mod track;
-#[cfg(feature = "alloc")]
-mod bezier;
-#[cfg(feature = "alloc")]
-mod bspline;
-mod integrate;
-mod motion;
-mod numdiff;
-#[cfg(feature = "alloc")]
 mod spline;
 #[cfg(feature = "alloc")]
 mod squad;
+#[cfg(feature = "alloc")]
+mod track;
 mod vec3;
 mod vec4;
 
 pub use affine::{Affine3, Decomposition};
 pub use axis_angle::AxisAngle;
+#[cfg(feature = "alloc")]
+pub use bezier::BezierSpline;
+#[cfg(feature = "alloc")]
+pub use bspline::CumulativeBSpline;
 pub use error::Error;
 pub use euler::{Axis, EulerAngles, EulerConvention, Frame};
 pub use mat3::Mat3;
 pub use mat4::Mat4;
+pub use motion::Motion;
 pub use quat::Quat;
 pub use real::Real;
 pub use rotation::RotationMatrix;
 pub use rotvec::RotationVector;
 pub use shear::Shear;
-#[cfg(feature = "alloc")]
-pub use bezier::BezierSpline;
-#[cfg(feature = "alloc")]
-pub use bspline::CumulativeBSpline;
-pub use motion::Motion;
 #[cfg(feature = "alloc")]
 pub use spline::RotationSpline;
 #[cfg(feature = "alloc")]

@@ -12,9 +12,12 @@ use crate::{Error, KeyframeTrack, Mat3, Motion, Quat, Real, RotationVector, Vec3
 const SERIES_BELOW: f64 = 0.1;
 
 /// Largest number of fixed-point iterations for the angular rates at the knots, and their
-/// relative tolerance: scipy's `MAX_ITER = 10`, `TOL = 1e-9`.
-const MAX_ITER: usize = 10;
-const TOL: f64 = 1e-9;
+/// relative tolerance. scipy stops after `MAX_ITER = 10` passes at `TOL = 1e-9`; on keyframes
+/// with large turns that is before convergence, and its angular acceleration then jumps at the
+/// knots (by 0.046 rad/s^2 on a track in our tests). We iterate on to a tighter tolerance, so
+/// the result is C2 to rounding, and equal to scipy's wherever scipy's iteration converged.
+const MAX_ITER: usize = 200;
+const TOL: f64 = 1e-13;
 
 /// An interpolating C2 spline through keyframes: continuous angular velocity *and* angular
 /// acceleration, built exactly as scipy's `RotationSpline` (scipy 1.17,
@@ -33,7 +36,10 @@ const TOL: f64 = 1e-9;
 /// ```
 ///
 /// (`N` the quadratic term of the angular acceleration), by scipy's fixed-point iteration
-/// (at most 10 passes, relative tolerance 1e-9) and a block Thomas elimination. The end rates
+/// (with a linear solve by block Thomas elimination per pass), run to convergence: up to 200
+/// passes to a relative change of 1e-13, where scipy stops after 10 passes at 1e-9 and, on
+/// keyframes with large turns, leaves the acceleration discontinuous at the knots.
+/// [`converged`](Self::converged) reports whether the iteration converged. The end rates
 /// are fixed to the average rates of the first and last segments, as scipy does. Two keys give
 /// slerp.
 ///
@@ -51,6 +57,9 @@ pub struct RotationSpline<T> {
     track: KeyframeTrack<T>,
     /// Per segment: `theta(s) = c[0] s^3 + c[1] s^2 + c[2] s`.
     coeffs: Vec<[Vec3<T>; 3]>,
+    /// Fixed-point passes used, and whether they converged.
+    iterations: usize,
+    converged: bool,
 }
 
 /// `x^2`-series or closed form, by the threshold.
@@ -85,7 +94,10 @@ fn right_jacobian_inv<T: Real>(v: Vec3<T>) -> Mat3<T> {
     let x = v.length();
     let x2 = x * x;
     let k = if small(x) {
-        poly(x2, [1.0 / 12.0, 1.0 / 720.0, 1.0 / 30240.0, 1.0 / 1209600.0])
+        poly(
+            x2,
+            [1.0 / 12.0, 1.0 / 720.0, 1.0 / 30240.0, 1.0 / 1209600.0],
+        )
     } else {
         let h = x * T::HALF;
         (T::ONE - h * h.cos() / h.sin()) / x2
@@ -103,8 +115,14 @@ fn accel_term<T: Real>(th: Vec3<T>, dth: Vec3<T>) -> Vec3<T> {
     let x2 = x * x;
     let (n1, n2, k2) = if small(x) {
         (
-            poly(x2, [1.0 / 12.0, -1.0 / 180.0, 1.0 / 6720.0, -1.0 / 453600.0]),
-            poly(x2, [-1.0 / 60.0, 1.0 / 1260.0, -1.0 / 60480.0, 1.0 / 4989600.0]),
+            poly(
+                x2,
+                [1.0 / 12.0, -1.0 / 180.0, 1.0 / 6720.0, -1.0 / 453600.0],
+            ),
+            poly(
+                x2,
+                [-1.0 / 60.0, 1.0 / 1260.0, -1.0 / 60480.0, 1.0 / 4989600.0],
+            ),
             poly(x2, [1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0]),
         )
     } else {
@@ -134,6 +152,8 @@ impl<T: Real> RotationSpline<T> {
             return Ok(Self {
                 track,
                 coeffs: Vec::new(),
+                iterations: 0,
+                converged: true,
             });
         }
         let m = n - 1;
@@ -146,13 +166,18 @@ impl<T: Real> RotationSpline<T> {
         let mut rates: Vec<Vec3<T>> = (0..m).map(|k| th[k] / dt[k]).collect();
         let first = rates[0];
         let jinv: Vec<Mat3<T>> = th.iter().map(|&v| right_jacobian_inv(v)).collect();
+        let mut iterations = 0;
+        let mut converged = true;
         if n > 2 {
+            converged = false;
             let jr: Vec<Mat3<T>> = th.iter().map(|&v| right_jacobian(v)).collect();
             let unknowns = n - 2;
             let six = T::from_f64(6.0);
             let four = T::from_f64(4.0);
             let mut b0: Vec<Vec3<T>> = (0..unknowns)
-                .map(|j| th[j] * (six / (dt[j] * dt[j])) + th[j + 1] * (six / (dt[j + 1] * dt[j + 1])))
+                .map(|j| {
+                    th[j] * (six / (dt[j] * dt[j])) + th[j + 1] * (six / (dt[j + 1] * dt[j + 1]))
+                })
                 .collect();
             b0[0] -= (jr[0] * first) * (T::TWO / dt[0]);
             let last = rates[m - 1];
@@ -167,20 +192,24 @@ impl<T: Real> RotationSpline<T> {
                 .map(|j| jinv[j + 1] * (T::TWO / dt[j + 1]))
                 .collect();
             for _ in 0..MAX_ITER {
+                iterations += 1;
                 let b: Vec<Vec3<T>> = (0..unknowns)
                     .map(|j| b0[j] - accel_term(th[j], jinv[j] * rates[j]))
                     .collect();
                 let x = solve_block_tridiagonal(&sub, &diag, &sup, &b)?;
-                let mut converged = true;
+                // The relative tolerance cannot be finer than the precision.
+                let rel = T::from_f64(TOL).max(T::EPSILON * T::from_f64(64.0));
+                let mut done = true;
                 for j in 0..unknowns {
                     let d = (x[j] - rates[j]).abs();
-                    let lim = (x[j].abs() + Vec3::splat(T::ONE)) * T::from_f64(TOL);
-                    if !(d.x < lim.x && d.y < lim.y && d.z < lim.z) {
-                        converged = false;
+                    let lim = (x[j].abs() + Vec3::splat(T::ONE)) * rel;
+                    if !(d.x <= lim.x && d.y <= lim.y && d.z <= lim.z) {
+                        done = false;
                     }
                     rates[j] = x[j];
                 }
-                if converged {
+                if done {
+                    converged = true;
                     break;
                 }
             }
@@ -196,7 +225,25 @@ impl<T: Real> RotationSpline<T> {
                 [c0, c1, start]
             })
             .collect();
-        Ok(Self { track, coeffs })
+        Ok(Self {
+            track,
+            coeffs,
+            iterations,
+            converged,
+        })
+    }
+
+    /// Whether the fixed-point iteration for the knot rates converged (within 200 passes); if
+    /// not, the angular acceleration may jump slightly at the knots. Always true for two keys.
+    #[inline]
+    pub fn converged(&self) -> bool {
+        self.converged
+    }
+
+    /// How many fixed-point passes the fit took (0 for one or two keys).
+    #[inline]
+    pub fn iterations(&self) -> usize {
+        self.iterations
     }
 
     /// The keyframes.

@@ -1,8 +1,9 @@
 """Reference vectors for keyframe interpolation, made with scipy's Slerp and RotationSpline.
 
 Source: scipy.spatial.transform.Slerp and RotationSpline (scipy 1.17.0, numpy 2.x), an
-implementation independent of versor. Writes `interp_slerp.txt` and `interp_spline.txt` in this
-folder. Rerun with `python3 gen_interpolation.py` (deterministic: fixed seed).
+implementation independent of versor. Writes `interp_slerp.txt`, `interp_spline.txt` and `interp_spline_converged.txt` in this
+folder (`interp_spline.txt` with scipy's defaults, `interp_spline_converged.txt` with its
+fixed-point iteration run to convergence: MAX_ITER = 200, TOL = 1e-13). Rerun with `python3 gen_interpolation.py` (deterministic: fixed seed).
 
 Keyframes: several tracks with uneven, strictly increasing times; random rotations, plus a
 track with large steps (near half turns between neighbours) and one with tiny steps.
@@ -55,7 +56,7 @@ def fmt(v):
     return " ".join(repr(float(x)) for x in v)
 
 
-def write(name, with_rates):
+def write(name, with_rates, converged=False):
     header = [
         f"# generator: gen_interpolation.py",
         f"# scipy: {scipy.__version__}",
@@ -71,6 +72,12 @@ def write(name, with_rates):
         samples = np.concatenate([times, np.linspace(times[0], times[-1], 23)[1:-1]])
         samples.sort()
         if with_rates:
+            if converged:
+                # scipy stops its fixed-point iteration after 10 passes at 1e-9; let it run to
+                # convergence for the reference that checks versor's converged spline.
+                RotationSpline.MAX_ITER, RotationSpline.TOL = 200, 1e-13
+            else:
+                RotationSpline.MAX_ITER, RotationSpline.TOL = 10, 1e-9
             spline = RotationSpline(times, rots)
             qs = spline(samples).as_quat()
             w = spline(samples, 1)
@@ -87,3 +94,4 @@ def write(name, with_rates):
 
 write("interp_slerp.txt", with_rates=False)
 write("interp_spline.txt", with_rates=True)
+write("interp_spline_converged.txt", with_rates=True, converged=True)
