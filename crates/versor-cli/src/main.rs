@@ -121,7 +121,8 @@ enum Command {
         nearest: bool,
     },
     /// Interpolate keyframes `time x y z w` from standard input (strictly increasing times) at
-    /// the requested times; prints `time x y z w` per requested time.
+    /// the requested times; prints `time x y z w` per requested time (plus `wx wy wz`, the
+    /// world-frame angular velocity, with --velocity).
     #[command(allow_negative_numbers = true)]
     Interpolate {
         /// The interpolation method.
@@ -130,6 +131,9 @@ enum Command {
         /// The times, comma-separated: T1,T2,...
         #[arg(long, required = true)]
         at: String,
+        /// Append the world-frame angular velocity `wx wy wz` (radians per unit of time).
+        #[arg(long)]
+        velocity: bool,
     },
 }
 
@@ -203,9 +207,13 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
                 .map_err(|e| Failure::Input(e.at(Location::Args)))?;
             apply::apply(what, &values, Options { degrees, nearest }, stdin, out)
         }
-        Command::Interpolate { method, at } => {
+        Command::Interpolate {
+            method,
+            at,
+            velocity,
+        } => {
             let times = interpolate::parse_times(&at)?;
-            interpolate::interpolate(method, &times, stdin, out)
+            interpolate::interpolate(method, &times, velocity, stdin, out)
         }
     }
 }
@@ -219,10 +227,14 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            // One line: clap's first line, which names the problem.
+            // One line: clap's first line, which names the problem, with the list of possible
+            // values if clap gave one.
             let text = e.to_string();
             let first = text.lines().next().unwrap_or("error: bad arguments");
-            eprintln!("{first}");
+            match text.lines().find(|l| l.trim_start().starts_with("[possible values")) {
+                Some(values) => eprintln!("{first} {}", values.trim()),
+                None => eprintln!("{first}"),
+            }
             return ExitCode::from(2);
         }
     };
