@@ -2,7 +2,7 @@
 //!
 //! The accuracy report (`ACCURACY.md` at the repository root) is written by
 //! `cargo run --release -p versor-bench --bin accuracy`; its pieces live here:
-//! double-double arithmetic ([`dd`]), reference rotations ([`reference`]), the seeded
+//! double-double arithmetic ([`dd`]), reference rotations ([`reference`](mod@reference)), the seeded
 //! generator ([`rng`]), the input sets ([`inputs`]), the libraries behind one interface
 //! ([`libraries`]), the measurement ([`accuracy`]) and the Markdown ([`report`]).
 
