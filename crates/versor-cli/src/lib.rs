@@ -15,5 +15,6 @@ pub mod error;
 pub mod interpolate;
 pub mod lines;
 pub mod numbers;
+pub mod plot;
 pub mod rep;
 pub mod show;

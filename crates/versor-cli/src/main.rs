@@ -7,7 +7,8 @@ use clap::{Parser, Subcommand};
 use versor_cli::error::{Failure, Location};
 use versor_cli::interpolate::Method;
 use versor_cli::rep::{Options, Rep};
-use versor_cli::{apply, compose, convert, interpolate, show};
+use versor_cli::plot::PlotMethod;
+use versor_cli::{apply, compose, convert, interpolate, plot, show};
 
 /// See one rotation in every representation, and convert streams of them.
 ///
@@ -135,6 +136,31 @@ enum Command {
         #[arg(long)]
         velocity: bool,
     },
+    /// Draw pictures (SVG or PNG, by the output file's extension).
+    Plot {
+        #[command(subcommand)]
+        what: PlotCommand,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum PlotCommand {
+    /// For keyframes `time x y z w` on standard input: the path each method traces with a
+    /// body axis on the unit sphere, and each method's angular speed over time, side by side.
+    Interpolate {
+        /// The output file: FILE.svg or FILE.png.
+        #[arg(short, long)]
+        output: std::path::PathBuf,
+        /// The methods to compare (default: all, and naive Euler-angle interpolation).
+        #[arg(long, value_enum, value_delimiter = ',')]
+        methods: Vec<PlotMethod>,
+        /// The body axis whose path is drawn.
+        #[arg(long, default_value = "x", value_parser = ["x", "y", "z"])]
+        axis: String,
+        /// Samples per curve.
+        #[arg(long, default_value_t = 400)]
+        samples: usize,
+    },
 }
 
 fn rep(s: &str) -> Result<Rep, Failure> {
@@ -214,6 +240,28 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
         } => {
             let times = interpolate::parse_times(&at)?;
             interpolate::interpolate(method, &times, velocity, stdin, out)
+        }
+        Command::Plot {
+            what:
+                PlotCommand::Interpolate {
+                    output,
+                    methods,
+                    axis,
+                    samples,
+                },
+        } => {
+            let track = interpolate::read_keyframes(stdin)?;
+            let methods = if methods.is_empty() {
+                PlotMethod::ALL.to_vec()
+            } else {
+                methods
+            };
+            let axis = match axis.as_str() {
+                "y" => 1,
+                "z" => 2,
+                _ => 0,
+            };
+            plot::plot_interpolation(&track, &methods, axis, samples, &output)
         }
     }
 }
