@@ -85,7 +85,10 @@ pub fn read_keyframes<R: BufRead>(input: R) -> Result<KeyframeTrack<f64>, Failur
             return Ok(());
         }
         if v.len() != 5 {
-            return Err(line_error(n, format!("expected 5 numbers (time x y z w), got {}", v.len())));
+            return Err(line_error(
+                n,
+                format!("expected 5 numbers (time x y z w), got {}", v.len()),
+            ));
         }
         let q = Quat::new(v[1], v[2], v[3], v[4]);
         if q.try_normalize().is_err() {
@@ -95,7 +98,10 @@ pub fn read_keyframes<R: BufRead>(input: R) -> Result<KeyframeTrack<f64>, Failur
             if v[0] <= prev {
                 return Err(line_error(
                     n,
-                    format!("time {} is not after the previous keyframe's time {prev}", v[0]),
+                    format!(
+                        "time {} is not after the previous keyframe's time {prev}",
+                        v[0]
+                    ),
                 ));
             }
         }

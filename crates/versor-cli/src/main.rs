@@ -6,8 +6,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use versor_cli::error::{Failure, Location};
 use versor_cli::interpolate::Method;
-use versor_cli::rep::{Options, Rep};
 use versor_cli::plot::PlotMethod;
+use versor_cli::rep::{Options, Rep};
 use versor_cli::{apply, compose, convert, interpolate, plot, show};
 
 /// See one rotation in every representation, and convert streams of them.
@@ -279,7 +279,10 @@ fn main() -> ExitCode {
             // values if clap gave one.
             let text = e.to_string();
             let first = text.lines().next().unwrap_or("error: bad arguments");
-            match text.lines().find(|l| l.trim_start().starts_with("[possible values")) {
+            match text
+                .lines()
+                .find(|l| l.trim_start().starts_with("[possible values"))
+            {
                 Some(values) => eprintln!("{first} {}", values.trim()),
                 None => eprintln!("{first}"),
             }

@@ -82,12 +82,21 @@ fn euler_lerp(track: &KeyframeTrack<f64>, t: f64) -> Quat<f64> {
     if r.len() == 1 {
         return r[0];
     }
-    r[i].to_euler(conv).lerp(&r[i + 1].to_euler(conv), u).to_quat()
+    r[i].to_euler(conv)
+        .lerp(&r[i + 1].to_euler(conv), u)
+        .to_quat()
 }
 
-fn sample(track: &KeyframeTrack<f64>, method: PlotMethod, axis: Vec3<f64>, n: usize) -> Result<Trace, Failure> {
+fn sample(
+    track: &KeyframeTrack<f64>,
+    method: PlotMethod,
+    axis: Vec3<f64>,
+    n: usize,
+) -> Result<Trace, Failure> {
     let (t0, t1) = (track.start(), track.end());
-    let times: Vec<f64> = (0..n).map(|k| t0 + (t1 - t0) * k as f64 / (n - 1) as f64).collect();
+    let times: Vec<f64> = (0..n)
+        .map(|k| t0 + (t1 - t0) * k as f64 / (n - 1) as f64)
+        .collect();
     let mut points = Vec::with_capacity(n);
     let mut speed = Vec::with_capacity(n);
     let curve = match method {
@@ -168,7 +177,9 @@ where
             let lat = -std::f64::consts::FRAC_PI_2 + j as f64 * std::f64::consts::PI / 60.0;
             (lat.cos() * lon.cos(), lat.sin(), lat.cos() * lon.sin())
         });
-        sphere.draw_series(LineSeries::new(meridian, &grey)).map_err(e)?;
+        sphere
+            .draw_series(LineSeries::new(meridian, &grey))
+            .map_err(e)?;
     }
     for k in 1..6 {
         let lat = -std::f64::consts::FRAC_PI_2 + k as f64 * std::f64::consts::PI / 6.0;
@@ -176,13 +187,18 @@ where
             let lon = j as f64 * std::f64::consts::TAU / 120.0;
             (lat.cos() * lon.cos(), lat.sin(), lat.cos() * lon.sin())
         });
-        sphere.draw_series(LineSeries::new(parallel, &grey)).map_err(e)?;
+        sphere
+            .draw_series(LineSeries::new(parallel, &grey))
+            .map_err(e)?;
     }
     // One legend serves both panels (the speed panel's): the colours are the same.
     for tr in traces {
         let c = tr.method.color();
         sphere
-            .draw_series(LineSeries::new(tr.points.iter().copied(), c.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                tr.points.iter().copied(),
+                c.stroke_width(2),
+            ))
             .map_err(e)?;
     }
     sphere
@@ -198,7 +214,10 @@ where
         .max(1e-9)
         * 1.1;
     let mut speed = ChartBuilder::on(&right)
-        .caption("angular speed |omega| (rad per unit time)", ("sans-serif", 22))
+        .caption(
+            "angular speed |omega| (rad per unit time)",
+            ("sans-serif", 22),
+        )
         .margin(15)
         .x_label_area_size(40)
         .y_label_area_size(60)
@@ -265,8 +284,18 @@ pub fn plot_interpolation(
     // Both backends lay text out with the registered font.
     register_font();
     let result = match ext {
-        "svg" => draw(SVGBackend::new(out, size).into_drawing_area(), &traces, &keys, axis_name),
-        "png" => draw(BitMapBackend::new(out, size).into_drawing_area(), &traces, &keys, axis_name),
+        "svg" => draw(
+            SVGBackend::new(out, size).into_drawing_area(),
+            &traces,
+            &keys,
+            axis_name,
+        ),
+        "png" => draw(
+            BitMapBackend::new(out, size).into_drawing_area(),
+            &traces,
+            &keys,
+            axis_name,
+        ),
         _ => {
             return Err(CliError::args(format!(
                 "output file {:?} must end in .svg or .png",
