@@ -266,13 +266,41 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
     }
 }
 
+/// Whether `arg` is a group of numbers (split on spaces and commas, each parsing as an f64,
+/// `inf` and `NaN` included so that they reach the number parser and its error message).
+fn is_numbers(arg: &str) -> bool {
+    let mut parts = arg
+        .split(|c: char| c == ',' || c.is_ascii_whitespace())
+        .filter(|p| !p.is_empty())
+        .peekable();
+    parts.peek().is_some() && parts.all(|p| p.parse::<f64>().is_ok())
+}
+
+/// Command-line arguments with negative numbers protected from being read as flags: clap's
+/// own negative-number detection misses exponents (`-4.9e-8`), `-inf` and quoted groups
+/// (`"-0.2 0.5 -0.3 0.7"`), so any argument that starts with `-` and is all numbers gets a
+/// leading space, which the number parser ignores.
+fn protected_args() -> Vec<std::ffi::OsString> {
+    std::env::args_os()
+        .map(|a| match a.to_str() {
+            Some(s) if s.starts_with('-') && is_numbers(s) => format!(" {s}").into(),
+            _ => a,
+        })
+        .collect()
+}
+
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::try_parse_from(protected_args()) {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
             // --help and --version.
             print!("{e}");
             return ExitCode::SUCCESS;
+        }
+        Err(e) if e.kind() == clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            // `versor` alone: the usage, on standard error.
+            eprint!("{}", e.render());
+            return ExitCode::from(2);
         }
         Err(e) => {
             // One line: clap's first line, which names the problem, with the list of possible
@@ -316,6 +344,22 @@ mod tests {
     fn cli_definition_is_consistent() {
         use clap::CommandFactory;
         Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn negative_numbers_are_recognised() {
+        for s in [
+            "-4.999999999999998e-8",
+            "-inf",
+            "-0.2 0.5 -0.3 0.7",
+            "-0.2,0.5,-0.3,0.7",
+            "-1",
+        ] {
+            assert!(is_numbers(s), "{s}");
+        }
+        for s in ["--degrees", "-o", "-", "--", "-x1", ""] {
+            assert!(!is_numbers(s), "{s}");
+        }
     }
 
     #[test]

@@ -50,8 +50,15 @@ pub fn show<W: Write>(
     let mut numbers = Vec::new();
     parse_numbers(&values.join(" "), &mut numbers)?;
     let q = rep.read(&numbers, opts)?;
-    let s = collect(q, opts);
+    let mut s = collect(q, opts);
     if as_json {
+        // JSON writes -0.0 as "-0.0"; print zeros as the table does.
+        let clean = |v: &mut Vec<f64>| v.iter_mut().for_each(|x| *x += 0.0);
+        clean(&mut s.quat);
+        clean(&mut s.matrix);
+        clean(&mut s.rotvec);
+        clean(&mut s.axis_angle);
+        s.euler.iter_mut().for_each(|(_, a, _)| clean(a));
         let euler: Vec<_> = s
             .euler
             .iter()

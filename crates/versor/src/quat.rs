@@ -159,7 +159,8 @@ impl<T: Real> Quat<T> {
         if m == T::ZERO || !m.is_finite() {
             return if self.is_nan() { T::NAN } else { m };
         }
-        m * (self * (T::ONE / m)).length_squared().sqrt()
+        let q = Self::new(self.x / m, self.y / m, self.z / m, self.w / m);
+        m * q.length_squared().sqrt()
     }
 
     /// The four-dimensional dot product `x1 x2 + y1 y2 + z1 z2 + w1 w2`. For unit quaternions it
@@ -212,11 +213,18 @@ impl<T: Real> Quat<T> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
-        let n = self.length();
-        if n == T::ZERO {
+        let s = self.length_squared();
+        if s.is_finite() && s >= T::MIN_POSITIVE {
+            return Ok(self * (T::ONE / s.sqrt()));
+        }
+        // Tiny (subnormal) or huge: scale by the largest coefficient first, dividing rather
+        // than multiplying by a reciprocal that would overflow.
+        let m = self.max_abs_element();
+        if m == T::ZERO {
             return Err(Error::ZeroNorm);
         }
-        Ok(self * (T::ONE / n))
+        let q = Self::new(self.x / m, self.y / m, self.z / m, self.w / m);
+        Ok(q * (T::ONE / q.length_squared().sqrt()))
     }
 
     /// The unit quaternion `q / |q|`, or all-NaN for a zero or non-finite input (documented so it
@@ -538,6 +546,23 @@ mod tests {
         assert!(p.max_abs_diff(Quat::IDENTITY) < 4.0 * f64::EPSILON, "{p:?}");
         let tiny = Quat::new(1e-300, 0.0, 0.0, 1e-300f64).inverse().unwrap();
         assert!(tiny.is_finite());
+    }
+
+    #[test]
+    fn normalize_tiny_and_huge() {
+        let t = Quat::new(0.0, 0.0, 1e-320, 0.0f64).try_normalize().unwrap();
+        assert_eq!(t, Quat::new(0.0, 0.0, 1.0, 0.0));
+        let h = Quat::new(1e308, 1e308, 1e308, 1e308f64)
+            .try_normalize()
+            .unwrap();
+        assert!(
+            h.max_abs_diff(Quat::new(0.5, 0.5, 0.5, 0.5)) < 1e-16,
+            "{h:?}"
+        );
+        let f = Quat::new(3e38, -3e38, 0.0, 1e-45f32)
+            .try_normalize()
+            .unwrap();
+        assert!((f.length() - 1.0).abs() < 1e-6, "{f:?}");
     }
 
     #[test]

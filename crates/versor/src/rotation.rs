@@ -127,7 +127,8 @@ impl<T: Real> RotationMatrix<T> {
         if scale == T::ZERO {
             return Err(Error::ZeroNorm);
         }
-        let a = m * (T::ONE / scale);
+        // Divide (a reciprocal of a subnormal scale would overflow).
+        let a = Mat3::from_cols(m.cols[0] / scale, m.cols[1] / scale, m.cols[2] / scale);
         let g = |i, j| a.get(i, j);
         let k = [
             [
@@ -376,6 +377,9 @@ mod tests {
             assert!(r.as_mat3().orthonormality_error() < 1e-15, "{m:?}");
             assert!((r.as_mat3().determinant() - 1.0).abs() < 1e-15, "{m:?}");
         }
+        let tiny = Mat3::from_diagonal(Vec3::splat(1e-310f64));
+        let r = RotationMatrix::from_mat3_nearest(tiny).unwrap();
+        assert!(r.as_mat3().max_abs_diff(&Mat3::IDENTITY) < 1e-15, "{r:?}");
         let r = RotationMatrix::from_mat3_nearest(huge).unwrap();
         assert!(r.as_mat3().max_abs_diff(&Mat3::rotation_z(1.0)) < 1e-15);
         let r = RotationMatrix::from_mat3_nearest(rank2).unwrap();

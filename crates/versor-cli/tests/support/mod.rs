@@ -214,7 +214,10 @@ pub fn max_diff(a: &M3, b: &M3) -> f64 {
     let mut d: f64 = 0.0;
     for i in 0..3 {
         for j in 0..3 {
-            d = d.max((a[i][j] - b[i][j]).abs());
+            let e = (a[i][j] - b[i][j]).abs();
+            if e.is_nan() || e > d {
+                d = e; // NaN propagates
+            }
         }
     }
     d
@@ -230,11 +233,6 @@ pub fn det(a: &M3) -> f64 {
 /// `M v`.
 pub fn apply(m: &M3, v: [f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
-}
-
-/// The 9 numbers, row-major.
-pub fn flat(m: &M3) -> Vec<f64> {
-    m.iter().flatten().copied().collect()
 }
 
 /// The active rotation matrix of the Hamilton quaternion `x y z w` (normalized here).
