@@ -21,6 +21,7 @@ use crate::{Error, Mat3, Mat4, Real, RotationMatrix, Shear, Vec3};
 /// assert!(back.max_abs_diff(Vec3::new(1.0, 1.0, 1.0)) < 1e-15);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Affine3<T> {
     /// The linear part `A`.
     pub linear: Mat3<T>,

@@ -21,6 +21,7 @@ use crate::{Error, Real, Shear, Vec3};
 /// assert_eq!(m.determinant(), -3.0);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Mat3<T> {
     /// The three columns.
     pub cols: [Vec3<T>; 3],

@@ -24,6 +24,7 @@ use crate::{Error, Mat3, Real, Shear, Vec3, Vec4};
 /// assert_eq!(m.transform_vector(Vec3::new(1.0, 1.0, 1.0)), Vec3::new(2.0, 2.0, 2.0));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Mat4<T> {
     /// The four columns.
     pub cols: [Vec4<T>; 4],

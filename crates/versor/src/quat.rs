@@ -41,6 +41,7 @@ use crate::{Error, Mat3, Real, RotationMatrix, Vec3};
 /// the conversions) expect a unit quaternion and say what they do otherwise. Every rotation
 /// constructor returns a unit quaternion to within an ulp or two.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Quat<T> {
     /// The i coefficient (vector part x).
     pub x: T,

@@ -23,6 +23,7 @@ use crate::Real;
 /// assert_eq!(Mat3::from_shear(h) * Vec3::new(1.0, 2.0, 3.0), Vec3::new(2.0, 2.0, 3.0));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Shear<T> {
     /// `h_xy`: row x, column y (x' += h_xy y).
     pub xy: T,

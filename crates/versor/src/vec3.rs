@@ -22,6 +22,7 @@ use crate::{Error, Real};
 /// assert_eq!(Vec3::<f64>::X.cross(Vec3::Y), Vec3::Z);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Vec3<T> {
     /// The x coordinate.
     pub x: T,

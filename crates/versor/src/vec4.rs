@@ -17,6 +17,7 @@ use crate::{Error, Real, Vec3};
 /// assert_eq!(Vec4::new(2.0, 4.0, 6.0, 2.0).to_point(), Ok(Vec3::new(1.0, 2.0, 3.0)));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Vec4<T> {
     /// The x coordinate.
     pub x: T,
