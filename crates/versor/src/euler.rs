@@ -480,7 +480,14 @@ impl<T: Real> Quat<T> {
             (half_sum + half_diff, half_sum - half_diff)
         };
         // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
-        let third = if proper { third } else { third * e };
+        let third = if locked && !extrinsic {
+            // The user's third angle at lock: exactly +0, not the -0 the sign could make.
+            T::ZERO
+        } else if proper {
+            third
+        } else {
+            third * e
+        };
         let (first, third) = (first.wrap_angle(), third.wrap_angle());
         let angles = if extrinsic {
             [third, middle, first]

@@ -180,6 +180,7 @@ fn gimbal_lock_exact<T: Real>() {
                         "{conv} lock {lock} {first} {third}: {e:?}"
                     );
                     assert_eq!(e.angles[2], T::ZERO, "{conv}: third angle at exact lock");
+                    assert!(!e.angles[2].is_sign_negative(), "{conv}: +0, not -0");
                     let expected_mid = t::<T>(lock as f64) * T::FRAC_PI_2;
                     assert_eq!(e.angles[1], expected_mid, "{conv}");
                     assert!(e.angles[0].abs() <= T::PI);
