@@ -4,7 +4,7 @@
 
 use alloc::vec::Vec;
 
-use crate::numdiff::body_rates;
+use crate::numdiff::{eval_segments, motion_segments};
 use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector, Vec3};
 
 /// A C1 curve through every keyframe made of cubic spherical Bezier segments.
@@ -185,25 +185,15 @@ impl<T: Real> BezierSpline<T> {
     /// # Errors
     /// [`Error::OutOfRange`] outside the keys' times, [`Error::NonFinite`] for a non-finite `t`.
     pub fn eval(&self, t: T) -> Result<Quat<T>, Error> {
-        let (i, u) = self.track.segment(t)?;
-        if self.track.len() == 1 {
-            return Ok(self.track.rotations()[0]);
-        }
-        Ok(self.segment_eval(i, u))
+        eval_segments(&self.track, t, |i, u| self.segment_eval(i, u))
     }
 
-    /// The rotation with its angular velocity and acceleration at time `t` (numerical).
+    /// The rotation with its angular velocity and acceleration at time `t` (numerical; see the
+    /// type's docs).
     ///
     /// # Errors
     /// As [`eval`](Self::eval).
     pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
-        let (i, u) = self.track.segment(t)?;
-        if self.track.len() == 1 {
-            return Ok(Motion::at_rest(self.track.rotations()[0]));
-        }
-        let q = self.segment_eval(i, u);
-        let (w, a) = body_rates(|x| self.segment_eval(i, x), u);
-        let dt = self.track.times()[i + 1] - self.track.times()[i];
-        Ok(Motion::from_body_per_u(q, w, a, dt))
+        motion_segments(&self.track, t, |i, u| self.segment_eval(i, u))
     }
 }

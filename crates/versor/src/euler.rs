@@ -540,11 +540,8 @@ mod tests {
                 let e = q.to_euler(conv);
                 let back = e.to_quat();
                 assert!(back.eq_rotation(q, 1e-15), "{conv} {q:?} {e:?} {back:?}");
-                let [lo, hi] = if conv.is_proper() {
-                    [0.0, f64::PI]
-                } else {
-                    [-f64::FRAC_PI_2, f64::FRAC_PI_2]
-                };
+                // The middle angle ranges between the two lock values.
+                let [lo, hi] = conv.lock_angles::<f64>();
                 assert!(e.angles[1] >= lo && e.angles[1] <= hi, "{conv} {e:?}");
                 assert!(e.angles[0].abs() <= f64::PI && e.angles[2].abs() <= f64::PI);
             }

@@ -6,7 +6,7 @@
 //! `omega_b = 2 vec(q* q')` and `alpha_b = 2 vec(q* q'')` (the scalar part of `q'* q'` drops
 //! out of the vector part), where `'` is the derivative in the curve parameter.
 
-use crate::{Quat, Real, Vec3};
+use crate::{Error, KeyframeTrack, Motion, Quat, Real, Vec3};
 
 /// The curve parameter step: `eps^(1/6)` balances the O(h^4) truncation of the extrapolated
 /// second difference against its O(eps / h^2) rounding: about 2.5e-3 in f64 (errors near
@@ -39,4 +39,34 @@ pub(crate) fn body_rates<T: Real>(f: impl Fn(T) -> Quat<T>, u: T) -> (Vec3<T>, V
     let ddq = (s1 * four - s2) * (T::ONE / three);
     let c = q0.conjugate();
     ((c * dq).vector() * T::TWO, (c * ddq).vector() * T::TWO)
+}
+
+/// The rotation at time `t` of a curve defined per segment by `seg(i, u)` over `track`: the
+/// one keyframe of a one-key track, else `seg` at the segment and local parameter of `t`.
+pub(crate) fn eval_segments<T: Real>(
+    track: &KeyframeTrack<T>,
+    t: T,
+    seg: impl Fn(usize, T) -> Quat<T>,
+) -> Result<Quat<T>, Error> {
+    let (i, u) = track.segment(t)?;
+    if track.len() == 1 {
+        return Ok(track.rotations()[0]);
+    }
+    Ok(seg(i, u))
+}
+
+/// [`eval_segments`] with numerical derivatives ([`body_rates`]) in the segment's own
+/// parameter, converted to time.
+pub(crate) fn motion_segments<T: Real>(
+    track: &KeyframeTrack<T>,
+    t: T,
+    seg: impl Fn(usize, T) -> Quat<T>,
+) -> Result<Motion<T>, Error> {
+    let (i, u) = track.segment(t)?;
+    if track.len() == 1 {
+        return Ok(Motion::at_rest(track.rotations()[0]));
+    }
+    let (w, a) = body_rates(|x| seg(i, x), u);
+    let dt = track.times()[i + 1] - track.times()[i];
+    Ok(Motion::from_body_per_u(seg(i, u), w, a, dt))
 }

@@ -2,7 +2,7 @@
 
 use alloc::vec::Vec;
 
-use crate::numdiff::body_rates;
+use crate::numdiff::{eval_segments, motion_segments};
 use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector};
 
 /// Spherical quadrangle interpolation (Shoemake 1987, "Animating rotation with quaternion
@@ -71,11 +71,7 @@ impl<T: Real> Squad<T> {
     /// # Errors
     /// [`Error::OutOfRange`] outside the keys' times, [`Error::NonFinite`] for a non-finite `t`.
     pub fn eval(&self, t: T) -> Result<Quat<T>, Error> {
-        let (i, u) = self.track.segment(t)?;
-        if self.track.len() == 1 {
-            return Ok(self.track.rotations()[0]);
-        }
-        Ok(self.segment_eval(i, u))
+        eval_segments(&self.track, t, |i, u| self.segment_eval(i, u))
     }
 
     /// The rotation with its angular velocity and acceleration at time `t` (numerical; see the
@@ -84,13 +80,6 @@ impl<T: Real> Squad<T> {
     /// # Errors
     /// As [`eval`](Self::eval).
     pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
-        let (i, u) = self.track.segment(t)?;
-        if self.track.len() == 1 {
-            return Ok(Motion::at_rest(self.track.rotations()[0]));
-        }
-        let q = self.segment_eval(i, u);
-        let (w, a) = body_rates(|x| self.segment_eval(i, x), u);
-        let dt = self.track.times()[i + 1] - self.track.times()[i];
-        Ok(Motion::from_body_per_u(q, w, a, dt))
+        motion_segments(&self.track, t, |i, u| self.segment_eval(i, u))
     }
 }

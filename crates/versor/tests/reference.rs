@@ -190,11 +190,8 @@ fn quat_to_euler_matches_scipy_for_all_24_conventions() {
                 "{conv} {row:?} -> {e:?}"
             );
             // Ranges.
-            let [lo, hi] = if conv.is_proper() {
-                [0.0, f64::PI]
-            } else {
-                [-f64::FRAC_PI_2, f64::FRAC_PI_2]
-            };
+            // The middle angle ranges between the two lock values.
+            let [lo, hi] = conv.lock_angles::<f64>();
             assert!(e.angles[1] >= lo && e.angles[1] <= hi, "{conv} {e:?}");
             assert!(e.angles[0].abs() <= f64::PI && e.angles[2].abs() <= f64::PI);
             // Away from lock, the angles themselves agree with scipy's. (Within 1e-7 of lock
