@@ -2,6 +2,7 @@
 //! `crates/versor/tests/data/`, made by `gen_interpolation.py`), every method's basic laws,
 //! and `versor plot interpolate`.
 
+use std::f64::consts::FRAC_1_SQRT_2;
 use std::io::Write;
 use std::process::{Command, Stdio};
 
@@ -173,12 +174,7 @@ fn every_method_hits_its_keys_and_refuses_times_outside() {
     );
     let v: Vec<Vec<f64>> = out.lines().map(numbers).collect();
     assert!(quat_diff(&v[0][1..5], &[0.0, 0.0, 0.0, 1.0]) < 1e-15);
-    assert!(
-        quat_diff(
-            &v[1][1..5],
-            &[0.0, 0.0, 0.7071067811865476, 0.7071067811865476]
-        ) > 1e-3
-    );
+    assert!(quat_diff(&v[1][1..5], &[0.0, 0.0, FRAC_1_SQRT_2, FRAC_1_SQRT_2]) > 1e-3);
     assert!(quat_diff(&v[2][1..5], &[0.0, 1.0, 0.0, 0.0]) < 1e-15);
 }
 
