@@ -8,12 +8,14 @@
 //! case intrinsic). Bad input gives one line `error: line N: ...` (or `error: arguments: ...`)
 //! on standard error and a non-zero exit.
 
+pub mod align;
 pub mod apply;
 pub mod compose;
 pub mod convert;
 pub mod error;
 pub mod interpolate;
 pub mod lines;
+pub mod mean;
 pub mod numbers;
 pub mod plot;
 pub mod rep;

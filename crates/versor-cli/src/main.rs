@@ -136,6 +136,24 @@ enum Command {
         #[arg(long)]
         velocity: bool,
     },
+    /// Print the mean of the rotations on standard input (one `x y z w` per line).
+    ///
+    /// The chordal L2 mean, as scipy's Rotation.mean: the rotation minimising the weighted sum
+    /// of squared distances between rotation matrices, printed as one line `x y z w`
+    /// (canonical, w >= 0). Quaternions need not be unit; their signs do not matter.
+    Mean {
+        /// Each line has a fifth number, the rotation's weight (zero or positive).
+        #[arg(long)]
+        weighted: bool,
+    },
+    /// Print the rotation that best maps vectors b onto vectors a, and the RMS residual.
+    ///
+    /// Input lines: `ax ay az bx by bz [weight]` (weight 1 if left out). Output: one line
+    /// `x y z w rms`, the rotation R minimising the weighted sum of |a - R b|^2 (so a ~ R b, as
+    /// scipy's align_vectors(a, b)) as a canonical quaternion (w >= 0), and the weighted
+    /// root-mean-square residual. A single pair gives the shortest arc from b to a; a single
+    /// antiparallel pair an exact half turn.
+    Align,
     /// Draw pictures (SVG or PNG, by the output file's extension).
     Plot {
         #[command(subcommand)]
@@ -241,6 +259,8 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             let times = interpolate::parse_times(&at)?;
             interpolate::interpolate(method, &times, velocity, stdin, out)
         }
+        Command::Mean { weighted } => versor_cli::mean::mean(weighted, stdin, out),
+        Command::Align => versor_cli::align::align(stdin, out),
         Command::Plot {
             what:
                 PlotCommand::Interpolate {

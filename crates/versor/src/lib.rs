@@ -46,8 +46,24 @@
 //!
 //! - `std` (default): float functions from the standard library.
 //! - `alloc` (default, implied by `std`): types that own heap memory ([`KeyframeTrack`]).
+//! - `glam`, `nalgebra`, `mint`: lossless `From` conversions (both ways) with those crates'
+//!   vectors, matrices, quaternions and transforms.
+//! - `serde`: human-readable serialization, validated on deserialize (a zero quaternion, a
+//!   reflection matrix or a bad Euler sequence are refused).
+//! - `bytemuck`: `Pod` / `Zeroable` for the plain `#[repr(C)]` types (`Vec3`, `Vec4`, `Quat`,
+//!   `Mat3`, `Mat4`, `Affine3`, `Shear`).
+//! - `approx`: `AbsDiffEq`, `RelativeEq`, `UlpsEq` (quaternions compare up to sign).
 //! - `libm`: float functions from the `libm` crate, for `#![no_std]` targets
 //!   (`--no-default-features --features libm`).
+//! - `rand` (optional): uniformly distributed random rotations from any `rand::Rng`
+//!   (`Quat::random`, `Quat::random_within`, `RotationMatrix::random`).
+//! - `rayon` (optional, implies `std`): the `par_` batch functions
+//!   ([`Quat::par_rotate_slice`], ...), which spread long slices over rayon's thread pool.
+//!
+//! ## Where to start
+//!
+//! - [`guide`]: the lecture's topics in order, each with running code.
+//! - [`coming_from`]: the names you know from glam, nalgebra and scipy, and versor's.
 //!
 //! ## A tour
 //!
@@ -84,50 +100,83 @@ extern crate alloc;
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("versor needs either the `std` feature (default) or the `libm` feature");
 
+pub mod coming_from;
+pub mod guide;
+
 mod affine;
+mod align;
 mod axis_angle;
+mod batch;
 #[cfg(feature = "alloc")]
 mod bezier;
 #[cfg(feature = "alloc")]
 mod bspline;
+mod dual_quat;
 mod eigen;
 mod error;
 mod euler;
 mod integrate;
 mod mat3;
 mod mat4;
+mod mean;
 mod motion;
+#[cfg(feature = "alloc")]
 mod numdiff;
 mod quat;
+#[cfg(feature = "rand")]
+mod random;
 mod real;
+mod rigid;
 mod rotation;
 mod rotvec;
+mod se3;
 mod shear;
 mod slerp;
+mod so3;
 #[cfg(feature = "alloc")]
 mod spline;
 #[cfg(feature = "alloc")]
 mod squad;
+mod swing_twist;
 #[cfg(feature = "alloc")]
 mod track;
 mod vec3;
+#[cfg(feature = "approx")]
+mod with_approx;
+#[cfg(feature = "bytemuck")]
+mod with_bytemuck;
+#[cfg(feature = "glam")]
+mod with_glam;
+#[cfg(feature = "mint")]
+mod with_mint;
+#[cfg(feature = "nalgebra")]
+mod with_nalgebra;
+#[cfg(feature = "serde")]
+mod with_serde;
 mod vec4;
 
 pub use affine::{Affine3, Decomposition};
+pub use align::{Alignment, RigidAlignment};
 pub use axis_angle::AxisAngle;
+#[cfg(feature = "rayon")]
+pub use batch::PAR_CHUNK;
 #[cfg(feature = "alloc")]
 pub use bezier::BezierSpline;
 #[cfg(feature = "alloc")]
 pub use bspline::CumulativeBSpline;
+pub use dual_quat::DualQuat;
 pub use error::Error;
 pub use euler::{Axis, EulerAngles, EulerConvention, Frame};
 pub use mat3::Mat3;
 pub use mat4::Mat4;
+pub use mean::{KarcherMean, KarcherOptions};
 pub use motion::Motion;
 pub use quat::Quat;
 pub use real::Real;
+pub use rigid::RigidTransform;
 pub use rotation::RotationMatrix;
 pub use rotvec::RotationVector;
+pub use se3::Twist;
 pub use shear::Shear;
 #[cfg(feature = "alloc")]
 pub use spline::RotationSpline;

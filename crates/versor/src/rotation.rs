@@ -224,49 +224,41 @@ impl<T: Real> RotationMatrix<T> {
     ///
     /// Shepperd's method (Shepperd 1978, "Quaternion from rotation matrix", J. Guidance and
     /// Control 1(3)): of the four squared components `4w^2 = 1 + tr`, `4x^2 = 1 + 2 m00 - tr`,
-    /// ... compute the largest from the diagonal and the other three from off-diagonal sums
-    /// and differences, so no square root is taken of a small number and the result is accurate
-    /// to a few ulps everywhere, including half turns. The result is normalised, so a matrix
-    /// accepted within a tolerance gives the quaternion of a nearby exact rotation.
+    /// ... pick the largest (read from the diagonal), and build the quaternion scaled by four
+    /// times that component from the diagonal and from off-diagonal sums and differences: for
+    /// the `w` case `p = (m21 - m12, m02 - m20, m10 - m01, 1 + tr) = 4w q`. The largest
+    /// component is at least 1/2, so `|p| >= 1` and no small number is ever divided by or
+    /// square-rooted; `q = p / |p|` (one square root and one division) is accurate to a few ulps
+    /// everywhere, including half turns. Dividing by `|p|` rather than by `4w` also normalises,
+    /// so a matrix accepted within a tolerance gives the quaternion of a nearby exact rotation
+    /// (mathematically the same result as Shepperd's formula followed by normalisation). The sign
+    /// is then chosen so that `w >= 0` ([`Quat::canonical`]).
     pub fn to_quat(&self) -> Quat<T> {
         let m = &self.m;
-        let (m00, m11, m22) = (m.get(0, 0), m.get(1, 1), m.get(2, 2));
+        let [c0, c1, c2] = m.cols;
+        let (m00, m11, m22) = (c0.x, c1.y, c2.z);
         let tr = m00 + m11 + m22;
         let one = T::ONE;
-        let q = if tr >= m00 && tr >= m11 && tr >= m22 {
-            let w4 = (one + tr).sqrt() * T::TWO; // 4 w
-            Quat::new(
-                (m.get(2, 1) - m.get(1, 2)) / w4,
-                (m.get(0, 2) - m.get(2, 0)) / w4,
-                (m.get(1, 0) - m.get(0, 1)) / w4,
-                w4 / (T::TWO * T::TWO),
-            )
+        // Off-diagonal sums and differences: m21 - m12 and so on.
+        let (d21, d02, d10) = (c1.z - c2.y, c2.x - c0.z, c0.y - c1.x);
+        let (s01, s02, s12) = (c1.x + c0.y, c2.x + c0.z, c2.y + c1.z);
+        let p = if tr >= m00 && tr >= m11 && tr >= m22 {
+            Quat::new(d21, d02, d10, one + tr)
         } else if m00 >= m11 && m00 >= m22 {
-            let x4 = (one + m00 - m11 - m22).sqrt() * T::TWO;
-            Quat::new(
-                x4 / (T::TWO * T::TWO),
-                (m.get(0, 1) + m.get(1, 0)) / x4,
-                (m.get(0, 2) + m.get(2, 0)) / x4,
-                (m.get(2, 1) - m.get(1, 2)) / x4,
-            )
+            Quat::new(one + m00 - m11 - m22, s01, s02, d21)
         } else if m11 >= m22 {
-            let y4 = (one + m11 - m00 - m22).sqrt() * T::TWO;
-            Quat::new(
-                (m.get(0, 1) + m.get(1, 0)) / y4,
-                y4 / (T::TWO * T::TWO),
-                (m.get(1, 2) + m.get(2, 1)) / y4,
-                (m.get(0, 2) - m.get(2, 0)) / y4,
-            )
+            Quat::new(s01, one + m11 - m00 - m22, s12, d02)
         } else {
-            let z4 = (one + m22 - m00 - m11).sqrt() * T::TWO;
-            Quat::new(
-                (m.get(0, 2) + m.get(2, 0)) / z4,
-                (m.get(1, 2) + m.get(2, 1)) / z4,
-                z4 / (T::TWO * T::TWO),
-                (m.get(1, 0) - m.get(0, 1)) / z4,
-            )
+            Quat::new(s02, s12, one + m22 - m00 - m11, d10)
         };
-        q.normalize().canonical()
+        // |p| >= 1: no overflow, underflow or zero division. The sign makes w >= 0; when w is
+        // exactly zero, `canonical` applies its tie rule.
+        let k = one / p.length_squared().sqrt();
+        if p.w == T::ZERO {
+            (p * k).canonical()
+        } else {
+            p * k.copysign(p.w)
+        }
     }
 
     /// The rotation matrix of a quaternion; see [`Quat::to_rotation_matrix`].

@@ -1,0 +1,307 @@
+//! Batch operations: one rotation applied to many points, one rotation per point, and slice
+//! conversions and compositions between representations.
+//!
+//! Every function here computes, element by element, what the single-value function it names
+//! computes, to within a few ulps (the tests in `tests/batch.rs` hold them to the single-value
+//! results with the accuracy tests' tolerances). They exist for speed: a rotation applied to a
+//! whole slice is turned into its 3x3 matrix once, so each point costs 9 multiplies and 6 adds
+//! instead of the quaternion's 15 and 15, and the loops are written so the compiler can keep the
+//! matrix in registers and vectorise.
+//!
+//! Slices that must have equal lengths are checked: a mismatch is a programming error and
+//! panics (`# Panics` in each function), as `copy_from_slice` does.
+//!
+//! With the `rayon` feature, the `par_` functions split long slices into chunks of
+//! [`PAR_CHUNK`] elements and process them on rayon's thread pool; the result is the same as
+//! that of the sequential function, bit for bit.
+
+use crate::{EulerAngles, EulerConvention, Mat3, Mat4, Quat, Real, RotationMatrix, Vec3};
+
+/// The chunk length (elements) of the `par_` functions: large enough that the work of a chunk
+/// (tens of microseconds) dwarfs rayon's scheduling cost, small enough to spread a slice of a
+/// few hundred thousand points over the cores.
+#[cfg(feature = "rayon")]
+pub const PAR_CHUNK: usize = 1 << 14;
+
+/// Panics with a message naming the function when two slice lengths differ.
+#[inline]
+#[track_caller]
+fn check_len(function: &str, a: usize, b: usize) {
+    assert!(
+        a == b,
+        "{function}: slice lengths differ ({a} and {b})"
+    );
+}
+
+/// The linear map `v -> q v q*` as the columns of a 3x3 matrix, with the same formula as
+/// [`Quat::rotate`] (so for a non-unit `q` it is the same scaled map, not a rotation):
+/// `M = (1 - 2|u|^2) I + 2 u u^T + 2 w [u]x`.
+#[inline]
+fn rotate_matrix<T: Real>(q: Quat<T>) -> Mat3<T> {
+    let Quat { x, y, z, w } = q;
+    let (x2, y2, z2) = (x + x, y + y, z + z);
+    let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+    let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+    let one = T::ONE;
+    Mat3::from_cols(
+        Vec3::new(one - (yy + zz), xy + wz, xz - wy),
+        Vec3::new(xy - wz, one - (xx + zz), yz + wx),
+        Vec3::new(xz + wy, yz - wx, one - (xx + yy)),
+    )
+}
+
+/// `p <- m p` for one point (the products and sums of [`Mat3::mul_vec3`], in its order).
+#[inline(always)]
+fn mul<T: Real>(m: &Mat3<T>, p: Vec3<T>) -> Vec3<T> {
+    let [c0, c1, c2] = m.cols;
+    let Vec3 { x, y, z } = p;
+    Vec3::new(
+        c0.x * x + c1.x * y + c2.x * z,
+        c0.y * x + c1.y * y + c2.y * z,
+        c0.z * x + c1.z * y + c2.z * z,
+    )
+}
+
+/// `p <- m p` for every point. A plain loop: LLVM vectorises it over groups of points (with
+/// SSE2, four `f32` points per iteration, gathered and scattered by shuffles), which measured
+/// faster than writing the lanes out by hand (`BENCHMARKS.md`).
+#[inline]
+fn apply_in_place<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
+    for p in points {
+        *p = mul(m, *p);
+    }
+}
+
+/// `dst <- m src` for every point.
+#[inline]
+fn apply_into<T: Real>(m: &Mat3<T>, src: &[Vec3<T>], dst: &mut [Vec3<T>]) {
+    for (d, s) in dst.iter_mut().zip(src) {
+        *d = mul(m, *s);
+    }
+}
+
+/// `p <- m p + t` for every point.
+#[inline]
+fn apply_affine_in_place<T: Real>(m: &Mat3<T>, t: Vec3<T>, points: &mut [Vec3<T>]) {
+    let [c0, c1, c2] = m.cols;
+    for p in points {
+        let Vec3 { x, y, z } = *p;
+        *p = Vec3::new(
+            c0.x * x + c1.x * y + c2.x * z + t.x,
+            c0.y * x + c1.y * y + c2.y * z + t.y,
+            c0.z * x + c1.z * y + c2.z * z + t.z,
+        );
+    }
+}
+
+impl<T: Real> Quat<T> {
+    /// Rotates every point of the slice in place by `self`: `p <- self * p`.
+    ///
+    /// The quaternion is turned once into the matrix of the same linear map as
+    /// [`rotate`](Self::rotate) (`(1 - 2|u|^2) I + 2 u u^T + 2 w [u]x`, with `u` the vector
+    /// part), and each point costs a matrix-vector product. Each coordinate differs from
+    /// `self.rotate(p)` by a few ulps of `|p|`. As for `rotate`, a non-unit `self` scales and
+    /// shears; normalise first.
+    ///
+    /// ```
+    /// use versor::{Quat, Vec3};
+    /// let q = Quat::from_rotation_z(core::f64::consts::FRAC_PI_2);
+    /// let mut points = [Vec3::X, Vec3::Y, Vec3::Z];
+    /// q.rotate_slice(&mut points);
+    /// assert!(points[0].max_abs_diff(Vec3::Y) < 1e-15);
+    /// assert!(points[1].max_abs_diff(-Vec3::X) < 1e-15);
+    /// assert_eq!(points[2], Vec3::Z);
+    /// ```
+    ///
+    /// See also [`rotate_slice_into`](Self::rotate_slice_into) and
+    /// [`rotate_each`](Self::rotate_each) (one rotation per point).
+    #[inline]
+    pub fn rotate_slice(self, points: &mut [Vec3<T>]) {
+        apply_in_place(&rotate_matrix(self), points);
+    }
+
+    /// Writes `dst[i] = self * src[i]`; otherwise as [`rotate_slice`](Self::rotate_slice).
+    ///
+    /// # Panics
+    /// If the slices have different lengths.
+    #[inline]
+    pub fn rotate_slice_into(self, src: &[Vec3<T>], dst: &mut [Vec3<T>]) {
+        check_len("Quat::rotate_slice_into", src.len(), dst.len());
+        apply_into(&rotate_matrix(self), src, dst);
+    }
+
+    /// Rotates each point by its own rotation, in place: `points[i] <- rotations[i] * points[i]`,
+    /// exactly as [`rotate`](Self::rotate) does (the same formula, so the same bits).
+    ///
+    /// # Panics
+    /// If the slices have different lengths.
+    ///
+    /// ```
+    /// use versor::{Quat, Vec3};
+    /// let r = [Quat::from_rotation_z(1.0), Quat::from_rotation_x(-0.5)];
+    /// let mut p = [Vec3::new(1.0, 2.0, 3.0), Vec3::new(-1.0, 0.5, 2.0f64)];
+    /// let expected = [r[0] * p[0], r[1] * p[1]];
+    /// Quat::rotate_each(&r, &mut p);
+    /// assert_eq!(p, expected);
+    /// ```
+    #[inline]
+    pub fn rotate_each(rotations: &[Self], points: &mut [Vec3<T>]) {
+        check_len("Quat::rotate_each", rotations.len(), points.len());
+        for (p, q) in points.iter_mut().zip(rotations) {
+            *p = q.rotate(*p);
+        }
+    }
+
+    /// Writes `out[i] = a[i] * b[i]` (first `b[i]`, then `a[i]`), the Hamilton product of
+    /// [`Mul`](core::ops::Mul), bit for bit.
+    ///
+    /// # Panics
+    /// If the three slices do not all have the same length.
+    #[inline]
+    pub fn compose_slices(a: &[Self], b: &[Self], out: &mut [Self]) {
+        check_len("Quat::compose_slices", a.len(), out.len());
+        check_len("Quat::compose_slices", b.len(), out.len());
+        for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
+            *o = *a * *b;
+        }
+    }
+
+    /// Writes `out[i] = quats[i].to_rotation_matrix()` ([`to_rotation_matrix`](Self::to_rotation_matrix),
+    /// bit for bit).
+    ///
+    /// # Panics
+    /// If the slices have different lengths.
+    #[inline]
+    pub fn to_rotation_matrices(quats: &[Self], out: &mut [RotationMatrix<T>]) {
+        check_len("Quat::to_rotation_matrices", quats.len(), out.len());
+        for (o, q) in out.iter_mut().zip(quats) {
+            *o = q.to_rotation_matrix();
+        }
+    }
+
+    /// Writes `out[i] = Quat::from_euler(convention, angles[i])`
+    /// ([`from_euler`](Self::from_euler), bit for bit).
+    ///
+    /// # Panics
+    /// If the slices have different lengths.
+    #[inline]
+    pub fn from_euler_slice(convention: EulerConvention, angles: &[[T; 3]], out: &mut [Self]) {
+        check_len("Quat::from_euler_slice", angles.len(), out.len());
+        for (o, a) in out.iter_mut().zip(angles) {
+            *o = Self::from_euler(convention, *a);
+        }
+    }
+
+    /// Writes `out[i] = quats[i].to_euler(convention)` ([`to_euler`](Self::to_euler), bit
+    /// for bit).
+    ///
+    /// # Panics
+    /// If the slices have different lengths.
+    #[inline]
+    pub fn to_euler_slice(quats: &[Self], convention: EulerConvention, out: &mut [EulerAngles<T>]) {
+        check_len("Quat::to_euler_slice", quats.len(), out.len());
+        for (o, q) in out.iter_mut().zip(quats) {
+            *o = q.to_euler(convention);
+        }
+    }
+}
+
+impl<T: Real> RotationMatrix<T> {
+    /// Rotates every point of the slice in place: `p <- self * p`, exactly as
+    /// [`rotate`](Self::rotate) does (the same products and sums, so the same bits).
+    #[inline]
+    pub fn rotate_slice(&self, points: &mut [Vec3<T>]) {
+        apply_in_place(self.as_mat3(), points);
+    }
+
+    /// Writes `out[i] = mats[i].to_quat()` ([`to_quat`](Self::to_quat), bit for bit).
+    ///
+    /// # Panics
+    /// If the slices have different lengths.
+    #[inline]
+    pub fn to_quats(mats: &[Self], out: &mut [Quat<T>]) {
+        check_len("RotationMatrix::to_quats", mats.len(), out.len());
+        for (o, m) in out.iter_mut().zip(mats) {
+            *o = m.to_quat();
+        }
+    }
+
+    /// Writes `out[i] = a[i] * b[i]` (first `b[i]`, then `a[i]`), bit for bit.
+    ///
+    /// # Panics
+    /// If the three slices do not all have the same length.
+    #[inline]
+    pub fn compose_slices(a: &[Self], b: &[Self], out: &mut [Self]) {
+        check_len("RotationMatrix::compose_slices", a.len(), out.len());
+        check_len("RotationMatrix::compose_slices", b.len(), out.len());
+        for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
+            *o = *a * *b;
+        }
+    }
+}
+
+impl<T: Real> Mat3<T> {
+    /// Multiplies every vector of the slice in place: `v <- self * v`, exactly as
+    /// [`mul_vec3`](Self::mul_vec3) does (the same bits).
+    #[inline]
+    pub fn mul_vec3_slice(&self, vectors: &mut [Vec3<T>]) {
+        apply_in_place(self, vectors);
+    }
+}
+
+impl<T: Real> Mat4<T> {
+    /// Transforms every point of the slice in place as [`transform_point`](Self::transform_point)
+    /// does (`A p + t`, the matrix taken as affine; the same bits).
+    #[inline]
+    pub fn transform_point_slice(&self, points: &mut [Vec3<T>]) {
+        apply_affine_in_place(&self.linear(), self.translation(), points);
+    }
+}
+
+#[cfg(feature = "rayon")]
+mod par {
+    use rayon::prelude::*;
+
+    use super::{apply_in_place, apply_into, check_len, rotate_matrix, PAR_CHUNK};
+    use crate::{Quat, Real, Vec3};
+
+    impl<T: Real> Quat<T> {
+        /// [`rotate_slice`](Self::rotate_slice) on rayon's thread pool, in chunks of
+        /// [`PAR_CHUNK`](crate::PAR_CHUNK) points; the same result bit for bit. Worth it from
+        /// about a hundred thousand points; below [`PAR_CHUNK`](crate::PAR_CHUNK) it runs on
+        /// the calling thread.
+        pub fn par_rotate_slice(self, points: &mut [Vec3<T>]) {
+            let m = rotate_matrix(self);
+            points
+                .par_chunks_mut(PAR_CHUNK)
+                .for_each(|c| apply_in_place(&m, c));
+        }
+
+        /// [`rotate_slice_into`](Self::rotate_slice_into) on rayon's thread pool; the same
+        /// result bit for bit.
+        ///
+        /// # Panics
+        /// If the slices have different lengths.
+        pub fn par_rotate_slice_into(self, src: &[Vec3<T>], dst: &mut [Vec3<T>]) {
+            check_len("Quat::par_rotate_slice_into", src.len(), dst.len());
+            let m = rotate_matrix(self);
+            dst.par_chunks_mut(PAR_CHUNK)
+                .zip(src.par_chunks(PAR_CHUNK))
+                .for_each(|(d, s)| apply_into(&m, s, d));
+        }
+
+        /// [`rotate_each`](Self::rotate_each) on rayon's thread pool; the same result bit for
+        /// bit.
+        ///
+        /// # Panics
+        /// If the slices have different lengths.
+        pub fn par_rotate_each(rotations: &[Self], points: &mut [Vec3<T>]) {
+            check_len("Quat::par_rotate_each", rotations.len(), points.len());
+            points
+                .par_chunks_mut(PAR_CHUNK)
+                .zip(rotations.par_chunks(PAR_CHUNK))
+                .for_each(|(p, r)| Self::rotate_each(r, p));
+        }
+    }
+}
