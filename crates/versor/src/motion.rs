@@ -28,6 +28,8 @@ pub struct Motion<T> {
     pub angular_acceleration_body: Vec3<T>,
 }
 
+// Constructors for the curves, which all need `alloc`.
+#[cfg(feature = "alloc")]
 impl<T: Real> Motion<T> {
     /// From body-frame rates per unit of a segment parameter `u = (t - t_i) / dt`:
     /// divides by `dt` (velocity) and `dt^2` (acceleration) and rotates into the world frame.
