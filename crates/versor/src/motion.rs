@@ -1,6 +1,8 @@
 //! [`Motion`]: a rotation with its angular velocity and acceleration, as curves report them.
 
-use crate::{Quat, Real, Vec3};
+#[cfg(feature = "alloc")]
+use crate::Real;
+use crate::{Quat, Vec3};
 
 /// The state of an orientation curve at one time: the rotation and its first two derivatives.
 ///
