@@ -1,7 +1,7 @@
 //! Aligning vector sets: Wahba's problem ([`Quat::align_vectors`], Davenport's q-method) and its
 //! rigid variant with a translation ([`RigidTransform::align_points`], Kabsch).
 
-use crate::eigen::sym_eigen4;
+use crate::eigen::{quat_k_matrix, sym_eigen4};
 use crate::mean::{check_weights, weight};
 use crate::{Error, Mat3, Quat, Real, RigidTransform, Vec3};
 
@@ -64,34 +64,8 @@ fn wahba<T: Real>(n: usize, pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>)) -> Qu
         let (_, a, b) = pair(last);
         return Quat::from_rotation_arc(b, a).unwrap_or(Quat::IDENTITY);
     }
-    let g = |i, j| m.get(i, j);
-    // Davenport's K (the matrix of RotationMatrix::from_mat3_nearest): q^T K q = tr(B^T R(q)).
-    let k = [
-        [
-            g(0, 0) - g(1, 1) - g(2, 2),
-            g(0, 1) + g(1, 0),
-            g(0, 2) + g(2, 0),
-            g(2, 1) - g(1, 2),
-        ],
-        [
-            g(0, 1) + g(1, 0),
-            g(1, 1) - g(0, 0) - g(2, 2),
-            g(1, 2) + g(2, 1),
-            g(0, 2) - g(2, 0),
-        ],
-        [
-            g(0, 2) + g(2, 0),
-            g(1, 2) + g(2, 1),
-            g(2, 2) - g(0, 0) - g(1, 1),
-            g(1, 0) - g(0, 1),
-        ],
-        [
-            g(2, 1) - g(1, 2),
-            g(0, 2) - g(2, 0),
-            g(1, 0) - g(0, 1),
-            g(0, 0) + g(1, 1) + g(2, 2),
-        ],
-    ];
+    // Davenport's K: q^T K q = tr(B^T R(q)).
+    let k = quat_k_matrix(&m);
     let (values, vectors) = sym_eigen4(k);
     let mut order = [0usize, 1, 2, 3];
     order.sort_unstable_by(|&i, &j| {

@@ -9,7 +9,42 @@
 //! off-diagonal pairs; convergence is quadratic, and the loop is capped at a fixed number of
 //! sweeps so it terminates on any input (NaN included, which callers reject beforehand).
 
-use crate::Real;
+use crate::{Mat3, Real};
+
+/// The symmetric 4x4 matrix `K(M)` with `q^T K q = tr(M^T R(q))` for unit quaternions
+/// `q = (x, y, z, w)`: its top eigenvector is the rotation nearest `M` (Bar-Itzhack 2000; Horn
+/// 1987) and, with `M = B` the attitude profile matrix, Davenport's q-method solution of
+/// Wahba's problem (Markley & Crassidis 2014, "Fundamentals of Spacecraft Attitude
+/// Determination and Control", section 5.5.1).
+pub(crate) fn quat_k_matrix<T: Real>(m: &Mat3<T>) -> [[T; 4]; 4] {
+    let g = |i, j| m.get(i, j);
+    [
+        [
+            g(0, 0) - g(1, 1) - g(2, 2),
+            g(0, 1) + g(1, 0),
+            g(0, 2) + g(2, 0),
+            g(2, 1) - g(1, 2),
+        ],
+        [
+            g(0, 1) + g(1, 0),
+            g(1, 1) - g(0, 0) - g(2, 2),
+            g(1, 2) + g(2, 1),
+            g(0, 2) - g(2, 0),
+        ],
+        [
+            g(0, 2) + g(2, 0),
+            g(1, 2) + g(2, 1),
+            g(2, 2) - g(0, 0) - g(1, 1),
+            g(1, 0) - g(0, 1),
+        ],
+        [
+            g(2, 1) - g(1, 2),
+            g(0, 2) - g(2, 0),
+            g(1, 0) - g(0, 1),
+            g(0, 0) + g(1, 1) + g(2, 2),
+        ],
+    ]
+}
 
 /// Largest number of Jacobi sweeps. Quadratic convergence needs about 4 to 6 for a 4x4 matrix
 /// in f64; the cap only matters for adversarial or non-finite input.

@@ -2,7 +2,7 @@
 
 use core::ops::{Index, Mul};
 
-use crate::eigen::top_eigenvector4;
+use crate::eigen::{quat_k_matrix, top_eigenvector4};
 use crate::{Error, Mat3, Quat, Real, Vec3};
 
 /// A 3x3 rotation matrix: orthonormal columns and determinant +1.
@@ -129,33 +129,7 @@ impl<T: Real> RotationMatrix<T> {
         }
         // Divide (a reciprocal of a subnormal scale would overflow).
         let a = Mat3::from_cols(m.cols[0] / scale, m.cols[1] / scale, m.cols[2] / scale);
-        let g = |i, j| a.get(i, j);
-        let k = [
-            [
-                g(0, 0) - g(1, 1) - g(2, 2),
-                g(0, 1) + g(1, 0),
-                g(0, 2) + g(2, 0),
-                g(2, 1) - g(1, 2),
-            ],
-            [
-                g(0, 1) + g(1, 0),
-                g(1, 1) - g(0, 0) - g(2, 2),
-                g(1, 2) + g(2, 1),
-                g(0, 2) - g(2, 0),
-            ],
-            [
-                g(0, 2) + g(2, 0),
-                g(1, 2) + g(2, 1),
-                g(2, 2) - g(0, 0) - g(1, 1),
-                g(1, 0) - g(0, 1),
-            ],
-            [
-                g(2, 1) - g(1, 2),
-                g(0, 2) - g(2, 0),
-                g(1, 0) - g(0, 1),
-                g(0, 0) + g(1, 1) + g(2, 2),
-            ],
-        ];
+        let k = quat_k_matrix(&a);
         let (v, _) = top_eigenvector4(k);
         let q = Quat::from_array(v).try_normalize()?;
         Ok(q.to_rotation_matrix())
