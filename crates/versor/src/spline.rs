@@ -5,10 +5,10 @@ use alloc::vec::Vec;
 
 use crate::{Error, KeyframeTrack, Mat3, Motion, Quat, Real, RotationVector, Vec3};
 
-/// Below this rotation angle the Jacobian coefficients use their Taylor series (to `x^6`,
-/// truncation below `1e-15` relative); above it, the closed forms, whose cancellation error is
-/// at most `eps / x^4` (2e-12 relative at the threshold, in terms that are themselves
-/// `O(x^2)`-small there).
+/// Below this rotation angle the coefficients of the acceleration's quadratic term use their
+/// Taylor series (to `x^6`, truncation below `1e-15` relative); above it, the closed forms,
+/// whose cancellation error is at most `eps / x^4` (2e-12 relative at the threshold, in terms
+/// that are themselves `O(x^2)`-small there).
 const SERIES_BELOW: f64 = 0.1;
 
 /// Largest number of fixed-point iterations for the angular rates at the knots, and their
@@ -71,39 +71,15 @@ fn poly<T: Real>(x2: T, c: [f64; 4]) -> T {
     T::from_f64(c[0]) + x2 * (T::from_f64(c[1]) + x2 * (T::from_f64(c[2]) + x2 * T::from_f64(c[3])))
 }
 
-/// `J_r(v) = I - k1 [v]x + k2 [v]x^2`: rotation-vector rate to body angular rate.
-/// `k1 = (1 - cos x) / x^2`, `k2 = (x - sin x) / x^3`.
+/// `J_r(v)`: rotation-vector rate to body angular rate ([`RotationVector::right_jacobian`]).
 fn right_jacobian<T: Real>(v: Vec3<T>) -> Mat3<T> {
-    let x = v.length();
-    let x2 = x * x;
-    let (k1, k2) = if small(x) {
-        (
-            poly(x2, [0.5, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40320.0]),
-            poly(x2, [1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0]),
-        )
-    } else {
-        let h = (x * T::HALF).sin();
-        (T::TWO * h * h / x2, (x - x.sin()) / (x2 * x))
-    };
-    let k = Mat3::skew(v);
-    Mat3::IDENTITY - k * k1 + (k * k) * k2
+    RotationVector::new(v).right_jacobian()
 }
 
-/// `J_r^-1(v) = I + [v]x / 2 + k [v]x^2`, `k = (1 - (x/2) cot(x/2)) / x^2`.
+/// `J_r^-1(v)`: body angular rate to rotation-vector rate
+/// ([`RotationVector::right_jacobian_inverse`]).
 fn right_jacobian_inv<T: Real>(v: Vec3<T>) -> Mat3<T> {
-    let x = v.length();
-    let x2 = x * x;
-    let k = if small(x) {
-        poly(
-            x2,
-            [1.0 / 12.0, 1.0 / 720.0, 1.0 / 30240.0, 1.0 / 1209600.0],
-        )
-    } else {
-        let h = x * T::HALF;
-        (T::ONE - h * h.cos() / h.sin()) / x2
-    };
-    let s = Mat3::skew(v);
-    Mat3::IDENTITY + s * T::HALF + (s * s) * k
+    RotationVector::new(v).right_jacobian_inverse()
 }
 
 /// The quadratic term of the body angular acceleration of `exp(theta)`:
