@@ -27,7 +27,9 @@ fn singular_values(j: &Mat3<f64>) -> [f64; 3] {
     let a = j.transpose() * *j;
     let p1 = a.get(0, 1).powi(2) + a.get(0, 2).powi(2) + a.get(1, 2).powi(2);
     let q = a.trace() / 3.0;
-    let p2 = (a.get(0, 0) - q).powi(2) + (a.get(1, 1) - q).powi(2) + (a.get(2, 2) - q).powi(2)
+    let p2 = (a.get(0, 0) - q).powi(2)
+        + (a.get(1, 1) - q).powi(2)
+        + (a.get(2, 2) - q).powi(2)
         + 2.0 * p1;
     let p = (p2 / 6.0).sqrt();
     if p == 0.0 {
@@ -50,7 +52,10 @@ fn main() {
     for pitch_deg in [0.0, 45.0, 80.0, 89.0, 89.9, 89.999, 90.0] {
         let e = EulerAngles::new(zyx, [0.4, f64::to_radians(pitch_deg), -0.3]);
         let s = singular_values(&angle_jacobian(&e));
-        println!("{pitch_deg:>14}  {:>9.2e} {:>9.2e} {:>9.2e}", s[0], s[1], s[2]);
+        println!(
+            "{pitch_deg:>14}  {:>9.2e} {:>9.2e} {:>9.2e}",
+            s[0], s[1], s[2]
+        );
     }
 
     println!("\nat the lock only yaw - roll matters: these three are one rotation:");

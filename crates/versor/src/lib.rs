@@ -141,6 +141,7 @@ mod swing_twist;
 #[cfg(feature = "alloc")]
 mod track;
 mod vec3;
+mod vec4;
 #[cfg(feature = "approx")]
 mod with_approx;
 #[cfg(feature = "bytemuck")]
@@ -153,7 +154,6 @@ mod with_mint;
 mod with_nalgebra;
 #[cfg(feature = "serde")]
 mod with_serde;
-mod vec4;
 
 pub use affine::{Affine3, Decomposition};
 pub use align::{Alignment, RigidAlignment};

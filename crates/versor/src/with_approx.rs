@@ -127,6 +127,9 @@ mod tests {
         let m = Mat4::<f32>::IDENTITY;
         assert_relative_eq!(m, Mat4::from_scale(Vec3::splat(1.0 + 1e-8)));
         assert!(!abs_diff_eq!(Mat3::<f32>::IDENTITY, Mat3::ZERO));
-        assert!(abs_diff_eq!(Vec4::new(1.0f32, 2.0, 3.0, 4.0), Vec4::new(1.0, 2.0, 3.0, 4.0)));
+        assert!(abs_diff_eq!(
+            Vec4::new(1.0f32, 2.0, 3.0, 4.0),
+            Vec4::new(1.0, 2.0, 3.0, 4.0)
+        ));
     }
 }

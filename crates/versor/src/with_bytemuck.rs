@@ -42,7 +42,10 @@ mod tests {
 
     #[test]
     fn layouts_cast_as_expected() {
-        let q = [Quat::new(1.0f32, 2.0, 3.0, 4.0), Quat::new(5.0, 6.0, 7.0, 8.0)];
+        let q = [
+            Quat::new(1.0f32, 2.0, 3.0, 4.0),
+            Quat::new(5.0, 6.0, 7.0, 8.0),
+        ];
         let flat: &[f32] = bytemuck::cast_slice(&q);
         assert_eq!(flat, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]);
         let m = Mat3::from_rows_array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0f64]]);

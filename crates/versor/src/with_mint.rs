@@ -23,7 +23,11 @@ impl<T: Real> From<mint::Vector3<T>> for Vec3<T> {
 impl<T: Real> From<Vec3<T>> for mint::Vector3<T> {
     #[inline]
     fn from(v: Vec3<T>) -> Self {
-        mint::Vector3 { x: v.x, y: v.y, z: v.z }
+        mint::Vector3 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
     }
 }
 impl<T: Real> From<mint::Point3<T>> for Vec3<T> {
@@ -35,7 +39,11 @@ impl<T: Real> From<mint::Point3<T>> for Vec3<T> {
 impl<T: Real> From<Vec3<T>> for mint::Point3<T> {
     #[inline]
     fn from(v: Vec3<T>) -> Self {
-        mint::Point3 { x: v.x, y: v.y, z: v.z }
+        mint::Point3 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
     }
 }
 impl<T: Real> From<mint::Vector4<T>> for Vec4<T> {
@@ -47,7 +55,12 @@ impl<T: Real> From<mint::Vector4<T>> for Vec4<T> {
 impl<T: Real> From<Vec4<T>> for mint::Vector4<T> {
     #[inline]
     fn from(v: Vec4<T>) -> Self {
-        mint::Vector4 { x: v.x, y: v.y, z: v.z, w: v.w }
+        mint::Vector4 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+            w: v.w,
+        }
     }
 }
 impl<T: Real> From<mint::Quaternion<T>> for Quat<T> {
@@ -59,7 +72,10 @@ impl<T: Real> From<mint::Quaternion<T>> for Quat<T> {
 impl<T: Real> From<Quat<T>> for mint::Quaternion<T> {
     #[inline]
     fn from(q: Quat<T>) -> Self {
-        mint::Quaternion { v: q.vector().into(), s: q.w }
+        mint::Quaternion {
+            v: q.vector().into(),
+            s: q.w,
+        }
     }
 }
 impl<T: Real> From<mint::ColumnMatrix3<T>> for Mat3<T> {
@@ -71,7 +87,11 @@ impl<T: Real> From<mint::ColumnMatrix3<T>> for Mat3<T> {
 impl<T: Real> From<Mat3<T>> for mint::ColumnMatrix3<T> {
     #[inline]
     fn from(m: Mat3<T>) -> Self {
-        mint::ColumnMatrix3 { x: m.cols[0].into(), y: m.cols[1].into(), z: m.cols[2].into() }
+        mint::ColumnMatrix3 {
+            x: m.cols[0].into(),
+            y: m.cols[1].into(),
+            z: m.cols[2].into(),
+        }
     }
 }
 impl<T: Real> From<mint::RowMatrix3<T>> for Mat3<T> {
@@ -83,7 +103,11 @@ impl<T: Real> From<mint::RowMatrix3<T>> for Mat3<T> {
 impl<T: Real> From<Mat3<T>> for mint::RowMatrix3<T> {
     #[inline]
     fn from(m: Mat3<T>) -> Self {
-        mint::RowMatrix3 { x: m.row(0).into(), y: m.row(1).into(), z: m.row(2).into() }
+        mint::RowMatrix3 {
+            x: m.row(0).into(),
+            y: m.row(1).into(),
+            z: m.row(2).into(),
+        }
     }
 }
 impl<T: Real> From<RotationMatrix<T>> for mint::ColumnMatrix3<T> {

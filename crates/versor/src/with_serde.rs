@@ -43,7 +43,12 @@ struct V4<T> {
 
 impl<T: Real + Serialize> Serialize for Vec3<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        V3 { x: self.x, y: self.y, z: self.z }.serialize(s)
+        V3 {
+            x: self.x,
+            y: self.y,
+            z: self.z,
+        }
+        .serialize(s)
     }
 }
 
@@ -56,7 +61,13 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for Vec3<T> {
 
 impl<T: Real + Serialize> Serialize for Vec4<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        V4 { x: self.x, y: self.y, z: self.z, w: self.w }.serialize(s)
+        V4 {
+            x: self.x,
+            y: self.y,
+            z: self.z,
+            w: self.w,
+        }
+        .serialize(s)
     }
 }
 
@@ -69,7 +80,13 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for Vec4<T> {
 
 impl<T: Real + Serialize> Serialize for Quat<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        V4 { x: self.x, y: self.y, z: self.z, w: self.w }.serialize(s)
+        V4 {
+            x: self.x,
+            y: self.y,
+            z: self.z,
+            w: self.w,
+        }
+        .serialize(s)
     }
 }
 
@@ -129,7 +146,11 @@ struct Aff<M, V> {
 
 impl<T: Real + Serialize> Serialize for Affine3<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        Aff { linear: self.linear, translation: self.translation }.serialize(s)
+        Aff {
+            linear: self.linear,
+            translation: self.translation,
+        }
+        .serialize(s)
     }
 }
 
@@ -153,14 +174,29 @@ struct Sh<T> {
 impl<T: Real + Serialize> Serialize for Shear<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let h = self;
-        Sh { xy: h.xy, xz: h.xz, yx: h.yx, yz: h.yz, zx: h.zx, zy: h.zy }.serialize(s)
+        Sh {
+            xy: h.xy,
+            xz: h.xz,
+            yx: h.yx,
+            yz: h.yz,
+            zx: h.zx,
+            zy: h.zy,
+        }
+        .serialize(s)
     }
 }
 
 impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for Shear<T> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let h = Sh::deserialize(d)?;
-        Ok(Shear { xy: h.xy, xz: h.xz, yx: h.yx, yz: h.yz, zx: h.zx, zy: h.zy })
+        Ok(Shear {
+            xy: h.xy,
+            xz: h.xz,
+            yx: h.yx,
+            yz: h.yz,
+            zx: h.zx,
+            zy: h.zy,
+        })
     }
 }
 
@@ -172,7 +208,11 @@ struct Aa<V, T> {
 
 impl<T: Real + Serialize> Serialize for AxisAngle<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        Aa { axis: self.axis(), angle: self.angle() }.serialize(s)
+        Aa {
+            axis: self.axis(),
+            angle: self.angle(),
+        }
+        .serialize(s)
     }
 }
 
@@ -224,7 +264,11 @@ struct Ea<T> {
 
 impl<T: Real + Serialize> Serialize for EulerAngles<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        Ea { convention: self.convention, angles: self.angles }.serialize(s)
+        Ea {
+            convention: self.convention,
+            angles: self.angles,
+        }
+        .serialize(s)
     }
 }
 
@@ -240,7 +284,9 @@ mod tests {
     use super::*;
     use std::string::ToString;
 
-    fn round_trip<T: Serialize + for<'de> Deserialize<'de> + PartialEq + core::fmt::Debug>(v: T) -> std::string::String {
+    fn round_trip<T: Serialize + for<'de> Deserialize<'de> + PartialEq + core::fmt::Debug>(
+        v: T,
+    ) -> std::string::String {
         let s = serde_json::to_string(&v).unwrap();
         let back: T = serde_json::from_str(&s).unwrap();
         assert_eq!(back, v, "{s}");
@@ -249,7 +295,10 @@ mod tests {
 
     #[test]
     fn human_readable_round_trips() {
-        assert_eq!(round_trip(Vec3::new(1.0, 2.0, 3.0f64)), r#"{"x":1.0,"y":2.0,"z":3.0}"#);
+        assert_eq!(
+            round_trip(Vec3::new(1.0, 2.0, 3.0f64)),
+            r#"{"x":1.0,"y":2.0,"z":3.0}"#
+        );
         assert_eq!(
             round_trip(Quat::new(0.0, 0.0, 0.6, 0.8f64)),
             r#"{"x":0.0,"y":0.0,"z":0.6,"w":0.8}"#
@@ -265,18 +314,21 @@ mod tests {
         round_trip(RotationVector::new(Vec3::new(0.1, 0.2, 0.3f64)));
         assert_eq!(round_trip(EulerConvention::INTRINSIC_ZYX), r#""ZYX""#);
         let e = EulerAngles::new(EulerConvention::EXTRINSIC_XYZ, [0.1, 0.2, 0.3f64]);
-        assert_eq!(round_trip(e), r#"{"convention":"xyz","angles":[0.1,0.2,0.3]}"#);
+        assert_eq!(
+            round_trip(e),
+            r#"{"convention":"xyz","angles":[0.1,0.2,0.3]}"#
+        );
     }
 
     #[test]
     fn invalid_data_is_rejected() {
         let e = serde_json::from_str::<Quat<f64>>(r#"{"x":0,"y":0,"z":0,"w":0}"#).unwrap_err();
         assert!(e.to_string().contains("zero norm"), "{e}");
-        let e = serde_json::from_str::<RotationMatrix<f64>>("[[1,0,0],[0,1,0],[0,0,-1]]")
-            .unwrap_err();
+        let e =
+            serde_json::from_str::<RotationMatrix<f64>>("[[1,0,0],[0,1,0],[0,0,-1]]").unwrap_err();
         assert!(e.to_string().contains("reflection"), "{e}");
-        let e = serde_json::from_str::<RotationMatrix<f64>>("[[2,0,0],[0,1,0],[0,0,1]]")
-            .unwrap_err();
+        let e =
+            serde_json::from_str::<RotationMatrix<f64>>("[[2,0,0],[0,1,0],[0,0,1]]").unwrap_err();
         assert!(e.to_string().contains("not orthonormal"), "{e}");
         let e = serde_json::from_str::<AxisAngle<f64>>(r#"{"axis":{"x":0,"y":0,"z":0},"angle":1}"#)
             .unwrap_err();
