@@ -5,11 +5,16 @@
 //! double-double arithmetic ([`dd`]), reference rotations ([`reference`](mod@reference)), the seeded
 //! generator ([`rng`]), the input sets ([`inputs`]), the libraries behind one interface
 //! ([`libraries`]), the measurement ([`accuracy`]) and the Markdown ([`report`]).
+//!
+//! The speed report (`BENCHMARKS.md`) is written by
+//! `cargo run --release -p versor-bench --bin bench-report -- --quick` (or `--full`) from the
+//! kernels of [`speed`], which the criterion benchmarks (`cargo bench -p versor-bench`) time
+//! too.
 
 pub mod accuracy;
 pub mod cargo_lock;
-pub mod document;
 pub mod dd;
+pub mod document;
 pub mod inputs;
 pub mod libraries;
 pub mod precision;

@@ -27,10 +27,7 @@ pub const PAR_CHUNK: usize = 1 << 14;
 #[inline]
 #[track_caller]
 fn check_len(function: &str, a: usize, b: usize) {
-    assert!(
-        a == b,
-        "{function}: slice lengths differ ({a} and {b})"
-    );
+    assert!(a == b, "{function}: slice lengths differ ({a} and {b})");
 }
 
 /// The linear map `v -> q v q*` as the columns of a 3x3 matrix, with the same formula as

@@ -269,18 +269,70 @@ impl<T: Real> EulerAngles<T> {
     }
 
     /// The quaternion `q_i(a) q_j(b) q_k(c)` (intrinsic) or `q_k(c) q_j(b) q_i(a)`
-    /// (extrinsic), a product of three axis quaternions (`(sin(t/2) e, cos(t/2))`).
-    /// Unit to within a few ulps; not made canonical.
+    /// (extrinsic), the product of three axis quaternions (`(sin(t/2) e, cos(t/2))`).
+    ///
+    /// The product is written out: an extrinsic sequence is taken as its intrinsic dual
+    /// (`ijk` with `(a, b, c)` is `KJI` with `(c, b, a)`), and then, with half-angle sines and
+    /// cosines `s_a, c_a, ...`, the permutation sign `e` of the axes (+1 for `xyz`, `yzx`,
+    /// `zxy`) and `k` the third axis, Tait-Bryan (`i, j, k` distinct) is
+    ///
+    /// ```text
+    /// q_i = (s_a c_b) c_c + e (c_a s_b) s_c      q_j = (c_a s_b) c_c - e (s_a c_b) s_c
+    /// q_k = (c_a c_b) s_c + e (s_a s_b) c_c      w   = (c_a c_b) c_c - e (s_a s_b) s_c
+    /// ```
+    ///
+    /// and proper Euler (`i, j, i`) is
+    ///
+    /// ```text
+    /// q_i = (c_a c_b) s_c + (s_a c_b) c_c        q_j = (c_a s_b) c_c + (s_a s_b) s_c
+    /// q_k = e ((s_a s_b) c_c - (c_a s_b) s_c)    w   = (c_a c_b) c_c - (s_a c_b) s_c
+    /// ```
+    ///
+    /// the same products and sums, in the same order, as the two Hamilton products (whose
+    /// other terms are exact zeros), so the result is the product's (only the sign of an
+    /// exactly zero component may differ). Unit to within a few ulps; not made canonical.
+    #[inline]
     pub fn to_quat(&self) -> Quat<T> {
-        let [a, b, c] = self.convention.axes;
-        let [ta, tb, tc] = self.angles;
-        let qa = Quat::from_axis_index(a.index(), ta);
-        let qb = Quat::from_axis_index(b.index(), tb);
-        let qc = Quat::from_axis_index(c.index(), tc);
-        match self.convention.frame {
-            Frame::Intrinsic => qa * qb * qc,
-            Frame::Extrinsic => qc * qb * qa,
+        let [a0, a1, a2] = self.convention.axes;
+        let [t0, t1, t2] = self.angles;
+        // The intrinsic form (i, j, k) with angles (ta, tb, tc).
+        let ((i, j, k_given), (ta, tb, tc)) = match self.convention.frame {
+            Frame::Intrinsic => ((a0.index(), a1.index(), a2.index()), (t0, t1, t2)),
+            Frame::Extrinsic => ((a2.index(), a1.index(), a0.index()), (t2, t1, t0)),
+        };
+        let half = T::HALF;
+        let (sa, ca) = (ta * half).sin_cos();
+        let (sb, cb) = (tb * half).sin_cos();
+        let (sc, cc) = (tc * half).sin_cos();
+        let positive = (j + 3 - i) % 3 == 1;
+        let (sacb, casb, cacb, sasb) = (sa * cb, ca * sb, ca * cb, sa * sb);
+        let mut v = [T::ZERO; 3];
+        let w;
+        if i == k_given {
+            let k = 3 - i - j;
+            v[i] = cacb * sc + sacb * cc;
+            v[j] = casb * cc + sasb * sc;
+            v[k] = if positive {
+                sasb * cc - casb * sc
+            } else {
+                casb * sc - sasb * cc
+            };
+            w = cacb * cc - sacb * sc;
+        } else {
+            let k = k_given;
+            if positive {
+                v[i] = sacb * cc + casb * sc;
+                v[j] = casb * cc - sacb * sc;
+                v[k] = cacb * sc + sasb * cc;
+                w = cacb * cc - sasb * sc;
+            } else {
+                v[i] = sacb * cc - casb * sc;
+                v[j] = casb * cc + sacb * sc;
+                v[k] = cacb * sc - sasb * cc;
+                w = cacb * cc + sasb * sc;
+            }
         }
+        Quat::new(v[0], v[1], v[2], w)
     }
 
     /// The rotation matrix, through [`to_quat`](Self::to_quat).
@@ -439,8 +491,10 @@ impl<T: Real> Quat<T> {
         } else {
             (w - qj, qi - qk, w + qj, qi + qk)
         };
-        let c_len = cx.hypot(cy);
-        let s_len = sx.hypot(sy);
+        // |C|^2 + |S|^2 is 1 (proper) or 2 (Tait-Bryan), so the plain norms cannot overflow,
+        // and where one underflows it is below 1e-150 and only its tiny angle is affected.
+        let c_len = (cx * cx + cy * cy).sqrt();
+        let s_len = (sx * sx + sy * sy).sqrt();
         let mut middle = T::TWO * s_len.atan2(c_len);
         let h_c = cy.atan2(cx);
         let h_s = sy.atan2(sx);

@@ -238,20 +238,19 @@ impl<T: Real> Mat3<T> {
     /// See also [`transpose`](Self::transpose), the cheap inverse of a rotation.
     #[inline]
     pub fn inverse(&self) -> Result<Self, Error> {
-        if !self.is_finite() {
-            return Err(Error::NonFinite);
-        }
         let [a, b, c] = self.cols;
         let r0 = b.cross(c);
         let r1 = c.cross(a);
         let r2 = a.cross(b);
         let det = a.dot(r0);
-        if det == T::ZERO {
-            return Err(Error::Singular);
-        }
         let inv = Self::from_rows(r0, r1, r2) * (T::ONE / det);
+        // One test on the result covers every failure: a zero determinant makes `1 / det`
+        // infinite, and a NaN or infinite element reaches some element of the adjugate, so
+        // either leaves a non-finite element in `inv`. Only then is the cause looked for.
         if inv.is_finite() {
             Ok(inv)
+        } else if !self.is_finite() {
+            Err(Error::NonFinite)
         } else {
             Err(Error::Singular)
         }

@@ -229,15 +229,9 @@ impl<T: Real> Mat4<T> {
     /// See also [`Affine3::inverse`](crate::Affine3::inverse), the cheaper inverse of an affine
     /// transform.
     pub fn inverse(&self) -> Result<Self, Error> {
-        if !self.is_finite() {
-            return Err(Error::NonFinite);
-        }
         let [a, b, c, d] = self.cols;
         let (s, k) = self.minors();
         let det = s[0] * k[5] - s[1] * k[4] + s[2] * k[3] + s[3] * k[2] - s[4] * k[1] + s[5] * k[0];
-        if det == T::ZERO {
-            return Err(Error::Singular);
-        }
         // Rows of the adjugate; row i of adj(M) is orthogonal to every column j != i.
         let r0 = Vec4::new(
             b.y * k[5] - b.z * k[4] + b.w * k[3],
@@ -271,8 +265,13 @@ impl<T: Real> Mat4<T> {
             rows[2].to_array(),
             rows[3].to_array(),
         ]);
+        // One test on the result covers every failure: a zero determinant makes `1 / det`
+        // infinite, and a NaN or infinite element reaches some element of the adjugate, so
+        // either leaves a non-finite element in `inv`. Only then is the cause looked for.
         if inv.is_finite() {
             Ok(inv)
+        } else if !self.is_finite() {
+            Err(Error::NonFinite)
         } else {
             Err(Error::Singular)
         }

@@ -120,15 +120,6 @@ impl<T: Real> Quat<T> {
         Self::new(T::ZERO, T::ZERO, s, c)
     }
 
-    /// Rotation by `angle` radians about coordinate axis `i` (0 = x, 1 = y, 2 = z).
-    #[inline]
-    pub(crate) fn from_axis_index(i: usize, angle: T) -> Self {
-        let (s, c) = (angle * T::HALF).sin_cos();
-        let mut v = [T::ZERO; 3];
-        v[i] = s;
-        Self::new(v[0], v[1], v[2], c)
-    }
-
     /// The lecture's rotation quaternion `(r sin(theta/2), cos(theta/2))` for a rotation by
     /// `angle` radians about `axis` (normalised here; right-hand rule).
     ///
@@ -211,6 +202,12 @@ impl<T: Real> Quat<T> {
     /// See also [`normalize`](Self::normalize).
     #[inline]
     pub fn try_normalize(self) -> Result<Self, Error> {
+        // The common case first: a finite, normal squared norm means every coefficient is
+        // finite and the plain formula neither overflows nor underflows.
+        let s = self.length_squared();
+        if s.is_finite() && s >= T::MIN_POSITIVE {
+            return Ok(self * (T::ONE / s.sqrt()));
+        }
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }

@@ -197,34 +197,51 @@ impl<T: Real> RotationMatrix<T> {
     /// The unit quaternion of the rotation, with `w >= 0`.
     ///
     /// Shepperd's method (Shepperd 1978, "Quaternion from rotation matrix", J. Guidance and
-    /// Control 1(3)): of the four squared components `4w^2 = 1 + tr`, `4x^2 = 1 + 2 m00 - tr`,
-    /// ... pick the largest (read from the diagonal), and build the quaternion scaled by four
-    /// times that component from the diagonal and from off-diagonal sums and differences: for
-    /// the `w` case `p = (m21 - m12, m02 - m20, m10 - m01, 1 + tr) = 4w q`. The largest
-    /// component is at least 1/2, so `|p| >= 1` and no small number is ever divided by or
-    /// square-rooted; `q = p / |p|` (one square root and one division) is accurate to a few ulps
-    /// everywhere, including half turns. Dividing by `|p|` rather than by `4w` also normalises,
-    /// so a matrix accepted within a tolerance gives the quaternion of a nearby exact rotation
-    /// (mathematically the same result as Shepperd's formula followed by normalisation). The sign
-    /// is then chosen so that `w >= 0` ([`Quat::canonical`]).
+    /// Control 1(3)) with the choice of DirectXMath's `XMQuaternionRotationMatrix`: of the four
+    /// squared components `4w^2 = 1 + tr`, `4x^2 = 1 + m00 - m11 - m22`, ..., one that is at
+    /// least 1/4 is found from two signs (`m22 <= 0` exactly when `x^2 + y^2 >= z^2 + w^2`;
+    /// then `m11 - m00 <= 0` when `x^2 >= y^2`, or `m00 + m11 <= 0` when `z^2 >= w^2`), and the
+    /// quaternion scaled by four times that component is built from the diagonal and from
+    /// off-diagonal sums and differences: for the `w` case `p = (m21 - m12, m02 - m20,
+    /// m10 - m01, 1 + tr) = 4w q`. The chosen component is at least 1/2, so `|p| >= 1` and no
+    /// small number is ever divided by or square-rooted; `q = p / |p|` (one square root and one
+    /// division) is accurate to a few ulps everywhere, including half turns. Dividing by `|p|`
+    /// rather than by `4w` also normalises, so a matrix accepted within a tolerance gives the
+    /// quaternion of a nearby exact rotation. The four candidates are permutations of the same
+    /// ten sums and differences, chosen by selects rather than branches (random matrices would
+    /// mispredict them). The sign is then chosen so that `w >= 0` ([`Quat::canonical`]).
     pub fn to_quat(&self) -> Quat<T> {
         let m = &self.m;
         let [c0, c1, c2] = m.cols;
         let (m00, m11, m22) = (c0.x, c1.y, c2.z);
-        let tr = m00 + m11 + m22;
         let one = T::ONE;
-        // Off-diagonal sums and differences: m21 - m12 and so on.
+        // Off-diagonal differences m21 - m12, m02 - m20, m10 - m01 and sums.
         let (d21, d02, d10) = (c1.z - c2.y, c2.x - c0.z, c0.y - c1.x);
         let (s01, s02, s12) = (c1.x + c0.y, c2.x + c0.z, c2.y + c1.z);
-        let p = if tr >= m00 && tr >= m11 && tr >= m22 {
-            Quat::new(d21, d02, d10, one + tr)
-        } else if m00 >= m11 && m00 >= m22 {
-            Quat::new(one + m00 - m11 - m22, s01, s02, d21)
-        } else if m11 >= m22 {
-            Quat::new(s01, one + m11 - m00 - m22, s12, d02)
-        } else {
-            Quat::new(s02, s12, one + m22 - m00 - m11, d10)
+        let (omm22, opm22) = (one - m22, one + m22);
+        let (dif10, sum10) = (m11 - m00, m11 + m00);
+        let xy_large = m22 <= T::ZERO;
+        let x_large = dif10 <= T::ZERO;
+        let z_large = sum10 <= T::ZERO;
+        let pick = |x: T, y: T, z: T, w: T| {
+            if xy_large {
+                if x_large {
+                    x
+                } else {
+                    y
+                }
+            } else if z_large {
+                z
+            } else {
+                w
+            }
         };
+        let p = Quat::new(
+            pick(omm22 - dif10, s01, s02, d21),
+            pick(s01, omm22 + dif10, s12, d02),
+            pick(s02, s12, opm22 - sum10, d10),
+            pick(d21, d02, d10, opm22 + sum10),
+        );
         // |p| >= 1: no overflow, underflow or zero division. The sign makes w >= 0; when w is
         // exactly zero, `canonical` applies its tie rule.
         let k = one / p.length_squared().sqrt();

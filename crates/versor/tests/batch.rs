@@ -123,7 +123,9 @@ fn per_element_functions_are_bit_identical<T: Real>() {
     let r = mats[7];
     let mut by_matrix = pts.clone();
     r.rotate_slice(&mut by_matrix);
-    let m = Mat3::from_rows_array([[1.0, 2.0, -0.5], [0.25, -3.0, 1.0], [0.0, 0.5, 2.0]].map(|r| r.map(t::<T>)));
+    let m = Mat3::from_rows_array(
+        [[1.0, 2.0, -0.5], [0.25, -3.0, 1.0], [0.0, 0.5, 2.0]].map(|r| r.map(t::<T>)),
+    );
     let mut by_mat3 = pts.clone();
     m.mul_vec3_slice(&mut by_mat3);
     let a = Mat4::from_mat3_translation(m, Vec3::new(t(1.0), t(-2.0), t(0.5)));

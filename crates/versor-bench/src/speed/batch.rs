@@ -122,10 +122,14 @@ macro_rules! batch_cases {
             out.push(case("rotate 10M points, one rotation", "Out of place, `dst[i] = q * \
                   src[i]`, 10^7 points (120 MB of `f32`, 240 MB of `f64`, each way): far larger \
                   than the caches. `copy`: `dst.copy_from_slice(src)` of the same bytes, the \
-                  memory limit. versor (rayon): `Quat::par_rotate_slice_into` on every core. \
-                  Target: versor within 1.2x of the copy.", vec![
+                  memory limit. versor (rayon): `Quat::par_rotate_slice_into` on every core; \
+                  versor (in place): `Quat::rotate_slice` on one array, which reads and writes \
+                  each byte once like the copy (out of place, a store to a line not in the \
+                  cache first reads it, 50% more traffic than the copy's string move, which \
+                  avoids that). Target: versor within 1.2x of the copy.", vec![
                 kernel("versor", "Quat::rotate_slice_into", LARGE, vec![Vec3::ZERO; LARGE], move |d| q0.rotate_slice_into(&s1, d)),
                 kernel("versor (rayon)", "Quat::par_rotate_slice_into", LARGE, vec![Vec3::ZERO; LARGE], move |d| q0.par_rotate_slice_into(&s2, d)),
+                kernel("versor (in place)", "Quat::rotate_slice", LARGE, (*big).clone(), move |d| q0.rotate_slice(d)),
                 kernel("copy", "copy_from_slice", LARGE, vec![Vec3::ZERO; LARGE], move |d| d.copy_from_slice(&s3)),
                 kernel("glam", "Quat * Vec3", LARGE, vec![<$gv3>::ZERO; LARGE], move |d| for (d, s) in d.iter_mut().zip(s4.iter()) { *d = g0 * *s }),
             ]));

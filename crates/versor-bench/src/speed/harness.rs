@@ -48,6 +48,9 @@ pub struct Timing {
     pub spread: f64,
     /// Operations per batch (for throughput).
     pub ops: u64,
+    /// Operations run in all, calibration included (to turn a profiler's instruction count
+    /// into instructions per operation).
+    pub executed: u64,
 }
 
 /// The timings of one case.
@@ -80,16 +83,21 @@ fn time(run: &mut dyn FnMut(u64), reps: u64) -> f64 {
     start.elapsed().as_nanos() as f64
 }
 
-/// The number of batches that take about `target`.
-fn calibrate(run: &mut dyn FnMut(u64), target: Duration) -> u64 {
+/// The number of batches that take about `target`, and the number of batches run to find it.
+fn calibrate(run: &mut dyn FnMut(u64), target: Duration) -> (u64, u64) {
     // Warm up (page in the inputs, train the predictors), then grow until measurable.
     time(run, 1);
     let mut reps = 1u64;
+    let mut spent = 1u64;
     loop {
         let ns = time(run, reps);
+        spent += reps;
         if ns >= 2e6 || reps >= 1 << 40 {
             let per = ns / reps as f64;
-            return ((target.as_nanos() as f64 / per).round() as u64).max(1);
+            return (
+                ((target.as_nanos() as f64 / per).round() as u64).max(1),
+                spent,
+            );
         }
         reps *= 4;
     }
@@ -117,7 +125,7 @@ pub fn run(
     settings: Settings,
     mut progress: impl FnMut(usize, usize),
 ) -> Vec<CaseResult> {
-    let reps: Vec<Vec<u64>> = cases
+    let calibration: Vec<Vec<(u64, u64)>> = cases
         .iter_mut()
         .map(|c| {
             c.kernels
@@ -125,6 +133,10 @@ pub fn run(
                 .map(|k| calibrate(&mut k.run, settings.sample))
                 .collect()
         })
+        .collect();
+    let reps: Vec<Vec<u64>> = calibration
+        .iter()
+        .map(|c| c.iter().map(|r| r.0).collect())
         .collect();
     let mut samples: Vec<Vec<Vec<f64>>> = cases
         .iter()
@@ -146,7 +158,8 @@ pub fn run(
     cases
         .iter()
         .zip(samples)
-        .map(|(case, s)| CaseResult {
+        .zip(calibration)
+        .map(|((case, s), cal)| CaseResult {
             group: case.group,
             name: case.name,
             precision: case.precision,
@@ -155,7 +168,8 @@ pub fn run(
                 .kernels
                 .iter()
                 .zip(s)
-                .map(|(k, mut v)| {
+                .zip(cal)
+                .map(|((k, mut v), (reps, spent))| {
                     let (ns, spread) = median_spread(&mut v);
                     Timing {
                         library: k.library,
@@ -163,6 +177,7 @@ pub fn run(
                         ns,
                         spread,
                         ops: k.ops,
+                        executed: (spent + reps * settings.rounds as u64) * k.ops,
                     }
                 })
                 .collect(),

@@ -6,7 +6,7 @@ use core::f64::consts::{FRAC_PI_2, PI};
 use crate::rng::SplitMix64;
 
 /// The seed of the speed inputs.
-pub const SEED: u64 = 0x5EED_0F_5BEED;
+pub const SEED: u64 = 0x05EE_D0F5_BEED;
 
 /// `n` random inputs of each kind.
 #[derive(Clone, Debug)]

@@ -1,5 +1,5 @@
 //! The single-value cases: mathbench-rs's operations, each as a loop of independent calls over
-//! [`BATCH`](super::BATCH) random inputs, for every library that has the operation.
+//! [`BATCH`] random inputs, for every library that has the operation.
 //!
 //! Types: versor's `Quat`, `Vec3`, `Vec4`, `Mat3`, `Mat4`, `RotationMatrix`; glam's `Quat`,
 //! `Vec3`, `Vec4`, `Mat3`, `Mat4` (`DQuat`, ... in `f64`; the `f32` `Quat`, `Vec4` and `Mat4`
@@ -39,12 +39,8 @@ macro_rules! precision_cases {
             let c = |x: f64| x as $t;
             let rows3 = |m: &[[f64; 3]; 3]| m.map(|r| r.map(c));
             let rows4 = |m: &[[f64; 4]; 4]| m.map(|r| r.map(c));
-            let cols3 = |m: &[[f64; 3]; 3]| {
-                [0, 1, 2].map(|j| [0, 1, 2].map(|i| c(m[i][j])))
-            };
-            let cols4 = |m: &[[f64; 4]; 4]| {
-                [0, 1, 2, 3].map(|j| [0, 1, 2, 3].map(|i| c(m[i][j])))
-            };
+            let cols3 = |m: &[[f64; 3]; 3]| [0, 1, 2].map(|j| [0, 1, 2].map(|i| c(m[i][j])));
+            let cols4 = |m: &[[f64; 4]; 4]| [0, 1, 2, 3].map(|j| [0, 1, 2, 3].map(|i| c(m[i][j])));
 
             // versor
             let v_quat = |s: &[[f64; 4]]| -> Vec<Quat<$t>> {
@@ -78,10 +74,14 @@ macro_rules! precision_cases {
                 s.iter().map(|v| <$gv4>::from_array(v.map(c))).collect()
             };
             let g_mat3 = |s: &[[[f64; 3]; 3]]| -> Vec<$gm3> {
-                s.iter().map(|m| <$gm3>::from_cols_array_2d(&cols3(m))).collect()
+                s.iter()
+                    .map(|m| <$gm3>::from_cols_array_2d(&cols3(m)))
+                    .collect()
             };
             let g_mat4 = |s: &[[[f64; 4]; 4]]| -> Vec<$gm4> {
-                s.iter().map(|m| <$gm4>::from_cols_array_2d(&cols4(m))).collect()
+                s.iter()
+                    .map(|m| <$gm4>::from_cols_array_2d(&cols4(m)))
+                    .collect()
             };
             // nalgebra
             let n_quat = |s: &[[f64; 4]]| -> Vec<na::UnitQuaternion<$t>> {
@@ -133,7 +133,9 @@ macro_rules! precision_cases {
             };
             // ultraviolet
             let u_quat = |s: &[[f64; 4]]| -> Vec<$uq> {
-                s.iter().map(|q| <$uq>::from_quaternion_array(q.map(c))).collect()
+                s.iter()
+                    .map(|q| <$uq>::from_quaternion_array(q.map(c)))
+                    .collect()
             };
             let u_vec3 = |s: &[[f64; 3]]| -> Vec<$uv3> {
                 s.iter().map(|v| <$uv3>::from(v.map(c))).collect()
@@ -171,130 +173,466 @@ macro_rules! precision_cases {
                 kernels,
             };
             vec![
-                case("quat * quat", "", vec![
-                    binary("versor", "Quat * Quat", v_quat(q1), v_quat(q2), |a, b| a * b),
-                    binary("glam", "Quat * Quat", g_quat(q1), g_quat(q2), |a, b| a * b),
-                    binary("nalgebra", "UnitQuaternion * UnitQuaternion", n_quat(q1), n_quat(q2), |a, b| a * b),
-                    binary("cgmath", "Quaternion * Quaternion", c_quat(q1), c_quat(q2), |a, b| a * b),
-                    binary("ultraviolet", "Rotor3 * Rotor3", u_quat(q1), u_quat(q2), |a, b| a * b),
-                ]),
-                case("quat * vec3", "", vec![
-                    binary("versor", "Quat * Vec3", v_quat(q1), v_vec3(v3), |a, b| a * b),
-                    binary("glam", "Quat * Vec3", g_quat(q1), g_vec3(v3), |a, b| a * b),
-                    binary("nalgebra", "UnitQuaternion * Vector3", n_quat(q1), n_vec3(v3), |a, b| a * b),
-                    binary("cgmath", "Quaternion * Vector3", c_quat(q1), c_vec3(v3), |a, b| a * b),
-                    binary("ultraviolet", "Rotor3 * Vec3", u_quat(q1), u_vec3(v3), |a, b| a * b),
-                ]),
-                case("mat3 * mat3", "", vec![
-                    binary("versor", "Mat3 * Mat3", v_mat3(m3a), v_mat3(m3b), |a, b| a * b),
-                    binary("glam", "Mat3 * Mat3", g_mat3(m3a), g_mat3(m3b), |a, b| a * b),
-                    binary("nalgebra", "Matrix3 * Matrix3", n_mat3(m3a), n_mat3(m3b), |a, b| a * b),
-                    binary("cgmath", "Matrix3 * Matrix3", c_mat3(m3a), c_mat3(m3b), |a, b| a * b),
-                    binary("ultraviolet", "Mat3 * Mat3", u_mat3(m3a), u_mat3(m3b), |a, b| a * b),
-                ]),
-                case("mat4 * mat4", "", vec![
-                    binary("versor", "Mat4 * Mat4", v_mat4(m4a), v_mat4(m4b), |a, b| a * b),
-                    binary("glam", "Mat4 * Mat4", g_mat4(m4a), g_mat4(m4b), |a, b| a * b),
-                    binary("nalgebra", "Matrix4 * Matrix4", n_mat4(m4a), n_mat4(m4b), |a, b| a * b),
-                    binary("cgmath", "Matrix4 * Matrix4", c_mat4(m4a), c_mat4(m4b), |a, b| a * b),
-                    binary("ultraviolet", "Mat4 * Mat4", u_mat4(m4a), u_mat4(m4b), |a, b| a * b),
-                ]),
-                case("mat3 * vec3", "", vec![
-                    binary("versor", "Mat3 * Vec3", v_mat3(m3a), v_vec3(v3), |a, b| a * b),
-                    binary("glam", "Mat3 * Vec3", g_mat3(m3a), g_vec3(v3), |a, b| a * b),
-                    binary("nalgebra", "Matrix3 * Vector3", n_mat3(m3a), n_vec3(v3), |a, b| a * b),
-                    binary("cgmath", "Matrix3 * Vector3", c_mat3(m3a), c_vec3(v3), |a, b| a * b),
-                    binary("ultraviolet", "Mat3 * Vec3", u_mat3(m3a), u_vec3(v3), |a, b| a * b),
-                ]),
-                case("mat4 * vec4", "", vec![
-                    binary("versor", "Mat4 * Vec4", v_mat4(m4a), v_vec4(v4), |a, b| a * b),
-                    binary("glam", "Mat4 * Vec4", g_mat4(m4a), g_vec4(v4), |a, b| a * b),
-                    binary("nalgebra", "Matrix4 * Vector4", n_mat4(m4a), n_vec4(v4), |a, b| a * b),
-                    binary("cgmath", "Matrix4 * Vector4", c_mat4(m4a), c_vec4(v4), |a, b| a * b),
-                    binary("ultraviolet", "Mat4 * Vec4", u_mat4(m4a), u_vec4(v4), |a, b| a * b),
-                ]),
-                case("mat3 transpose", "", vec![
-                    unary("versor", "Mat3::transpose", v_mat3(m3a), |a| a.transpose()),
-                    unary("glam", "Mat3::transpose", g_mat3(m3a), |a| a.transpose()),
-                    unary("nalgebra", "Matrix3::transpose", n_mat3(m3a), |a| a.transpose()),
-                    unary("cgmath", "Matrix3::transpose", c_mat3(m3a), |a| a.transpose()),
-                    unary("ultraviolet", "Mat3::transposed", u_mat3(m3a), |a| a.transposed()),
-                ]),
-                case("mat4 transpose", "", vec![
-                    unary("versor", "Mat4::transpose", v_mat4(m4a), |a| a.transpose()),
-                    unary("glam", "Mat4::transpose", g_mat4(m4a), |a| a.transpose()),
-                    unary("nalgebra", "Matrix4::transpose", n_mat4(m4a), |a| a.transpose()),
-                    unary("cgmath", "Matrix4::transpose", c_mat4(m4a), |a| a.transpose()),
-                    unary("ultraviolet", "Mat4::transposed", u_mat4(m4a), |a| a.transposed()),
-                ]),
-                case("mat3 determinant", "", vec![
-                    unary("versor", "Mat3::determinant", v_mat3(m3a), |a| a.determinant()),
-                    unary("glam", "Mat3::determinant", g_mat3(m3a), |a| a.determinant()),
-                    unary("nalgebra", "Matrix3::determinant", n_mat3(m3a), |a| a.determinant()),
-                    unary("cgmath", "Matrix3::determinant", c_mat3(m3a), |a| a.determinant()),
-                    unary("ultraviolet", "Mat3::determinant", u_mat3(m3a), |a| a.determinant()),
-                ]),
-                case("mat4 determinant", "", vec![
-                    unary("versor", "Mat4::determinant", v_mat4(m4a), |a| a.determinant()),
-                    unary("glam", "Mat4::determinant", g_mat4(m4a), |a| a.determinant()),
-                    unary("nalgebra", "Matrix4::determinant", n_mat4(m4a), |a| a.determinant()),
-                    unary("cgmath", "Matrix4::determinant", c_mat4(m4a), |a| a.determinant()),
-                    unary("ultraviolet", "Mat4::determinant", u_mat4(m4a), |a| a.determinant()),
-                ]),
-                case("mat3 inverse", "versor, nalgebra and cgmath check for a singular \
+                case(
+                    "quat * quat",
+                    "",
+                    vec![
+                        binary("versor", "Quat * Quat", v_quat(q1), v_quat(q2), |a, b| {
+                            a * b
+                        }),
+                        binary("glam", "Quat * Quat", g_quat(q1), g_quat(q2), |a, b| a * b),
+                        binary(
+                            "nalgebra",
+                            "UnitQuaternion * UnitQuaternion",
+                            n_quat(q1),
+                            n_quat(q2),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "cgmath",
+                            "Quaternion * Quaternion",
+                            c_quat(q1),
+                            c_quat(q2),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "ultraviolet",
+                            "Rotor3 * Rotor3",
+                            u_quat(q1),
+                            u_quat(q2),
+                            |a, b| a * b,
+                        ),
+                    ],
+                ),
+                case(
+                    "quat * vec3",
+                    "",
+                    vec![
+                        binary("versor", "Quat * Vec3", v_quat(q1), v_vec3(v3), |a, b| {
+                            a * b
+                        }),
+                        binary("glam", "Quat * Vec3", g_quat(q1), g_vec3(v3), |a, b| a * b),
+                        binary(
+                            "nalgebra",
+                            "UnitQuaternion * Vector3",
+                            n_quat(q1),
+                            n_vec3(v3),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "cgmath",
+                            "Quaternion * Vector3",
+                            c_quat(q1),
+                            c_vec3(v3),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "ultraviolet",
+                            "Rotor3 * Vec3",
+                            u_quat(q1),
+                            u_vec3(v3),
+                            |a, b| a * b,
+                        ),
+                    ],
+                ),
+                case(
+                    "mat3 * mat3",
+                    "",
+                    vec![
+                        binary("versor", "Mat3 * Mat3", v_mat3(m3a), v_mat3(m3b), |a, b| {
+                            a * b
+                        }),
+                        binary("glam", "Mat3 * Mat3", g_mat3(m3a), g_mat3(m3b), |a, b| {
+                            a * b
+                        }),
+                        binary(
+                            "nalgebra",
+                            "Matrix3 * Matrix3",
+                            n_mat3(m3a),
+                            n_mat3(m3b),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "cgmath",
+                            "Matrix3 * Matrix3",
+                            c_mat3(m3a),
+                            c_mat3(m3b),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "ultraviolet",
+                            "Mat3 * Mat3",
+                            u_mat3(m3a),
+                            u_mat3(m3b),
+                            |a, b| a * b,
+                        ),
+                    ],
+                ),
+                case(
+                    "mat4 * mat4",
+                    "",
+                    vec![
+                        binary("versor", "Mat4 * Mat4", v_mat4(m4a), v_mat4(m4b), |a, b| {
+                            a * b
+                        }),
+                        binary("glam", "Mat4 * Mat4", g_mat4(m4a), g_mat4(m4b), |a, b| {
+                            a * b
+                        }),
+                        binary(
+                            "nalgebra",
+                            "Matrix4 * Matrix4",
+                            n_mat4(m4a),
+                            n_mat4(m4b),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "cgmath",
+                            "Matrix4 * Matrix4",
+                            c_mat4(m4a),
+                            c_mat4(m4b),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "ultraviolet",
+                            "Mat4 * Mat4",
+                            u_mat4(m4a),
+                            u_mat4(m4b),
+                            |a, b| a * b,
+                        ),
+                    ],
+                ),
+                case(
+                    "mat3 * vec3",
+                    "",
+                    vec![
+                        binary("versor", "Mat3 * Vec3", v_mat3(m3a), v_vec3(v3), |a, b| {
+                            a * b
+                        }),
+                        binary("glam", "Mat3 * Vec3", g_mat3(m3a), g_vec3(v3), |a, b| a * b),
+                        binary(
+                            "nalgebra",
+                            "Matrix3 * Vector3",
+                            n_mat3(m3a),
+                            n_vec3(v3),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "cgmath",
+                            "Matrix3 * Vector3",
+                            c_mat3(m3a),
+                            c_vec3(v3),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "ultraviolet",
+                            "Mat3 * Vec3",
+                            u_mat3(m3a),
+                            u_vec3(v3),
+                            |a, b| a * b,
+                        ),
+                    ],
+                ),
+                case(
+                    "mat4 * vec4",
+                    "",
+                    vec![
+                        binary("versor", "Mat4 * Vec4", v_mat4(m4a), v_vec4(v4), |a, b| {
+                            a * b
+                        }),
+                        binary("glam", "Mat4 * Vec4", g_mat4(m4a), g_vec4(v4), |a, b| a * b),
+                        binary(
+                            "nalgebra",
+                            "Matrix4 * Vector4",
+                            n_mat4(m4a),
+                            n_vec4(v4),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "cgmath",
+                            "Matrix4 * Vector4",
+                            c_mat4(m4a),
+                            c_vec4(v4),
+                            |a, b| a * b,
+                        ),
+                        binary(
+                            "ultraviolet",
+                            "Mat4 * Vec4",
+                            u_mat4(m4a),
+                            u_vec4(v4),
+                            |a, b| a * b,
+                        ),
+                    ],
+                ),
+                case(
+                    "mat3 transpose",
+                    "",
+                    vec![
+                        unary("versor", "Mat3::transpose", v_mat3(m3a), |a| a.transpose()),
+                        unary("glam", "Mat3::transpose", g_mat3(m3a), |a| a.transpose()),
+                        unary("nalgebra", "Matrix3::transpose", n_mat3(m3a), |a| {
+                            a.transpose()
+                        }),
+                        unary("cgmath", "Matrix3::transpose", c_mat3(m3a), |a| {
+                            a.transpose()
+                        }),
+                        unary("ultraviolet", "Mat3::transposed", u_mat3(m3a), |a| {
+                            a.transposed()
+                        }),
+                    ],
+                ),
+                case(
+                    "mat4 transpose",
+                    "",
+                    vec![
+                        unary("versor", "Mat4::transpose", v_mat4(m4a), |a| a.transpose()),
+                        unary("glam", "Mat4::transpose", g_mat4(m4a), |a| a.transpose()),
+                        unary("nalgebra", "Matrix4::transpose", n_mat4(m4a), |a| {
+                            a.transpose()
+                        }),
+                        unary("cgmath", "Matrix4::transpose", c_mat4(m4a), |a| {
+                            a.transpose()
+                        }),
+                        unary("ultraviolet", "Mat4::transposed", u_mat4(m4a), |a| {
+                            a.transposed()
+                        }),
+                    ],
+                ),
+                case(
+                    "mat3 determinant",
+                    "",
+                    vec![
+                        unary("versor", "Mat3::determinant", v_mat3(m3a), |a| {
+                            a.determinant()
+                        }),
+                        unary("glam", "Mat3::determinant", g_mat3(m3a), |a| {
+                            a.determinant()
+                        }),
+                        unary("nalgebra", "Matrix3::determinant", n_mat3(m3a), |a| {
+                            a.determinant()
+                        }),
+                        unary("cgmath", "Matrix3::determinant", c_mat3(m3a), |a| {
+                            a.determinant()
+                        }),
+                        unary("ultraviolet", "Mat3::determinant", u_mat3(m3a), |a| {
+                            a.determinant()
+                        }),
+                    ],
+                ),
+                case(
+                    "mat4 determinant",
+                    "",
+                    vec![
+                        unary("versor", "Mat4::determinant", v_mat4(m4a), |a| {
+                            a.determinant()
+                        }),
+                        unary("glam", "Mat4::determinant", g_mat4(m4a), |a| {
+                            a.determinant()
+                        }),
+                        unary("nalgebra", "Matrix4::determinant", n_mat4(m4a), |a| {
+                            a.determinant()
+                        }),
+                        unary("cgmath", "Matrix4::determinant", c_mat4(m4a), |a| {
+                            a.determinant()
+                        }),
+                        unary("ultraviolet", "Mat4::determinant", u_mat4(m4a), |a| {
+                            a.determinant()
+                        }),
+                    ],
+                ),
+                case(
+                    "mat3 inverse",
+                    "versor, nalgebra and cgmath check for a singular \
                       matrix (versor also for non-finite input and an overflowing result); \
-                      glam and ultraviolet do not.", vec![
-                    unary("versor", "Mat3::inverse", v_mat3(m3a), |a| a.inverse().unwrap_or(Mat3::IDENTITY)),
-                    unary("glam", "Mat3::inverse", g_mat3(m3a), |a| a.inverse()),
-                    unary("nalgebra", "Matrix3::try_inverse", n_mat3(m3a), |a| a.try_inverse().unwrap_or(na::Matrix3::identity())),
-                    unary("cgmath", "Matrix3::invert", c_mat3(m3a), |a| a.invert().unwrap_or(cgmath::Matrix3::identity())),
-                    unary("ultraviolet", "Mat3::inversed", u_mat3(m3a), |a| a.inversed()),
-                ]),
-                case("mat4 inverse", "As for mat3 inverse.", vec![
-                    unary("versor", "Mat4::inverse", v_mat4(m4a), |a| a.inverse().unwrap_or(Mat4::IDENTITY)),
-                    unary("glam", "Mat4::inverse", g_mat4(m4a), |a| a.inverse()),
-                    unary("nalgebra", "Matrix4::try_inverse", n_mat4(m4a), |a| a.try_inverse().unwrap_or(na::Matrix4::identity())),
-                    unary("cgmath", "Matrix4::invert", c_mat4(m4a), |a| a.invert().unwrap_or(cgmath::Matrix4::identity())),
-                    unary("ultraviolet", "Mat4::inversed", u_mat4(m4a), |a| a.inversed()),
-                ]),
-                case("quat from mat3", "Input: rotation matrices (versor's \
+                      glam and ultraviolet do not.",
+                    vec![
+                        unary("versor", "Mat3::inverse", v_mat3(m3a), |a| {
+                            a.inverse().unwrap_or(Mat3::IDENTITY)
+                        }),
+                        unary("glam", "Mat3::inverse", g_mat3(m3a), |a| a.inverse()),
+                        unary("nalgebra", "Matrix3::try_inverse", n_mat3(m3a), |a| {
+                            a.try_inverse().unwrap_or(na::Matrix3::identity())
+                        }),
+                        unary("cgmath", "Matrix3::invert", c_mat3(m3a), |a| {
+                            a.invert().unwrap_or(cgmath::Matrix3::identity())
+                        }),
+                        unary("ultraviolet", "Mat3::inversed", u_mat3(m3a), |a| {
+                            a.inversed()
+                        }),
+                    ],
+                ),
+                case(
+                    "mat4 inverse",
+                    "As for mat3 inverse.",
+                    vec![
+                        unary("versor", "Mat4::inverse", v_mat4(m4a), |a| {
+                            a.inverse().unwrap_or(Mat4::IDENTITY)
+                        }),
+                        unary("glam", "Mat4::inverse", g_mat4(m4a), |a| a.inverse()),
+                        unary("nalgebra", "Matrix4::try_inverse", n_mat4(m4a), |a| {
+                            a.try_inverse().unwrap_or(na::Matrix4::identity())
+                        }),
+                        unary("cgmath", "Matrix4::invert", c_mat4(m4a), |a| {
+                            a.invert().unwrap_or(cgmath::Matrix4::identity())
+                        }),
+                        unary("ultraviolet", "Mat4::inversed", u_mat4(m4a), |a| {
+                            a.inversed()
+                        }),
+                    ],
+                ),
+                case(
+                    "quat from mat3",
+                    "Input: rotation matrices (versor's \
                       `RotationMatrix`, already checked). versor's result is normalised and \
                       canonical (w >= 0); ultraviolet's method takes four square roots and \
-                      is not accurate near half turns.", vec![
-                    unary("versor", "RotationMatrix::to_quat", v_rot(r3), |a| a.to_quat()),
-                    unary("glam", "Quat::from_mat3", g_mat3(r3), |a| <$gq>::from_mat3(&a)),
-                    unary("nalgebra", "UnitQuaternion::from_rotation_matrix", n_rot(r3), |a| na::UnitQuaternion::from_rotation_matrix(&a)),
-                    unary("cgmath", "Quaternion::from(Matrix3)", c_mat3(r3), cgmath::Quaternion::from),
-                    unary("ultraviolet", "Mat3::into_rotor3", u_mat3(r3), |a| a.into_rotor3()),
-                ]),
-                case("mat3 from quat", "versor's `to_rotation_matrix` divides by |q|^2, so any \
-                      non-zero quaternion gives a rotation; the others assume a unit input.", vec![
-                    unary("versor", "Quat::to_rotation_matrix", v_quat(q1), |a| a.to_rotation_matrix()),
-                    unary("glam", "Mat3::from_quat", g_quat(q1), <$gm3>::from_quat),
-                    unary("nalgebra", "UnitQuaternion::to_rotation_matrix", n_quat(q1), |a| a.to_rotation_matrix()),
-                    unary("cgmath", "Matrix3::from(Quaternion)", c_quat(q1), cgmath::Matrix3::from),
-                    unary("ultraviolet", "Rotor3::into_matrix", u_quat(q1), |a| a.into_matrix()),
-                ]),
-                case("slerp", "t uniform in [0, 1); independent random unit quaternions.", vec![
-                    ternary("versor", "Quat::slerp", v_quat(q1), v_quat(q2), ts.clone(), |a, b, t| a.slerp(b, t)),
-                    ternary("glam", "Quat::slerp", g_quat(q1), g_quat(q2), ts.clone(), |a, b, t| a.slerp(b, t)),
-                    ternary("nalgebra", "UnitQuaternion::slerp", n_quat(q1), n_quat(q2), ts.clone(), |a, b, t| a.slerp(&b, t)),
-                    ternary("cgmath", "Quaternion::slerp", c_quat(q1), c_quat(q2), ts.clone(), |a, b, t| a.slerp(b, t)),
-                    ternary("ultraviolet", "Rotor3::slerp", u_quat(q1), u_quat(q2), ts.clone(), |a, b, t| a.slerp(b, t)),
-                ]),
-                case("euler to quat", EULER_NOTE, vec![
-                    unary("versor", "Quat::from_euler", e(eu), |a| Quat::from_euler(EulerConvention::INTRINSIC_ZYX, a)),
-                    unary("glam", "Quat::from_euler", e(eu), |a| <$gq>::from_euler(glam::EulerRot::ZYX, a[0], a[1], a[2])),
-                    unary("nalgebra", "UnitQuaternion::from_euler_angles", e(eu), |a| na::UnitQuaternion::from_euler_angles(a[2], a[1], a[0])),
-                    unary("cgmath", "Quaternion::from(Euler)", e(eu), |a| cgmath::Quaternion::from(cgmath::Euler::new(cgmath::Rad(a[0]), cgmath::Rad(a[1]), cgmath::Rad(a[2])))),
-                    unary("ultraviolet", "Rotor3::from_euler_angles", e(eu), |a| <$uq>::from_euler_angles(a[2], a[1], a[0])),
-                ]),
-                case("quat to euler", EULER_NOTE, vec![
-                    unary("versor", "Quat::to_euler", v_quat(q1), |a| a.to_euler(EulerConvention::INTRINSIC_ZYX).angles),
-                    unary("glam", "Quat::to_euler", g_quat(q1), |a| a.to_euler(glam::EulerRot::ZYX)),
-                    unary("nalgebra", "UnitQuaternion::euler_angles", n_quat(q1), |a| a.euler_angles()),
-                    unary("cgmath", "Euler::from(Quaternion)", c_quat(q1), cgmath::Euler::from),
-                ]),
+                      is not accurate near half turns.",
+                    vec![
+                        unary("versor", "RotationMatrix::to_quat", v_rot(r3), |a| {
+                            a.to_quat()
+                        }),
+                        unary("glam", "Quat::from_mat3", g_mat3(r3), |a| {
+                            <$gq>::from_mat3(&a)
+                        }),
+                        unary(
+                            "nalgebra",
+                            "UnitQuaternion::from_rotation_matrix",
+                            n_rot(r3),
+                            |a| na::UnitQuaternion::from_rotation_matrix(&a),
+                        ),
+                        unary(
+                            "cgmath",
+                            "Quaternion::from(Matrix3)",
+                            c_mat3(r3),
+                            cgmath::Quaternion::from,
+                        ),
+                        unary("ultraviolet", "Mat3::into_rotor3", u_mat3(r3), |a| {
+                            a.into_rotor3()
+                        }),
+                    ],
+                ),
+                case(
+                    "mat3 from quat",
+                    "versor's `to_rotation_matrix` divides by |q|^2, so any \
+                      non-zero quaternion gives a rotation; the others assume a unit input.",
+                    vec![
+                        unary("versor", "Quat::to_rotation_matrix", v_quat(q1), |a| {
+                            a.to_rotation_matrix()
+                        }),
+                        unary("glam", "Mat3::from_quat", g_quat(q1), <$gm3>::from_quat),
+                        unary(
+                            "nalgebra",
+                            "UnitQuaternion::to_rotation_matrix",
+                            n_quat(q1),
+                            |a| a.to_rotation_matrix(),
+                        ),
+                        unary(
+                            "cgmath",
+                            "Matrix3::from(Quaternion)",
+                            c_quat(q1),
+                            cgmath::Matrix3::from,
+                        ),
+                        unary("ultraviolet", "Rotor3::into_matrix", u_quat(q1), |a| {
+                            a.into_matrix()
+                        }),
+                    ],
+                ),
+                case(
+                    "slerp",
+                    "t uniform in [0, 1); independent random unit quaternions.",
+                    vec![
+                        ternary(
+                            "versor",
+                            "Quat::slerp",
+                            v_quat(q1),
+                            v_quat(q2),
+                            ts.clone(),
+                            |a, b, t| a.slerp(b, t),
+                        ),
+                        ternary(
+                            "glam",
+                            "Quat::slerp",
+                            g_quat(q1),
+                            g_quat(q2),
+                            ts.clone(),
+                            |a, b, t| a.slerp(b, t),
+                        ),
+                        ternary(
+                            "nalgebra",
+                            "UnitQuaternion::slerp",
+                            n_quat(q1),
+                            n_quat(q2),
+                            ts.clone(),
+                            |a, b, t| a.slerp(&b, t),
+                        ),
+                        ternary(
+                            "cgmath",
+                            "Quaternion::slerp",
+                            c_quat(q1),
+                            c_quat(q2),
+                            ts.clone(),
+                            |a, b, t| a.slerp(b, t),
+                        ),
+                        ternary(
+                            "ultraviolet",
+                            "Rotor3::slerp",
+                            u_quat(q1),
+                            u_quat(q2),
+                            ts.clone(),
+                            |a, b, t| a.slerp(b, t),
+                        ),
+                    ],
+                ),
+                case(
+                    "euler to quat",
+                    EULER_NOTE,
+                    vec![
+                        unary("versor", "Quat::from_euler", e(eu), |a| {
+                            Quat::from_euler(EulerConvention::INTRINSIC_ZYX, a)
+                        }),
+                        unary("glam", "Quat::from_euler", e(eu), |a| {
+                            <$gq>::from_euler(glam::EulerRot::ZYX, a[0], a[1], a[2])
+                        }),
+                        unary(
+                            "nalgebra",
+                            "UnitQuaternion::from_euler_angles",
+                            e(eu),
+                            |a| na::UnitQuaternion::from_euler_angles(a[2], a[1], a[0]),
+                        ),
+                        unary("cgmath", "Quaternion::from(Euler)", e(eu), |a| {
+                            cgmath::Quaternion::from(cgmath::Euler::new(
+                                cgmath::Rad(a[0]),
+                                cgmath::Rad(a[1]),
+                                cgmath::Rad(a[2]),
+                            ))
+                        }),
+                        unary("ultraviolet", "Rotor3::from_euler_angles", e(eu), |a| {
+                            <$uq>::from_euler_angles(a[2], a[1], a[0])
+                        }),
+                    ],
+                ),
+                case(
+                    "quat to euler",
+                    EULER_NOTE,
+                    vec![
+                        unary("versor", "Quat::to_euler", v_quat(q1), |a| {
+                            a.to_euler(EulerConvention::INTRINSIC_ZYX).angles
+                        }),
+                        unary("glam", "Quat::to_euler", g_quat(q1), |a| {
+                            a.to_euler(glam::EulerRot::ZYX)
+                        }),
+                        unary(
+                            "nalgebra",
+                            "UnitQuaternion::euler_angles",
+                            n_quat(q1),
+                            |a| a.euler_angles(),
+                        ),
+                        unary(
+                            "cgmath",
+                            "Euler::from(Quaternion)",
+                            c_quat(q1),
+                            cgmath::Euler::from,
+                        ),
+                    ],
+                ),
             ]
         }
     };
