@@ -2,30 +2,14 @@
 //! `crates/versor/tests/data/`, made by `gen_interpolation.py`), every method's basic laws,
 //! and `versor plot interpolate`.
 
-use std::f64::consts::FRAC_1_SQRT_2;
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod support;
 
+use std::f64::consts::FRAC_1_SQRT_2;
+
+/// Runs `versor ARGS` (see `support::run`) as (exit code, stdout, stderr).
 fn versor(args: &[&str], stdin: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("run versor");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
+    let r = support::run(args, stdin);
+    (r.code.unwrap_or(-1), r.stdout, r.stderr)
 }
 
 /// (keyframe lines `t x y z w`, samples `t x y z w [wx wy wz ax ay az]`) per track.

@@ -1,6 +1,9 @@
 //! Helpers for the end-to-end tests: running the binary, checking its number format, and an
 //! independent reference implementation of every representation's rotation matrix (so the
 //! tests do not trust the library to check itself).
+//!
+//! Several test crates include this module and each uses part of it.
+#![allow(dead_code)]
 
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::io::Write;
