@@ -35,15 +35,11 @@ enum Command {
         /// The rotation's numbers.
         #[arg(required = true)]
         values: Vec<String>,
-        /// Angle inputs and outputs in degrees.
-        #[arg(long)]
-        degrees: bool,
+        #[command(flatten)]
+        opts: Options,
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
-        /// Accept a non-orthonormal matrix by taking the nearest rotation.
-        #[arg(long)]
-        nearest: bool,
     },
     /// Convert one rotation (VALUES), or one rotation per line of standard input, from one
     /// representation to another. Streams: one output line per input line.
@@ -57,12 +53,8 @@ enum Command {
         to: String,
         /// The rotation's numbers; without them, read standard input.
         values: Vec<String>,
-        /// Angle inputs and outputs in degrees.
-        #[arg(long)]
-        degrees: bool,
-        /// Accept a non-orthonormal matrix by taking the nearest rotation.
-        #[arg(long)]
-        nearest: bool,
+        #[command(flatten)]
+        opts: Options,
     },
     /// Print the product A B C ... of the rotations (the last is applied first, as with
     /// matrices). Each argument is one rotation (quote it or separate its numbers with
@@ -77,12 +69,8 @@ enum Command {
         to: Option<String>,
         /// The rotations, in product order.
         rotations: Vec<String>,
-        /// Angle inputs and outputs in degrees.
-        #[arg(long)]
-        degrees: bool,
-        /// Accept non-orthonormal matrices by taking the nearest rotation.
-        #[arg(long)]
-        nearest: bool,
+        #[command(flatten)]
+        opts: Options,
     },
     /// Print the inverse rotation of VALUES, or of each line of standard input.
     #[command(allow_negative_numbers = true)]
@@ -95,12 +83,8 @@ enum Command {
         to: Option<String>,
         /// The rotation's numbers; without them, read standard input.
         values: Vec<String>,
-        /// Angle inputs and outputs in degrees.
-        #[arg(long)]
-        degrees: bool,
-        /// Accept a non-orthonormal matrix by taking the nearest rotation.
-        #[arg(long)]
-        nearest: bool,
+        #[command(flatten)]
+        opts: Options,
     },
     /// Rotate or transform points read from standard input (one `x y z` per line).
     ///
@@ -114,12 +98,8 @@ enum Command {
         /// The transform's numbers.
         #[arg(required = true)]
         values: Vec<String>,
-        /// Angle inputs in degrees.
-        #[arg(long)]
-        degrees: bool,
-        /// Accept a non-orthonormal rotation matrix by taking the nearest rotation.
-        #[arg(long)]
-        nearest: bool,
+        #[command(flatten)]
+        opts: Options,
     },
     /// Interpolate keyframes `time x y z w` from standard input (strictly increasing times) at
     /// the requested times; prints `time x y z w` per requested time (plus `wx wy wz`, the
@@ -192,19 +172,16 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
         Command::Show {
             rep: r,
             values,
-            degrees,
+            opts,
             json,
-            nearest,
-        } => show::show(rep(&r)?, &values, Options { degrees, nearest }, json, out),
+        } => show::show(rep(&r)?, &values, opts, json, out),
         Command::Convert {
             from,
             to,
             values,
-            degrees,
-            nearest,
+            opts,
         } => {
             let (from, to) = (rep(&from)?, rep(&to)?);
-            let opts = Options { degrees, nearest };
             let t = convert::Transform::Identity;
             if values.is_empty() {
                 convert::convert_stream(stdin, from, to, opts, t, out)
@@ -216,23 +193,20 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             from,
             to,
             rotations,
-            degrees,
-            nearest,
+            opts,
         } => {
             let f = rep(&from)?;
             let t = to.as_deref().map(rep).transpose()?.unwrap_or(f);
-            compose::compose(f, t, &rotations, Options { degrees, nearest }, stdin, out)
+            compose::compose(f, t, &rotations, opts, stdin, out)
         }
         Command::Inverse {
             from,
             to,
             values,
-            degrees,
-            nearest,
+            opts,
         } => {
             let f = rep(&from)?;
             let t = to.as_deref().map(rep).transpose()?.unwrap_or(f);
-            let opts = Options { degrees, nearest };
             let inv = convert::Transform::Inverse;
             if values.is_empty() {
                 convert::convert_stream(stdin, f, t, opts, inv, out)
@@ -240,16 +214,11 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
                 convert::convert_values(&values, f, t, opts, inv, out)
             }
         }
-        Command::Apply {
-            from,
-            values,
-            degrees,
-            nearest,
-        } => {
+        Command::Apply { from, values, opts } => {
             let what = from
                 .parse::<apply::Transformer>()
                 .map_err(|e| Failure::Input(e.at(Location::Args)))?;
-            apply::apply(what, &values, Options { degrees, nearest }, stdin, out)
+            apply::apply(what, &values, opts, stdin, out)
         }
         Command::Interpolate {
             method,

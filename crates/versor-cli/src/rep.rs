@@ -29,12 +29,16 @@ pub enum Rep {
     Euler(EulerConvention),
 }
 
-/// How numbers are read and written.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// How numbers are read and written (the `--degrees` and `--nearest` options of every
+/// rotation command).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::Args)]
 pub struct Options {
-    /// Angles (Euler angles, the axis-angle angle, the rotation vector's length) in degrees.
+    /// Angle inputs and outputs in degrees (Euler angles, the axis-angle angle, the rotation
+    /// vector's length).
+    #[arg(long)]
     pub degrees: bool,
-    /// Project a non-orthonormal `matrix` input onto the nearest rotation instead of refusing it.
+    /// Accept a non-orthonormal matrix by taking the nearest rotation instead of refusing it.
+    #[arg(long)]
     pub nearest: bool,
 }
 
