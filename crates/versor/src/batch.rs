@@ -11,6 +11,19 @@
 //! Slices that must have equal lengths are checked: a mismatch is a programming error and
 //! panics (`# Panics` in each function), as `copy_from_slice` does.
 //!
+//! With the `std` feature (the default), the loops of one rotation or matrix over many points,
+//! of one rotation per point and of quaternion products are compiled several times, for the
+//! default target and for the x86-64 microarchitecture levels v2 (SSE4.2), v3 (AVX2 and FMA)
+//! and v4 (AVX-512), and the best one the CPU supports is chosen at run time (the
+//! `multiversion` crate, `targets = "simd"`: it detects the features once and caches the
+//! choice; no `unsafe` in versor). AVX2 holds eight `f32` or four `f64` lanes and AVX-512
+//! sixteen or eight, against SSE2's four and two: rotating 4096 points went from 2.4x to about
+//! 8x glam's loop in `f32` (`BENCHMARKS.md`). Rust never fuses a multiply and an add on its
+//! own, so every version computes the same operations in the same order and gives the same
+//! bits; the unit tests below compare them (the AVX2 one through a copy with only that
+//! clone, so that it runs on AVX-512 machines too). Without `std` there is no detection and
+//! the default target's code runs.
+//!
 //! With the `rayon` feature, the `par_` functions split long slices into chunks of
 //! [`PAR_CHUNK`] elements and process them on rayon's thread pool; the result is the same as
 //! that of the sequential function, bit for bit.
@@ -62,25 +75,39 @@ fn mul<T: Real>(m: &Mat3<T>, p: Vec3<T>) -> Vec3<T> {
 
 /// `p <- m p` for every point. A plain loop: LLVM vectorises it over groups of points (with
 /// SSE2, four `f32` points per iteration, gathered and scattered by shuffles), which measured
-/// faster than writing the lanes out by hand (`BENCHMARKS.md`).
-#[inline]
-fn apply_in_place<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
+/// faster than writing the lanes out by hand (`BENCHMARKS.md`). This is the portable body;
+/// [`apply_in_place`] is the dispatched one.
+#[inline(always)]
+fn apply_in_place_portable<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
     for p in points {
         *p = mul(m, *p);
     }
 }
 
-/// `dst <- m src` for every point.
-#[inline]
-fn apply_into<T: Real>(m: &Mat3<T>, src: &[Vec3<T>], dst: &mut [Vec3<T>]) {
+/// [`apply_in_place_portable`], compiled also for x86-64-v2, v3 and v4 and dispatched at run
+/// time (with `std`; see the module documentation).
+#[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
+fn apply_in_place<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
+    apply_in_place_portable(m, points);
+}
+
+/// `dst <- m src` for every point: the portable body of [`apply_into`].
+#[inline(always)]
+fn apply_into_portable<T: Real>(m: &Mat3<T>, src: &[Vec3<T>], dst: &mut [Vec3<T>]) {
     for (d, s) in dst.iter_mut().zip(src) {
         *d = mul(m, *s);
     }
 }
 
-/// `p <- m p + t` for every point.
-#[inline]
-fn apply_affine_in_place<T: Real>(m: &Mat3<T>, t: Vec3<T>, points: &mut [Vec3<T>]) {
+/// [`apply_into_portable`], dispatched as [`apply_in_place`] is.
+#[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
+fn apply_into<T: Real>(m: &Mat3<T>, src: &[Vec3<T>], dst: &mut [Vec3<T>]) {
+    apply_into_portable(m, src, dst);
+}
+
+/// `p <- m p + t` for every point: the portable body of [`apply_affine_in_place`].
+#[inline(always)]
+fn apply_affine_in_place_portable<T: Real>(m: &Mat3<T>, t: Vec3<T>, points: &mut [Vec3<T>]) {
     let [c0, c1, c2] = m.cols;
     for p in points {
         let Vec3 { x, y, z } = *p;
@@ -89,6 +116,44 @@ fn apply_affine_in_place<T: Real>(m: &Mat3<T>, t: Vec3<T>, points: &mut [Vec3<T>
             c0.y * x + c1.y * y + c2.y * z + t.y,
             c0.z * x + c1.z * y + c2.z * z + t.z,
         );
+    }
+}
+
+/// [`apply_affine_in_place_portable`], dispatched as [`apply_in_place`] is.
+#[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
+fn apply_affine_in_place<T: Real>(m: &Mat3<T>, t: Vec3<T>, points: &mut [Vec3<T>]) {
+    apply_affine_in_place_portable(m, t, points);
+}
+
+/// `points[i] <- rotations[i] points[i]` by [`Quat::rotate`] (lengths already checked).
+#[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
+fn rotate_each<T: Real>(rotations: &[Quat<T>], points: &mut [Vec3<T>]) {
+    for (p, q) in points.iter_mut().zip(rotations) {
+        *p = q.rotate(*p);
+    }
+}
+
+/// `out[i] <- a[i] b[i]` (lengths already checked).
+#[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
+fn compose_quats<T: Real>(a: &[Quat<T>], b: &[Quat<T>], out: &mut [Quat<T>]) {
+    for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
+        *o = *a * *b;
+    }
+}
+
+/// `out[i] <- quats[i].to_rotation_matrix()` (lengths already checked).
+#[inline]
+fn quats_to_matrices<T: Real>(quats: &[Quat<T>], out: &mut [RotationMatrix<T>]) {
+    for (o, q) in out.iter_mut().zip(quats) {
+        *o = q.to_rotation_matrix();
+    }
+}
+
+/// `out[i] <- mats[i].to_quat()` (lengths already checked).
+#[inline]
+fn matrices_to_quats<T: Real>(mats: &[RotationMatrix<T>], out: &mut [Quat<T>]) {
+    for (o, m) in out.iter_mut().zip(mats) {
+        *o = m.to_quat();
     }
 }
 
@@ -145,9 +210,7 @@ impl<T: Real> Quat<T> {
     #[inline]
     pub fn rotate_each(rotations: &[Self], points: &mut [Vec3<T>]) {
         check_len("Quat::rotate_each", rotations.len(), points.len());
-        for (p, q) in points.iter_mut().zip(rotations) {
-            *p = q.rotate(*p);
-        }
+        rotate_each(rotations, points);
     }
 
     /// Writes `out[i] = a[i] * b[i]` (first `b[i]`, then `a[i]`), the Hamilton product of
@@ -159,9 +222,7 @@ impl<T: Real> Quat<T> {
     pub fn compose_slices(a: &[Self], b: &[Self], out: &mut [Self]) {
         check_len("Quat::compose_slices", a.len(), out.len());
         check_len("Quat::compose_slices", b.len(), out.len());
-        for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
-            *o = *a * *b;
-        }
+        compose_quats(a, b, out);
     }
 
     /// Writes `out[i] = quats[i].to_rotation_matrix()` ([`to_rotation_matrix`](Self::to_rotation_matrix),
@@ -172,9 +233,7 @@ impl<T: Real> Quat<T> {
     #[inline]
     pub fn to_rotation_matrices(quats: &[Self], out: &mut [RotationMatrix<T>]) {
         check_len("Quat::to_rotation_matrices", quats.len(), out.len());
-        for (o, q) in out.iter_mut().zip(quats) {
-            *o = q.to_rotation_matrix();
-        }
+        quats_to_matrices(quats, out);
     }
 
     /// Writes `out[i] = Quat::from_euler(convention, angles[i])`
@@ -219,9 +278,7 @@ impl<T: Real> RotationMatrix<T> {
     #[inline]
     pub fn to_quats(mats: &[Self], out: &mut [Quat<T>]) {
         check_len("RotationMatrix::to_quats", mats.len(), out.len());
-        for (o, m) in out.iter_mut().zip(mats) {
-            *o = m.to_quat();
-        }
+        matrices_to_quats(mats, out);
     }
 
     /// Writes `out[i] = a[i] * b[i]` (first `b[i]`, then `a[i]`), bit for bit.
@@ -300,5 +357,74 @@ mod par {
                 .zip(rotations.par_chunks(PAR_CHUNK))
                 .for_each(|(p, r)| Self::rotate_each(r, p));
         }
+    }
+}
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    use super::*;
+    use alloc::{vec, vec::Vec};
+
+    /// The body of [`apply_in_place`] with only the x86-64-v3 (AVX2 + FMA) clone, so that the
+    /// AVX2 code is exercised on a machine whose CPU would otherwise get the AVX-512 clone.
+    #[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
+    fn apply_in_place_avx2<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
+        apply_in_place_portable(m, points);
+    }
+
+    /// A deterministic scatter of points and a rotation-like matrix (any matrix will do: the
+    /// paths must agree bit for bit).
+    fn inputs<T: Real>(n: usize) -> (Mat3<T>, Vec<Vec3<T>>) {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            T::from_f64((state >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0)
+        };
+        let m = Mat3::from_rows_array([
+            [next(), next(), next()],
+            [next(), next(), next()],
+            [next(), next(), next()],
+        ]);
+        let points = (0..n).map(|_| Vec3::new(next(), next(), next())).collect();
+        (m, points)
+    }
+
+    fn every_path_gives_the_same_bits<T: Real>() {
+        // Lengths around every vector width (4, 8 and 16 lanes) and their remainders.
+        for n in [0, 1, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 33, 64, 100, 257] {
+            let (m, points) = inputs::<T>(n);
+            let mut portable = points.clone();
+            apply_in_place_portable(&m, &mut portable);
+            for (p, q) in portable.iter().zip(&points) {
+                assert_eq!(*p, mul(&m, *q));
+            }
+            let mut dispatched = points.clone();
+            apply_in_place(&m, &mut dispatched);
+            assert_eq!(dispatched, portable, "n = {n}");
+            let mut avx2 = points.clone();
+            apply_in_place_avx2(&m, &mut avx2);
+            assert_eq!(avx2, portable, "n = {n}");
+            let mut into = vec![Vec3::new(T::ZERO, T::ZERO, T::ZERO); n];
+            apply_into(&m, &points, &mut into);
+            assert_eq!(into, portable, "n = {n}");
+            let t = Vec3::new(T::ONE, -T::HALF, T::TWO);
+            let mut affine = points.clone();
+            apply_affine_in_place(&m, t, &mut affine);
+            let mut affine_portable = points.clone();
+            apply_affine_in_place_portable(&m, t, &mut affine_portable);
+            assert_eq!(affine, affine_portable, "n = {n}");
+        }
+    }
+
+    #[test]
+    fn dispatched_and_portable_loops_agree_f32() {
+        every_path_gives_the_same_bits::<f32>();
+    }
+
+    #[test]
+    fn dispatched_and_portable_loops_agree_f64() {
+        every_path_gives_the_same_bits::<f64>();
     }
 }
