@@ -377,6 +377,41 @@ impl<T: Real> Quat<T> {
         ]))
     }
 
+    /// The rotation matrix of a quaternion already of unit length: the formula of
+    /// [`to_rotation_matrix`](Self::to_rotation_matrix) with `2` in place of `2 / |q|^2`.
+    ///
+    /// This is the fast path for the quaternions that are unit by construction (from
+    /// [`normalize`](Self::normalize), [`from_axis_angle`](Self::from_axis_angle), the checked
+    /// constructors, products of unit quaternions): it skips the squared norm and the division
+    /// (about a fifth of the time, `BENCHMARKS.md`) and is what glam's `Mat3::from_quat` and
+    /// nalgebra's `UnitQuaternion::to_rotation_matrix` compute. For `|q|^2 = 1 + e` the result
+    /// equals `to_rotation_matrix` to within about `2|e|` per element, so for a quaternion
+    /// normalised to rounding it is accurate to a few ulps, like the general one; for a
+    /// quaternion far from unit length it is *not* a rotation (its columns have lengths near
+    /// `1 + 2e`), and [`to_rotation_matrix`](Self::to_rotation_matrix) is the one to use. A
+    /// non-finite quaternion gives a non-finite matrix.
+    ///
+    /// ```
+    /// use versor::Quat;
+    /// let q = Quat::from_rotation_z(0.3f64);
+    /// let (fast, general) = (q.to_rotation_matrix_unit(), q.to_rotation_matrix());
+    /// assert!(fast.max_abs_diff(&general) < 4.0 * f64::EPSILON);
+    /// ```
+    #[inline]
+    pub fn to_rotation_matrix_unit(self) -> RotationMatrix<T> {
+        let Self { x, y, z, w } = self;
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        let (xx, xy, xz) = (x * x2, x * y2, x * z2);
+        let (yy, yz, zz) = (y * y2, y * z2, z * z2);
+        let one = T::ONE;
+        RotationMatrix::from_orthonormal_unchecked(Mat3::from_rows_array([
+            [one - (yy + zz), xy - wz, xz + wy],
+            [xy + wz, one - (xx + zz), yz - wx],
+            [xz - wy, yz + wx, one - (xx + yy)],
+        ]))
+    }
+
     /// The unit quaternion of a rotation matrix; see [`RotationMatrix::to_quat`].
     #[inline]
     pub fn from_rotation_matrix(r: &RotationMatrix<T>) -> Self {

@@ -42,6 +42,14 @@ fn quat_to_matrix_matches_scipy() {
         // f32: the same rotation to f32 accuracy.
         let m32 = q.cast::<f32>().to_rotation_matrix().as_mat3().cast::<f64>();
         assert_close!(m32, m, common::tol::<f32>(8.0), "{row:?}");
+        // The unit fast path, on the same (unit) quaternions, in both precisions.
+        assert_close!(*q.to_rotation_matrix_unit().as_mat3(), m, TARGET, "{row:?}");
+        let u32 = q
+            .cast::<f32>()
+            .to_rotation_matrix_unit()
+            .as_mat3()
+            .cast::<f64>();
+        assert_close!(u32, m, common::tol::<f32>(8.0), "{row:?}");
     }
     let non_unit = block(&blocks, "non_unit");
     assert_eq!(non_unit.len(), 30);
@@ -55,6 +63,14 @@ fn quat_to_matrix_matches_scipy() {
         );
         assert_close!(
             *q.try_normalize().unwrap().to_rotation_matrix().as_mat3(),
+            mat(&row[4..]),
+            TARGET
+        );
+        assert_close!(
+            *q.try_normalize()
+                .unwrap()
+                .to_rotation_matrix_unit()
+                .as_mat3(),
             mat(&row[4..]),
             TARGET
         );

@@ -46,6 +46,13 @@ fn round_trips_at_special_angles<T: Real>() {
             let m = q.to_rotation_matrix();
             // The matrix of the quaternion is exactly orthonormal to rounding.
             assert!(m.as_mat3().orthonormality_error().to_f64() <= tol::<T>(6.0));
+            // The unit fast path gives the same matrix to a few ulps.
+            assert_close!(
+                q.to_rotation_matrix_unit(),
+                m,
+                tol::<T>(6.0),
+                "{axis:?} {angle}"
+            );
             // quat -> matrix -> quat
             let q2 = m.to_quat();
             assert_close!(

@@ -511,12 +511,20 @@ macro_rules! precision_cases {
                 ),
                 case(
                     "mat3 from quat",
-                    "versor's `to_rotation_matrix` divides by |q|^2, so any \
-                      non-zero quaternion gives a rotation; the others assume a unit input.",
+                    "Unit quaternions in. versor: `to_rotation_matrix_unit`, which like the \
+                      others assumes a unit input; `versor (any norm)`: \
+                      `to_rotation_matrix`, which divides by |q|^2 so that any non-zero \
+                      quaternion gives a rotation (not counted in the ratio).",
                     vec![
-                        unary("versor", "Quat::to_rotation_matrix", v_quat(q1), |a| {
-                            a.to_rotation_matrix()
+                        unary("versor", "Quat::to_rotation_matrix_unit", v_quat(q1), |a| {
+                            a.to_rotation_matrix_unit()
                         }),
+                        unary(
+                            "versor (any norm)",
+                            "Quat::to_rotation_matrix",
+                            v_quat(q1),
+                            |a| a.to_rotation_matrix(),
+                        ),
                         unary("glam", "Mat3::from_quat", g_quat(q1), <$gm3>::from_quat),
                         unary(
                             "nalgebra",
