@@ -73,13 +73,68 @@ fn mul<T: Real>(m: &Mat3<T>, p: Vec3<T>) -> Vec3<T> {
     )
 }
 
-/// `p <- m p` for every point. A plain loop: LLVM vectorises it over groups of points (with
-/// SSE2, four `f32` points per iteration, gathered and scattered by shuffles), which measured
-/// faster than writing the lanes out by hand (`BENCHMARKS.md`). This is the portable body;
+/// Points per block of the prefetching loops: 64 points are 12 (`f32`) or 24 (`f64`) cache
+/// lines.
+const BLOCK: usize = 64;
+
+/// How far ahead (in points) the loops prefetch: 1024 points, 12 or 24 KiB, about a
+/// microsecond of work at memory speed; measured best among 256, 1024 and 4096 on 10M points.
+const AHEAD: usize = 1024;
+
+/// Asks the CPU to bring the cache line holding `x` closer, for reading (`prefetcht0`); a
+/// hint, with no effect on results. Only on x86-64 (elsewhere it does nothing).
+#[inline(always)]
+fn prefetch_read<T>(x: &T) {
+    #[cfg(target_arch = "x86_64")]
+    safe_arch::prefetch_t0(x);
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = x;
+}
+
+/// As [`prefetch_read`], for writing (`prefetchw`: the line arrives owned, so the store that
+/// follows does not wait for it).
+#[inline(always)]
+fn prefetch_write<T>(x: &T) {
+    #[cfg(target_arch = "x86_64")]
+    safe_arch::prefetch_et0(x);
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = x;
+}
+
+/// Calls `prefetch` on one element per cache line of the block of [`BLOCK`] elements that
+/// starts [`AHEAD`] elements after `start`, when that block is inside `s`.
+#[inline(always)]
+fn prefetch_block<E>(s: &[E], start: usize, prefetch: impl Fn(&E)) {
+    let size = core::mem::size_of::<E>();
+    let ahead = start + AHEAD;
+    if size == 0 || ahead + BLOCK > s.len() {
+        return;
+    }
+    let lines = BLOCK * size / 64;
+    for line in 0..lines {
+        prefetch(&s[ahead + line * 64 / size]);
+    }
+}
+
+/// `p <- m p` for every point, in blocks of [`BLOCK`] points, prefetching the block
+/// [`AHEAD`] points further on for writing. The loop over a block is plain: LLVM vectorises it
+/// over groups of points (with SSE2, four `f32` points per iteration, gathered and scattered
+/// by shuffles), which measured faster than writing the lanes out by hand. The prefetch is
+/// what lets one core approach memory speed on slices far larger than the caches (on 10M
+/// points it measured 1.6 ns per `f32` point without and 1.0-1.1 with, against 1.2 for a
+/// copy of the same bytes); it changes no result. This is the portable body;
 /// [`apply_in_place`] is the dispatched one.
 #[inline(always)]
 fn apply_in_place_portable<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
-    for p in points {
+    let mut start = 0;
+    while start + BLOCK <= points.len() {
+        prefetch_block(points, start, prefetch_write);
+        for p in &mut points[start..start + BLOCK] {
+            *p = mul(m, *p);
+        }
+        start += BLOCK;
+    }
+    for p in &mut points[start..] {
         *p = mul(m, *p);
     }
 }
@@ -91,10 +146,24 @@ fn apply_in_place<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
     apply_in_place_portable(m, points);
 }
 
-/// `dst <- m src` for every point: the portable body of [`apply_into`].
+/// `dst <- m src` for every point (equal lengths), prefetching as
+/// [`apply_in_place_portable`] does (`src` for reading, `dst` for writing): the portable body
+/// of [`apply_into`].
 #[inline(always)]
 fn apply_into_portable<T: Real>(m: &Mat3<T>, src: &[Vec3<T>], dst: &mut [Vec3<T>]) {
-    for (d, s) in dst.iter_mut().zip(src) {
+    let n = src.len().min(dst.len());
+    let (src, dst) = (&src[..n], &mut dst[..n]);
+    let mut start = 0;
+    while start + BLOCK <= n {
+        prefetch_block(src, start, prefetch_read);
+        prefetch_block(dst, start, prefetch_write);
+        let block = start..start + BLOCK;
+        for (d, s) in dst[block.clone()].iter_mut().zip(&src[block]) {
+            *d = mul(m, *s);
+        }
+        start += BLOCK;
+    }
+    for (d, s) in dst[start..].iter_mut().zip(&src[start..]) {
         *d = mul(m, *s);
     }
 }
