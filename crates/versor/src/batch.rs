@@ -461,8 +461,12 @@ mod tests {
     }
 
     fn every_path_gives_the_same_bits<T: Real>() {
-        // Lengths around every vector width (4, 8 and 16 lanes) and their remainders.
-        for n in [0, 1, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 33, 64, 100, 257] {
+        // Lengths around every vector width (4, 8 and 16 lanes), the block of 64 points and
+        // their remainders.
+        // From 1088 = AHEAD + BLOCK points on, the blocks prefetch.
+        for n in [
+            0, 1, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 33, 64, 100, 257, 1087, 1088, 3001,
+        ] {
             let (m, points) = inputs::<T>(n);
             let mut portable = points.clone();
             apply_in_place_portable(&m, &mut portable);
