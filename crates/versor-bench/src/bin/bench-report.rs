@@ -160,9 +160,26 @@ fn target_features() -> String {
     if cfg!(target_feature = "fma") {
         f.push("fma");
     }
-    if f.is_empty() {
+    let compiled = if f.is_empty() {
         "none".to_string()
     } else {
         f.join(", ")
+    };
+    // What the CPU has, which decides the clone versor's batch loops dispatch to.
+    let mut cpu = Vec::new();
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            cpu.push("avx2 + fma");
+        }
+        if std::is_x86_feature_detected!("avx512f") {
+            cpu.push("avx512f");
+        }
     }
+    let detected = if cpu.is_empty() {
+        "none of avx2, fma, avx512f".to_string()
+    } else {
+        cpu.join(", ")
+    };
+    format!("{compiled}; the CPU has {detected}")
 }

@@ -77,7 +77,8 @@ macro_rules! batch_cases {
             let (q0, g0, n0, c0, u0) = (vq[0], gq[0], nq[0], cq[0], uq[0]);
             let mut out = vec![
                 case("rotate 4096 points, one rotation", "In place. versor: `Quat::rotate_slice` \
-                      (the quaternion's matrix, once, then 9 multiplies and 6 adds per point); \
+                      (the quaternion's matrix, once, then 9 multiplies and 6 adds per point, \
+                      in the AVX-512 or AVX2 clone the CPU supports, chosen at run time); \
                       `versor (loop)` and the others: `for p in points { *p = q * *p }`; \
                       ultraviolet: `Rotor3::rotate_vecs`. Target: versor at least 3x faster \
                       than glam.", vec![
@@ -89,8 +90,8 @@ macro_rules! batch_cases {
                     kernel("ultraviolet", "Rotor3::rotate_vecs", n, up.clone(), move |p| u0.rotate_vecs(p)),
                 ]),
                 case("rotate 4096 points, one rotation each", "In place, `points[i] = \
-                      rotations[i] * points[i]`. versor: `Quat::rotate_each`; the others: a \
-                      loop over the slices.", vec![
+                      rotations[i] * points[i]`. versor: `Quat::rotate_each` (dispatched at \
+                      run time like `rotate_slice`); the others: a loop over the slices.", vec![
                     kernel("versor", "Quat::rotate_each", n, (vq.clone(), vp.clone()), |(q, p)| Quat::rotate_each(q, p)),
                     kernel("glam", "Quat * Vec3", n, (gq.clone(), gp.clone()), |(q, p)| for (x, r) in p.iter_mut().zip(q.iter()) { *x = *r * *x }),
                     kernel("nalgebra", "UnitQuaternion * Vector3", n, (nq.clone(), np.clone()), |(q, p)| for (x, r) in p.iter_mut().zip(q.iter()) { *x = *r * *x }),
@@ -98,7 +99,7 @@ macro_rules! batch_cases {
                     kernel("ultraviolet", "Rotor3 * Vec3", n, (uq.clone(), up.clone()), |(q, p)| for (x, r) in p.iter_mut().zip(q.iter()) { *x = *r * *x }),
                 ]),
                 case("compose 4096 quaternion pairs", "`out[i] = a[i] * b[i]`. versor: \
-                      `Quat::compose_slices`; the others: a loop.", vec![
+                      `Quat::compose_slices` (dispatched at run time); the others: a loop.", vec![
                     kernel("versor", "Quat::compose_slices", n, (vq.clone(), vq2.clone(), vq.clone()), |(a, b, o)| Quat::compose_slices(a, b, o)),
                     kernel("glam", "Quat * Quat", n, (gq.clone(), gq2.clone(), gq.clone()), |(a, b, o)| for ((o, a), b) in o.iter_mut().zip(a.iter()).zip(b.iter()) { *o = *a * *b }),
                     kernel("nalgebra", "UnitQuaternion * UnitQuaternion", n, (nq.clone(), nq2.clone(), nq.clone()), |(a, b, o)| for ((o, a), b) in o.iter_mut().zip(a.iter()).zip(b.iter()) { *o = *a * *b }),
@@ -126,7 +127,8 @@ macro_rules! batch_cases {
                   versor (in place): `Quat::rotate_slice` on one array, which reads and writes \
                   each byte once like the copy (out of place, a store to a line not in the \
                   cache first reads it, 50% more traffic than the copy's string move, which \
-                  avoids that). Target: versor within 1.2x of the copy.", vec![
+                  avoids that). versor's loops prefetch 1024 points ahead, for writing what \
+                  they will store. Target: versor within 1.2x of the copy.", vec![
                 kernel("versor", "Quat::rotate_slice_into", LARGE, vec![Vec3::ZERO; LARGE], move |d| q0.rotate_slice_into(&s1, d)),
                 kernel("versor (rayon)", "Quat::par_rotate_slice_into", LARGE, vec![Vec3::ZERO; LARGE], move |d| q0.par_rotate_slice_into(&s2, d)),
                 kernel("versor (in place)", "Quat::rotate_slice", LARGE, (*big).clone(), move |d| q0.rotate_slice(d)),

@@ -216,8 +216,10 @@ pub fn report(ctx: &Context, results: &[CaseResult]) -> String {
     let _ = writeln!(
         s,
         "**Machine**: {cpu}, {cores} logical cores (shared with other work while measuring); \
-         {rustc}; default target features ({features}: no AVX, no FMA, as a crate built without \
-         `-C target-cpu` gets). **Libraries** (from `Cargo.lock`): {versions}.\n",
+         {rustc}; compiled for the default target ({features}): no AVX or FMA in any \
+         library's single-value code, as a crate built without `-C target-cpu` gets; versor's \
+         batch loops (`rotate_slice`, `rotate_each`, `compose_slices`, ...) pick an AVX2 or \
+         AVX-512 clone at run time when the CPU has it. **Libraries** (from `Cargo.lock`): {versions}.\n",
         cpu = ctx.cpu,
         cores = ctx.cores,
         rustc = ctx.rustc,
