@@ -86,19 +86,24 @@ impl<T: Real> RotationVector<T> {
     ///
     /// With the canonical `q` (`w >= 0`), `theta = 2 atan2(|z|, w)` and `r = z theta / |z|`.
     /// The `atan2` form is accurate near pi, where `2 acos(w)` and `asin` forms lose digits.
-    /// Below [`series_threshold`](Self::series_threshold) in `|z|`, `theta / |z|` is
-    /// `(2 / w)(1 - u^2 / 3)` with `u = |z| / w` (the series of `atan(u) / u`). A non-unit `q`
-    /// is normalised; a zero or non-finite `q` gives NaN (normalise with
-    /// [`Quat::try_normalize`] to get an error instead).
+    /// When `u = |z| / w = tan(theta / 2)` is below [`series_threshold`](Self::series_threshold),
+    /// `r = z (2 / w)(1 - u^2 / 3)` (the series of `atan(u) / u`, truncation error below
+    /// `eps / 5`). Both forms are invariant under scaling `q`, so a non-unit `q` needs no
+    /// normalisation: the result is that of `q / |q|`. A zero or non-finite `q` gives a NaN
+    /// vector (normalise with [`Quat::try_normalize`] to get an error instead).
     pub fn from_quat(q: Quat<T>) -> Self {
-        let q = q.normalize().canonical();
+        let q = q.canonical();
         let v = q.vector();
-        let s = v.length();
-        let k = if s < Self::series_threshold() {
-            let u = s / q.w;
-            T::TWO / q.w * (T::ONE - u * u / T::from_f64(3.0))
+        let (s, w) = (v.length(), q.w);
+        if !(s.is_finite() && w.is_finite()) {
+            return Self::new(Vec3::splat(T::NAN));
+        }
+        let k = if s < Self::series_threshold() * w {
+            let u = s / w;
+            T::TWO / w * (T::ONE - u * u / T::from_f64(3.0))
         } else {
-            T::TWO * s.atan2(q.w) / s
+            // Zero by zero (a zero q) gives NaN here.
+            T::TWO * s.atan2(w) / s
         };
         Self::new(v * k)
     }
@@ -248,6 +253,63 @@ mod tests {
                 "{theta} {back:?}"
             );
         }
+    }
+
+    #[test]
+    fn log_needs_no_unit_input() {
+        let axis = Vec3::new(0.36, -0.48, 0.8f64);
+        let nan = |r: RotationVector<f64>| r.r.x.is_nan() && r.r.y.is_nan() && r.r.z.is_nan();
+        for theta in [
+            0.0,
+            1e-300,
+            1e-8,
+            1e-4,
+            0.5,
+            3.0,
+            core::f64::consts::PI - 1e-7,
+        ] {
+            let q = Quat::from_axis_angle(axis, theta).unwrap();
+            let want = RotationVector::from_quat(q).r;
+            assert!(
+                (want - axis * theta).max_abs_element() <= 4.0 * f64::EPSILON * theta.max(1e-300)
+            );
+            // Scaled copies, the negated one, and scales near the ends of the range.
+            for k in [1e-150, 0.5, 3.0, -2.0, 1e150] {
+                if theta * k.abs() < 1e-280 {
+                    continue; // the scaled vector part underflows: the input lost the rotation
+                }
+                let got = RotationVector::from_quat(q * k).r;
+                assert!(
+                    (got - want).max_abs_element() <= 4.0 * f64::EPSILON * theta.max(1e-300),
+                    "{theta} {k} {got:?} {want:?}"
+                );
+            }
+        }
+        // A half turn: w = 0, the sign of z follows the canonical tie rule.
+        let h = RotationVector::from_quat(Quat::new(0.0, -3.0, 4.0, 0.0)).r;
+        let pi = core::f64::consts::PI;
+        assert!((h - Vec3::new(0.0, 0.6 * pi, -0.8 * pi)).max_abs_element() < 8.0 * f64::EPSILON);
+        assert!(nan(RotationVector::from_quat(Quat::new(
+            0.0, 0.0, 0.0, 0.0
+        ))));
+        assert!(nan(RotationVector::from_quat(Quat::new(
+            0.0,
+            0.0,
+            0.0,
+            f64::INFINITY
+        ))));
+        assert!(nan(RotationVector::from_quat(Quat::new(
+            f64::INFINITY,
+            0.0,
+            0.0,
+            1.0
+        ))));
+        assert!(nan(RotationVector::from_quat(Quat::new(
+            f64::NAN,
+            0.0,
+            0.0,
+            1.0
+        ))));
     }
 
     #[test]

@@ -165,6 +165,7 @@ macro_rules! precision_cases {
             let (q1, q2, v3, v4) = (&inp.quats, &inp.quats2, &inp.vec3s, &inp.vec4s);
             let (m3a, m3b, m4a, m4b) = (&inp.mat3s, &inp.mat3s2, &inp.mat4s, &inp.mat4s2);
             let (r3, eu) = (&inp.rot3s, &inp.eulers);
+            let rv: Vec<[f64; 3]> = v3.iter().map(|v| v.map(|x| 1.8 * x)).collect();
             let case = |name, note, kernels| Case {
                 group: "single",
                 name,
@@ -641,10 +642,53 @@ macro_rules! precision_cases {
                         ),
                     ],
                 ),
+                case(
+                    "rotvec to quat",
+                    ROTVEC_NOTE,
+                    vec![
+                        unary("versor", "RotationVector::to_quat", v_vec3(&rv), |a| {
+                            versor::RotationVector::new(a).to_quat()
+                        }),
+                        unary(
+                            "glam",
+                            "Quat::from_scaled_axis",
+                            g_vec3(&rv),
+                            <$gq>::from_scaled_axis,
+                        ),
+                        unary(
+                            "nalgebra",
+                            "UnitQuaternion::from_scaled_axis",
+                            n_vec3(&rv),
+                            na::UnitQuaternion::from_scaled_axis,
+                        ),
+                    ],
+                ),
+                case(
+                    "quat to rotvec",
+                    ROTVEC_NOTE,
+                    vec![
+                        unary("versor", "RotationVector::from_quat", v_quat(q1), |a| {
+                            versor::RotationVector::from_quat(a).r
+                        }),
+                        unary("glam", "Quat::to_scaled_axis", g_quat(q1), |a| {
+                            a.to_scaled_axis()
+                        }),
+                        unary("nalgebra", "UnitQuaternion::scaled_axis", n_quat(q1), |a| {
+                            a.scaled_axis()
+                        }),
+                    ],
+                ),
             ]
         }
     };
 }
+
+/// The note of the rotation-vector (exponential map) cases.
+pub const ROTVEC_NOTE: &str = "The exponential map and its inverse (rotation vector `r = \
+     theta axis`, `|r| = theta`). Rotation vectors: the random 3-vectors times 1.8 (angles \
+     from 0 to 3.1). cgmath and ultraviolet have no rotation-vector functions. Not among \
+     mathbench-rs's operations; the issue names exp and log among the transcendental-bound \
+     ones.";
 
 precision_cases!(f32_cases, f32, "f32",
     glam: (glam::Quat, glam::Vec3, glam::Vec4, glam::Mat3, glam::Mat4),
