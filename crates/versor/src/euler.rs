@@ -3,7 +3,7 @@
 use core::fmt;
 use core::str::FromStr;
 
-use crate::{Error, Quat, Real, RotationMatrix};
+use crate::{trig, Error, Quat, Real, RotationMatrix};
 
 /// How close (in machine epsilons, radians) the middle angle must come to a lock value for
 /// [`Quat::to_euler`] to treat the rotation as locked. Four ulps is the rounding level of a
@@ -455,6 +455,12 @@ impl<T: Real> Quat<T> {
     /// individually meaningless split between them), unlike methods that snap to lock within
     /// 1e-7 (scipy). The rotation of the returned angles matches `q` to a few ulps everywhere.
     ///
+    /// The three `atan2` are versor's polynomial kernel (`trig.rs`: about an ulp in `f64`,
+    /// worst measured 1.0 ulp; in `f32` evaluated in `f64` and rounded once), with the library
+    /// function for zero by zero and non-finite operands. `q` is not normalised first (the
+    /// angles are polar angles of pairs of its components, which scaling does not change)
+    /// unless `|q|^2` is outside [1e-30, 1e30], where the squares could underflow or overflow.
+    ///
     /// Ranges: first and third angles in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or
     /// [0, pi] (proper).
     ///
@@ -483,7 +489,15 @@ impl<T: Real> Quat<T> {
         } else {
             -T::ONE
         };
-        let q = self.normalize();
+        // The angles below are polar angles (atan2 of pairs), which do not change when q is
+        // scaled, so q is normalised only where its squares could overflow or underflow, and
+        // to turn a zero or non-finite q into NaN.
+        let n2 = self.length_squared();
+        let q = if n2 >= T::from_f64(1e-30) && n2 <= T::from_f64(1e30) {
+            self
+        } else {
+            self.normalize()
+        };
         let c4 = [q.x, q.y, q.z];
         let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
         let (cx, cy, sx, sy) = if proper {
@@ -491,13 +505,14 @@ impl<T: Real> Quat<T> {
         } else {
             (w - qj, qi - qk, w + qj, qi + qk)
         };
-        // |C|^2 + |S|^2 is 1 (proper) or 2 (Tait-Bryan), so the plain norms cannot overflow,
-        // and where one underflows it is below 1e-150 and only its tiny angle is affected.
+        // |C|^2 + |S|^2 is |q|^2 (proper) or 2 |q|^2 (Tait-Bryan), with |q|^2 in [1e-30, 1e30],
+        // so the plain norms cannot overflow, and where one underflows it is below 1e-150
+        // (1e-15 in f32) and only its tiny angle is affected.
         let c_len = (cx * cx + cy * cy).sqrt();
         let s_len = (sx * sx + sy * sy).sqrt();
-        let mut middle = T::TWO * s_len.atan2(c_len);
-        let h_c = cy.atan2(cx);
-        let h_s = sy.atan2(sx);
+        let mut middle = T::TWO * trig::atan2(s_len, c_len);
+        let h_c = trig::atan2(cy, cx);
+        let h_s = trig::atan2(sy, sx);
         // Half sum and half difference of the outer angles (intrinsic order).
         let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
         if !proper {

@@ -140,6 +140,7 @@ mod squad;
 mod swing_twist;
 #[cfg(feature = "alloc")]
 mod track;
+mod trig;
 mod vec3;
 mod vec4;
 #[cfg(feature = "approx")]

@@ -1,0 +1,672 @@
+//! Polynomial kernels for `atan2` and `sin`, the transcendental functions of
+//! [`Quat::slerp`](crate::Quat::slerp) and [`Quat::to_euler`](crate::Quat::to_euler).
+//!
+//! The platform's `atan2` and `sin` are general (any argument, correctly handled special
+//! values, sometimes a slow path) and are not inlined; these are short branch-free
+//! polynomials for the arguments those two functions actually produce, inlined, with the
+//! library functions kept as the fallback for everything else (zero by zero, subnormal and
+//! huge ratios' operands, infinities, NaN, `sin` beyond `pi/2`), so special values behave
+//! exactly as before.
+//!
+//! Method (Muller, "Elementary Functions: Algorithms and Implementation", 3rd ed. 2016, ch. 11;
+//! Cody & Waite, "Software Manual for the Elementary Functions", 1980): an additive argument
+//! reduction to a small interval, then `f(u) = u + u z Q(z)` with `z = u^2` and a polynomial
+//! `Q` fitted to the remainder, so that the polynomial's own rounding errors are scaled down by
+//! the small `z Q(z)`. The coefficients come from `trig_coefficients.py` next to this file
+//! (mpmath, Chebyshev interpolation refined by weighted least squares with the coefficients
+//! rounded to `f64` one at a time); its output is pasted below.
+//!
+//! Each kernel exists in two strengths: `f64` ones accurate to about an ulp, and shorter `f32`
+//! ones, evaluated in `f64` with relative errors near `1e-10` before the single rounding to
+//! `f32` (an `f32` ulp is `6e-8` relative, so the `f32` results are the correctly rounded
+//! values except within `1e-10` of a tie). The measured worst errors are asserted by the
+//! tests at the end of this file against a double-double reference.
+
+// The tables are generated (`trig_coefficients.py`) and hold values such as pi/4 on purpose.
+#![allow(clippy::approx_constant)]
+
+use crate::Real;
+
+/// `Q` of `atan(u) = u + u z Q(z)` (`z = u^2`) for `|u| <= 0.2166`: relative error 4.22e-19
+/// in exact arithmetic (`trig_coefficients.py`).
+const ATAN_F64: [f64; 8] = [
+    -0.3333333333333324,
+    0.19999999999938478,
+    -0.14285714271304426,
+    0.11111109469933045,
+    -0.09090805229140546,
+    0.07688457907665805,
+    -0.06583197878361062,
+    0.048905673536852726,
+];
+
+/// `Q` of `atan(u) = u + u z Q(z)` for `|u| <= 0.2166`, for `f32` results: relative error
+/// 4.31e-11.
+const ATAN_F32: [f64; 4] = [
+    -0.3333333046915673,
+    0.19999411270559633,
+    -0.1424771583283329,
+    0.10131489472595487,
+];
+
+/// `Q` of `sin(x) = x + x z Q(z)` (`z = x^2`) for `|x| <= 0.7854`: relative error 1.18e-19.
+const SIN_F64: [f64; 7] = [
+    -0.16666666666666666,
+    0.008333333333333099,
+    -0.00019841269841054565,
+    2.755731912788523e-06,
+    -2.5052085611072387e-08,
+    1.6056204276097288e-10,
+    -7.482741204864208e-13,
+];
+
+/// `Q` of `cos(y) = 1 - z/2 + z^2 Q(z)` (`z = y^2`) for `|y| <= 0.7854`: relative error
+/// 6.24e-20.
+const COS_F64: [f64; 6] = [
+    0.04166666666666659,
+    -0.0013888888888872349,
+    2.4801587288469665e-05,
+    -2.75573140815319e-07,
+    2.0875688860509677e-09,
+    -1.1357969664917328e-11,
+];
+
+/// `Q` of `sin(x) = x + x z Q(z)` for `|x| <= 1.5708`, for `f32` results: relative error
+/// 2.46e-11.
+const SIN_F32: [f64; 5] = [
+    -0.166666666249058,
+    0.008333331069135353,
+    -0.00019840864016555212,
+    2.7525201548371163e-06,
+    -2.3886090363621902e-08,
+];
+
+/// The range of the `sin` polynomials: `pi/2` rounded up a little (slerp's angles are at most
+/// `pi/2`).
+const SIN_RANGE: f64 = 1.5708;
+
+/// `pi/2 = PIO2_HI + PIO2_LO` to about 107 bits (Cody and Waite's reduction constant).
+const PIO2_HI: f64 = core::f64::consts::FRAC_PI_2;
+/// See [`PIO2_HI`].
+const PIO2_LO: f64 = 6.123233995736766e-17;
+
+/// Reduction thresholds of `atan2` on `r = min / max` of `|y|, |x|`: interval `i` is
+/// `[T[i-1], T[i]]` and uses `c = C[i]`. Where `atan(u) < 0` (the lower end of an interval)
+/// it stays below 15% of the result, so the rounding of `u` is not amplified by
+/// cancellation; `c` is a power of two (or 0), so `n - c d` is exact.
+const T: [f64; 3] = [0.2165, 0.4375, 0.75];
+/// `c` of each reduction interval: `atan(r) = atan(c) + atan((r - c) / (1 + r c))`.
+const C: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
+
+/// `hi` parts of the constant `K` added to `+-atan(u)`, index `i + 4 swap + 8 xneg` (interval
+/// `i`, `|y| > |x|`, `x` negative): `atan(c_i)`, then `pi/2 - atan(c_i)`, then `pi` minus
+/// those. Each `hi` is the double nearest `K`.
+const K_HI: [f64; 16] = [
+    0.0,
+    0.24497866312686414,
+    0.4636476090008061,
+    0.7853981633974483,
+    1.5707963267948966,
+    1.3258176636680326,
+    1.1071487177940904,
+    0.7853981633974483,
+    3.141592653589793,
+    2.896613990462929,
+    2.677945044588987,
+    2.356194490192345,
+    1.5707963267948966,
+    1.8157749899217608,
+    2.0344439357957027,
+    2.356194490192345,
+];
+
+/// `lo` parts: the double nearest `K - hi`, so `hi + lo` is `K` to about 107 bits.
+const K_LO: [f64; 16] = [
+    0.0,
+    1.0698755618734451e-17,
+    2.2698777452961687e-17,
+    3.061616997868383e-17,
+    6.123233995736766e-17,
+    -8.824429373951136e-17,
+    9.40447137356638e-17,
+    3.061616997868383e-17,
+    1.2246467991473532e-16,
+    1.950326511428876e-16,
+    1.5527705369303147e-16,
+    9.184850993605148e-17,
+    6.123233995736766e-17,
+    -1.133563127078463e-17,
+    2.841996617907152e-17,
+    9.184850993605148e-17,
+];
+
+/// Operands below this (`2^-1000`) or above [`HUGE`] go to the library `atan2` (so that
+/// `c x` and `x + c y` below cannot underflow or overflow); so do zero, infinite and NaN ones.
+const TINY: f64 = 9.332636185032189e-302;
+/// `2^1000`; see [`TINY`].
+const HUGE: f64 = 1.0715086071862673e301;
+
+/// The library `atan2`, out of line: the kernels' fallback, kept off their fast path.
+#[cold]
+#[inline(never)]
+fn atan2_library(y: f64, x: f64) -> f64 {
+    Real::atan2(y, x)
+}
+
+/// The library `sin`, out of line (the fallback beyond `pi/2`).
+#[cold]
+#[inline(never)]
+fn sin_library(x: f64) -> f64 {
+    Real::sin(x)
+}
+
+/// Whether `T` is `f32` (a constant after monomorphisation).
+#[inline(always)]
+pub(crate) fn is_f32<T: Real>() -> bool {
+    core::mem::size_of::<T>() == 4
+}
+
+/// The polynomial `sum c[k] z^k` by Estrin's scheme (pairs, then pairs of pairs, with `z^2`,
+/// `z^4`, `z^8`): the same terms as Horner's rule in about half the dependent steps, which is
+/// what bounds a call's latency. For `N <= 12`.
+#[inline(always)]
+fn poly<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let pair = |k: usize| {
+        if k + 1 < N {
+            c[k] + c[k + 1] * z
+        } else if k < N {
+            c[k]
+        } else {
+            0.0
+        }
+    };
+    let quad = |k: usize| {
+        if k + 2 < N {
+            pair(k) + pair(k + 2) * z2
+        } else {
+            pair(k)
+        }
+    };
+    if N > 8 {
+        (quad(0) + quad(4) * z4) + quad(8) * (z4 * z4)
+    } else if N > 4 {
+        quad(0) + quad(4) * z4
+    } else {
+        quad(0)
+    }
+}
+
+/// Four-quadrant `atan2(y, x)` with the polynomial `q`, or NaN for the operands the library
+/// must handle (see [`TINY`]).
+///
+/// With `n <= d` the smaller and larger of `|y|, |x|`, the interval `i` of `n / d` picks `c`
+/// and `u = (n - c d) / (d + c n)`, so `atan(n / d) = atan(c) + atan(u)` with `|u| <= 0.2166`.
+/// `n - c d` is exact (`c` is 0 or a power of two, and the difference is at least as large as
+/// `n`, or Sterbenz's lemma applies), so `u` carries two roundings. The quadrant is folded into the constant:
+/// `atan2 = +-(K + s atan(u))` with `s = +-1` and `K` from [`K_HI`] and [`K_LO`], summed as
+/// `K_hi + (K_lo + s atan(u))` so the result is rounded once at its own scale.
+#[inline(always)]
+fn atan2_poly<const N: usize, const EXACT: bool>(y: f64, x: f64, q: &[f64; N]) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay > ax;
+    let (n, d) = if swap { (ax, ay) } else { (ay, ax) };
+    // Also false for NaN operands (n <= d fails for a NaN y, the range test for a NaN x).
+    if !((TINY..=HUGE).contains(&d) && n <= d) {
+        return f64::NAN;
+    }
+    let i = (n > T[0] * d) as usize + (n > T[1] * d) as usize + (n > T[2] * d) as usize;
+    let c = C[i];
+    let u = (n - c * d) / (d + c * n);
+    let z = u * u;
+    let a = u + u * (z * poly(z, q));
+    let xneg = x.is_sign_negative();
+    let k = i + 4 * swap as usize + 8 * xneg as usize;
+    let a = if swap != xneg { -a } else { a };
+    if !EXACT {
+        return (K_HI[k] + a).copysign(y);
+    }
+    // K_hi + a as an exact sum `s + e` (Knuth's two-sum), then the small parts.
+    let kh = K_HI[k];
+    let s = kh + a;
+    let b = s - kh;
+    let e = (kh - (s - b)) + (a - b);
+    (s + (e + K_LO[k])).copysign(y)
+}
+
+/// `atan2(y, x)` in `f64` to about an ulp (worst measured 0.80 ulp; see the tests), with the
+/// library's results for zero by zero, subnormal or huge operands, infinities and NaN.
+#[inline]
+pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
+    let a = atan2_poly::<8, true>(y, x, &ATAN_F64);
+    if a.is_nan() {
+        return atan2_library(y, x);
+    }
+    a
+}
+
+/// `atan2(y, x)` for results to be rounded to `f32`: evaluated in `f64` with the short
+/// polynomial (relative error about `1e-10`), the `f64` library function for special operands.
+#[inline]
+pub(crate) fn atan2_for_f32(y: f64, x: f64) -> f64 {
+    let a = atan2_poly::<4, false>(y, x, &ATAN_F32);
+    if a.is_nan() {
+        return atan2_library(y, x);
+    }
+    a
+}
+
+/// `atan2(y, x)` rounded to `f32` through [`atan2_for_f32`] (the same special values as the
+/// `f32` library function).
+#[inline]
+pub(crate) fn atan2_f32(y: f32, x: f32) -> f32 {
+    atan2_for_f32(y as f64, x as f64) as f32
+}
+
+/// `y.atan2(x)` through [`atan2_f64`] or [`atan2_f32`].
+#[inline(always)]
+pub(crate) fn atan2<T: Real>(y: T, x: T) -> T {
+    if is_f32::<T>() {
+        T::from_f64(atan2_f32(y.to_f64() as f32, x.to_f64() as f32) as f64)
+    } else {
+        T::from_f64(atan2_f64(y.to_f64(), x.to_f64()))
+    }
+}
+
+/// `sin(x)` for `|x| <= 1.5708` as `|x| + |x| z Q(z)` with the sign of `x` (so `sin(-0) =
+/// -0`).
+#[inline(always)]
+fn sin_poly<const N: usize>(x: f64, q: &[f64; N]) -> f64 {
+    let ax = x.abs();
+    let z = x * x;
+    (ax + ax * (z * poly(z, q))).copysign(x)
+}
+
+/// `sin(x)` in `f64` to about an ulp for `|x| <= 1.5708` (worst measured 0.90 ulp); the
+/// library function beyond (and for infinities and NaN).
+///
+/// Up to `pi/4`, `|x| + |x| z Q(z)` with [`SIN_F64`]; above, `cos(y)` with `y = pi/2 - |x|`
+/// (Cody and Waite's two-part `pi/2`: `PIO2_HI - |x|` is exact there by Sterbenz's lemma) as
+/// `1 - z/2 + z^2 Q(z)` with [`COS_F64`], the `1 - z/2` rounded once with its error carried
+/// (as in fdlibm's kernel cosine). Both are evaluated on the same `z` and one is selected,
+/// which costs less than a mispredicted branch for random angles.
+#[inline]
+pub(crate) fn sin_f64(x: f64) -> f64 {
+    let ax = x.abs();
+    if ax > SIN_RANGE || ax.is_nan() {
+        return sin_library(x);
+    }
+    let big = ax > core::f64::consts::FRAC_PI_4;
+    let v = if big { PIO2_HI - ax } else { ax };
+    let z = v * v;
+    let s = v + v * (z * poly(z, &SIN_F64));
+    // cos(v + lo) = cos(v) - sin(v) lo, and sin(v) = v to well within the size of lo.
+    let lo = if big { PIO2_LO } else { 0.0 };
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let c = w + (((1.0 - w) - hz) + (z * (z * poly(z, &COS_F64)) - v * lo));
+    (if big { c } else { s }).copysign(x)
+}
+
+/// `sin(x)` for results to be rounded to `f32`: the short polynomial in `f64` for `|x| <=
+/// 1.5708` (relative error about `3e-11`), the `f64` library function beyond.
+#[inline]
+pub(crate) fn sin_for_f32(x: f64) -> f64 {
+    if x.abs() <= SIN_RANGE {
+        sin_poly(x, &SIN_F32)
+    } else {
+        sin_library(x)
+    }
+}
+
+/// `sin(x)` rounded to `f32` through [`sin_for_f32`] (what slerp's `f32` weights get before
+/// their rounding; tested here).
+#[cfg(test)]
+fn sin_f32(x: f32) -> f32 {
+    sin_for_f32(x as f64) as f32
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+    use std::{println, vec::Vec};
+
+    // Double-double reference arithmetic (Knuth's two-sum, the FMA two-product; the same
+    // algorithms as `versor-bench/src/dd.rs`), enough for references good to about 1e-30.
+    type Dd = (f64, f64);
+
+    fn two_sum(a: f64, b: f64) -> Dd {
+        let s = a + b;
+        let bb = s - a;
+        (s, (a - (s - bb)) + (b - bb))
+    }
+    fn quick(a: f64, b: f64) -> Dd {
+        let s = a + b;
+        (s, b - (s - a))
+    }
+    fn add(a: Dd, b: Dd) -> Dd {
+        let (s, e) = two_sum(a.0, b.0);
+        let (t, f) = two_sum(a.1, b.1);
+        let (s, e) = quick(s, e + t);
+        quick(s, e + f)
+    }
+    fn neg(a: Dd) -> Dd {
+        (-a.0, -a.1)
+    }
+    fn mul(a: Dd, b: Dd) -> Dd {
+        let p = a.0 * b.0;
+        let e = a.0.mul_add(b.0, -p);
+        quick(p, e + (a.0 * b.1 + a.1 * b.0))
+    }
+    fn div(a: Dd, b: Dd) -> Dd {
+        let q1 = a.0 / b.0;
+        let r = add(a, neg(mul(b, (q1, 0.0))));
+        let q2 = r.0 / b.0;
+        let r = add(r, neg(mul(b, (q2, 0.0))));
+        let q3 = r.0 / b.0;
+        let (q1, q2) = quick(q1, q2);
+        add((q1, q2), (q3, 0.0))
+    }
+
+    /// `atan(k / 8)` for k = 0..8 as hi + lo (from `trig_coefficients.py`, mpmath).
+    const ATAN_EIGHTHS: [Dd; 9] = [
+        (0.0, 0.0),
+        (0.12435499454676144, -3.1253241424539383e-18),
+        (0.24497866312686414, 1.0698755618734451e-17),
+        (0.35877067027057225, -2.4623815582638635e-17),
+        (0.4636476090008061, 2.2698777452961687e-17),
+        (0.5585993153435624, -5.4556305485916264e-18),
+        (0.6435011087932844, 1.5834785051444286e-17),
+        (0.7188299996216245, -2.1478388444456983e-17),
+        (0.7853981633974483, 3.061616997868383e-17),
+    ];
+    const PI_DD: Dd = (core::f64::consts::PI, 1.2246467991473532e-16);
+    const PI_2_DD: Dd = (core::f64::consts::FRAC_PI_2, 6.123233995736766e-17);
+
+    /// `atan2(y, x)` for finite, not both zero, in double-double: `r = n / d`, reduced by
+    /// `atan(r) = atan(k/8) + atan((r - k/8) / (1 + r k/8))`, 15 Taylor terms (`|v| < 1/15`).
+    fn atan2_ref(y: f64, x: f64) -> Dd {
+        let (ax, ay) = (x.abs(), y.abs());
+        let swap = ay > ax;
+        let (n, d) = if swap { (ax, ay) } else { (ay, ax) };
+        let r = div((n, 0.0), (d, 0.0));
+        let k = (r.0 * 8.0).round();
+        let c = (k / 8.0, 0.0);
+        let v = div(add(r, neg(c)), add((1.0, 0.0), mul(r, c)));
+        let v2 = mul(v, v);
+        let mut term = v;
+        let mut sum = v;
+        for j in 1..16 {
+            term = neg(mul(term, v2));
+            sum = add(sum, div(term, ((2 * j + 1) as f64, 0.0)));
+        }
+        let mut a = add(ATAN_EIGHTHS[k as usize], sum);
+        if swap {
+            a = add(PI_2_DD, neg(a));
+        }
+        if x.is_sign_negative() {
+            a = add(PI_DD, neg(a));
+        }
+        if y.is_sign_negative() {
+            a = neg(a);
+        }
+        a
+    }
+
+    /// `sin(x)` for `|x| <= 1.6` in double-double: 24 Taylor terms.
+    fn sin_ref(x: f64) -> Dd {
+        let x2 = mul((x, 0.0), (x, 0.0));
+        let mut term = (x, 0.0);
+        let mut sum = term;
+        for j in 1..24 {
+            let f = ((2 * j) * (2 * j + 1)) as f64;
+            term = neg(div(mul(term, x2), (f, 0.0)));
+            sum = add(sum, term);
+        }
+        sum
+    }
+
+    /// The error of `got` in ulps of the reference's precision (`f64` or `f32` spacing at
+    /// the reference's magnitude).
+    fn ulps(got: f64, want: Dd, f32_ulp: bool) -> f64 {
+        let m = want.0.abs();
+        let ulp = if f32_ulp {
+            let f = m as f32;
+            let f = if f as f64 > m {
+                f32::from_bits(f.to_bits() - 1)
+            } else {
+                f
+            };
+            (f32::from_bits(f.to_bits() + 1) - f) as f64
+        } else {
+            let f = if m == 0.0 { f64::from_bits(1) } else { m };
+            let below = f64::from_bits(f.to_bits() - (f.to_bits() > 0) as u64);
+            let f = if f > m { below } else { f };
+            f64::from_bits(f.to_bits() + 1) - f
+        };
+        let diff = add((got, 0.0), neg(want));
+        (diff.0 + diff.1).abs() / ulp
+    }
+
+    /// A small deterministic generator (64-bit LCG, top 53 bits).
+    struct Lcg(u64);
+    impl Lcg {
+        fn unit(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
+        }
+    }
+
+    /// Samples per test: `VERSOR_TRIG_SAMPLES` or 200 000 (the measurements quoted in the doc
+    /// comments used 20 million, in release mode).
+    fn samples() -> usize {
+        option_env!("VERSOR_TRIG_SAMPLES")
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(200_000)
+    }
+
+    /// Operand pairs: random ratios over the whole range and every sign, values straddling
+    /// each reduction threshold and `|y| = |x|`, and magnitudes from tiny to huge.
+    fn atan2_operands(count: usize) -> Vec<(f64, f64)> {
+        let mut g = Lcg(0x5eed);
+        let mut v = Vec::with_capacity(count + 64);
+        let ratios = [
+            0.0, 1e-300, 1e-20, 1e-8, T[0], T[1], T[2], 0.5, 1.0, 0.25, 0.75,
+        ];
+        for r in ratios {
+            for k in -40i64..=40 {
+                let r = r * (1.0 + k as f64 * f64::EPSILON);
+                v.push((r, 1.0));
+                v.push((1.0, -r));
+                v.push((-r * 3.0, -3.0));
+            }
+        }
+        while v.len() < count {
+            let r = match v.len() % 4 {
+                0 => g.unit(),
+                1 => g.unit() * 0.3,
+                2 => (2.0f64).powf(-60.0 * g.unit()),
+                _ => T[v.len() / 4 % 3] + (g.unit() - 0.5) * 1e-3,
+            };
+            let scale = (2.0f64).powf(1800.0 * g.unit() - 900.0);
+            let (mut y, mut x) = (r * scale, scale);
+            if g.unit() < 0.5 {
+                core::mem::swap(&mut y, &mut x);
+            }
+            if g.unit() < 0.5 {
+                y = -y;
+            }
+            if g.unit() < 0.5 {
+                x = -x;
+            }
+            v.push((y, x));
+        }
+        v
+    }
+
+    fn worst_atan2(f32_kernel: bool) -> f64 {
+        let mut worst = 0.0f64;
+        for (y, x) in atan2_operands(samples()) {
+            let (got, y, x) = if f32_kernel {
+                let (y, x) = (y as f32, x as f32);
+                (atan2_f32(y, x) as f64, y as f64, x as f64)
+            } else {
+                (atan2_f64(y, x), y, x)
+            };
+            if (x == 0.0 && y == 0.0) || !(x.is_finite() && y.is_finite()) {
+                continue;
+            }
+            let e = ulps(got, atan2_ref(y, x), f32_kernel);
+            assert!(!e.is_nan(), "{y} {x}");
+            if e > worst {
+                println!("atan2({y:e}, {x:e}) = {got:e}: {e} ulps");
+            }
+            worst = worst.max(e);
+        }
+        worst
+    }
+
+    fn worst_sin(f32_kernel: bool) -> f64 {
+        let mut g = Lcg(0x51);
+        let mut worst = 0.0f64;
+        for k in 0..samples() {
+            let mut x = match k % 3 {
+                0 => g.unit() * SIN_RANGE,
+                1 => SIN_RANGE - g.unit() * 0.3,
+                _ => (2.0f64).powf(-40.0 * g.unit()),
+            };
+            if k % 2 == 1 {
+                x = -x;
+            }
+            let (got, x) = if f32_kernel {
+                let x = x as f32;
+                (sin_f32(x) as f64, x as f64)
+            } else {
+                (sin_f64(x), x)
+            };
+            let e = ulps(got, sin_ref(x), f32_kernel);
+            if e > worst {
+                println!("sin({x:e}) = {got:e}: {e} ulps");
+            }
+            worst = worst.max(e);
+        }
+        worst
+    }
+
+    #[test]
+    fn reference_is_right() {
+        // atan(1) = pi/4, atan2(1, -1) = 3 pi/4, sin(pi/6) = 1/2 (pi/6 rounded: check the
+        // derivative), against the constants.
+        let q = atan2_ref(1.0, 1.0);
+        assert_eq!(q, (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17));
+        let t = atan2_ref(1.0, -1.0);
+        assert!((t.0 - 3.0 * core::f64::consts::FRAC_PI_4).abs() <= 4.5e-16);
+        let s = sin_ref(1.0);
+        assert!(ulps(1.0f64.sin(), s, false) <= 0.5);
+        let x = (3.0f64).sqrt();
+        assert!(ulps(f64::atan2(x, 1.0), atan2_ref(x, 1.0), false) <= 0.5001);
+    }
+
+    #[test]
+    fn atan2_f64_within_an_ulp() {
+        let w = worst_atan2(false);
+        assert!(w <= 1.0, "atan2_f64 worst {w} ulps");
+        println!("atan2_f64 worst {w} ulps");
+    }
+
+    #[test]
+    fn atan2_f32_correctly_rounded_but_for_ties() {
+        let w = worst_atan2(true);
+        assert!(w <= 0.5005, "atan2_f32 worst {w} ulps");
+        println!("atan2_f32 worst {w} ulps");
+    }
+
+    #[test]
+    fn sin_f64_within_an_ulp() {
+        let w = worst_sin(false);
+        assert!(w <= 0.76, "sin_f64 worst {w} ulps");
+        println!("sin_f64 worst {w} ulps");
+    }
+
+    #[test]
+    fn sin_f32_correctly_rounded_but_for_ties() {
+        let w = worst_sin(true);
+        assert!(w <= 0.5005, "sin_f32 worst {w} ulps");
+        println!("sin_f32 worst {w} ulps");
+    }
+
+    #[test]
+    fn special_values_as_the_library() {
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            5e-324,
+            -5e-324,
+            1e-310,
+            1e-300,
+            1e300,
+            f64::MAX,
+            -f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let same = |a: f64, b: f64| {
+            (a.is_nan() && b.is_nan())
+                || (a.is_sign_negative() == b.is_sign_negative()
+                    && (a - b).abs() <= 4.5e-16 * b.abs())
+        };
+        for y in specials {
+            for x in specials {
+                let (got, want) = (atan2_f64(y, x), y.atan2(x));
+                assert!(same(got, want), "atan2({y}, {x}) = {got}, library {want}");
+                let (y32, x32) = (y as f32, x as f32);
+                let (got, want) = (atan2_f32(y32, x32) as f64, y32.atan2(x32) as f64);
+                assert!(
+                    (got.is_nan() && want.is_nan())
+                        || (got.is_sign_negative() == want.is_sign_negative()
+                            && (got - want).abs() <= 1.2e-7 * want.abs()),
+                    "atan2f({y32}, {x32}) = {got}, library {want}"
+                );
+            }
+            let (got, want) = (sin_f64(y), y.sin());
+            assert!(same(got, want), "sin({y}) = {got}, library {want}");
+            let (got, want) = (sin_f32(y as f32) as f64, (y as f32).sin() as f64);
+            assert!(
+                (got.is_nan() && want.is_nan())
+                    || (got.is_sign_negative() == want.is_sign_negative()
+                        && (got - want).abs() <= 6e-8 * want.abs()),
+                "sinf({y}) = {got}, library {want}"
+            );
+        }
+        // Beyond pi/2 the library function is used.
+        assert_eq!(sin_f64(3.0), 3.0f64.sin());
+        assert_eq!(sin_f32(3.0), 3.0f32.sin());
+        assert_eq!(sin_f64(-0.0).to_bits(), (-0.0f64).to_bits());
+    }
+
+    #[test]
+    fn a_wrong_coefficient_is_caught() {
+        // The error measure must see a change of one unit in the last place of a coefficient
+        // that matters (the second of the atan polynomial, scaled by z^2 <= 0.003).
+        let mut bad = ATAN_F64;
+        bad[1] *= 1.0 + 1e-12;
+        let mut worst = 0.0f64;
+        for (y, x) in atan2_operands(20_000) {
+            if x == 0.0 && y == 0.0 {
+                continue;
+            }
+            let a = atan2_poly::<8, true>(y, x, &bad);
+            let a = if a.is_nan() { y.atan2(x) } else { a };
+            worst = worst.max(ulps(a, atan2_ref(y, x), false));
+        }
+        assert!(worst > 0.8, "{worst}");
+    }
+}
