@@ -473,97 +473,125 @@ impl<T: Real> Quat<T> {
     /// snapped: their angles reproduce the rotation exactly. A zero or non-finite quaternion
     /// gives NaN angles.
     pub fn to_euler(self, convention: EulerConvention) -> EulerAngles<T> {
-        let extrinsic = matches!(convention.frame, Frame::Extrinsic);
-        let [a0, a1, a2] = convention.axes;
-        // Work in the intrinsic form (i, j, k); for extrinsic that is the reversed sequence.
-        let (i, j, k_given) = if extrinsic {
-            (a2.index(), a1.index(), a0.index())
+        let q = Quat::new(
+            self.x.to_f64(),
+            self.y.to_f64(),
+            self.z.to_f64(),
+            self.w.to_f64(),
+        );
+        // Snap to lock within LOCK_SNAP_ULPS epsilons of the caller's precision.
+        let snap = LOCK_SNAP_ULPS * T::EPSILON.to_f64();
+        let angles = euler_angles::<T>(q, convention, snap);
+        EulerAngles::new(convention, angles.map(T::from_f64))
+    }
+}
+
+/// `x` wrapped into [-pi, pi] for `|x| <= 2 pi` (a sum or difference of two angles in [-pi,
+/// pi], or twice one): `x -+ TAU`, the same value as [`Real::wrap_angle`] gives there, without
+/// its `round` (a library call on plain SSE2). NaN stays NaN.
+#[inline(always)]
+fn wrap_sum(x: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    if x > PI {
+        x - TAU
+    } else if x < -PI {
+        x + TAU
+    } else {
+        x
+    }
+}
+
+/// The body of [`Quat::to_euler`], in `f64` for both precisions (an `f32` quaternion is
+/// converted exactly and each angle rounded once at the end): the Bernardes-Viollet angles of
+/// `q` in `convention`, snapping to lock within `snap` radians, with the `atan2` kernel
+/// for the caller's precision `T` ([`trig::atan2_wide`]).
+#[inline(always)]
+fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64) -> [f64; 3] {
+    let atan2 = trig::atan2_wide::<T>;
+    let extrinsic = matches!(convention.frame, Frame::Extrinsic);
+    let [a0, a1, a2] = convention.axes;
+    // Work in the intrinsic form (i, j, k); for extrinsic that is the reversed sequence.
+    let (i, j, k_given) = if extrinsic {
+        (a2.index(), a1.index(), a0.index())
+    } else {
+        (a0.index(), a1.index(), a2.index())
+    };
+    let proper = i == k_given;
+    let k = if proper { 3 - i - j } else { k_given };
+    // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
+    let e = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
+    // The angles below are polar angles (atan2 of pairs), which do not change when q is
+    // scaled, so q is normalised only where its squares could overflow or underflow, and
+    // to turn a zero or non-finite q into NaN.
+    let n2 = q_in.length_squared();
+    let q = if (1e-30..=1e30).contains(&n2) {
+        q_in
+    } else {
+        q_in.normalize()
+    };
+    let c4 = [q.x, q.y, q.z];
+    let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
+    let (cx, cy, sx, sy) = if proper {
+        (w, qi, qj, qk)
+    } else {
+        (w - qj, qi - qk, w + qj, qi + qk)
+    };
+    // |C|^2 + |S|^2 is |q|^2 (proper) or 2 |q|^2 (Tait-Bryan), with |q|^2 in [1e-30, 1e30],
+    // so the plain norms cannot overflow, and where one underflows it is below 1e-150
+    // (1e-15 in f32) and only its tiny angle is affected.
+    let c_len = (cx * cx + cy * cy).sqrt();
+    let s_len = (sx * sx + sy * sy).sqrt();
+    let mut middle = 2.0 * trig::atan2_nonneg_wide::<T>(s_len, c_len);
+    let h_c = atan2(cy, cx);
+    let h_s = atan2(sy, sx);
+    // Half sum and half difference of the outer angles (intrinsic order).
+    let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
+    if !proper {
+        middle -= core::f64::consts::FRAC_PI_2;
+    }
+    // Recognise the lock at the rounding level of the quaternion itself (an exactly
+    // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0), and snap
+    // the middle angle onto it: that moves the rotation by at most LOCK_SNAP.
+    let [lo, hi] = convention.lock_angles::<f64>();
+    if (middle - lo).abs() <= snap {
+        middle = lo;
+    } else if (middle - hi).abs() <= snap {
+        middle = hi;
+    }
+    let locked = middle == lo || middle == hi;
+    let (first, third) = if locked {
+        // Only one half-angle is defined: the polar angle of the longer of C and S. The
+        // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
+        // means the intrinsic third for intrinsic conventions and the intrinsic first for
+        // extrinsic ones (which were reversed).
+        let h = if c_len >= s_len { h_c } else { h_s };
+        let defined_is_sum = if proper {
+            c_len >= s_len
         } else {
-            (a0.index(), a1.index(), a2.index())
+            s_len >= c_len
         };
-        let proper = i == k_given;
-        let k = if proper { 3 - i - j } else { k_given };
-        // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
-        let e = if (j + 3 - i) % 3 == 1 {
-            T::ONE
-        } else {
-            -T::ONE
-        };
-        // The angles below are polar angles (atan2 of pairs), which do not change when q is
-        // scaled, so q is normalised only where its squares could overflow or underflow, and
-        // to turn a zero or non-finite q into NaN.
-        let n2 = self.length_squared();
-        let q = if n2 >= T::from_f64(1e-30) && n2 <= T::from_f64(1e30) {
-            self
-        } else {
-            self.normalize()
-        };
-        let c4 = [q.x, q.y, q.z];
-        let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
-        let (cx, cy, sx, sy) = if proper {
-            (w, qi, qj, qk)
-        } else {
-            (w - qj, qi - qk, w + qj, qi + qk)
-        };
-        // |C|^2 + |S|^2 is |q|^2 (proper) or 2 |q|^2 (Tait-Bryan), with |q|^2 in [1e-30, 1e30],
-        // so the plain norms cannot overflow, and where one underflows it is below 1e-150
-        // (1e-15 in f32) and only its tiny angle is affected.
-        let c_len = (cx * cx + cy * cy).sqrt();
-        let s_len = (sx * sx + sy * sy).sqrt();
-        let mut middle = T::TWO * trig::atan2(s_len, c_len);
-        let h_c = trig::atan2(cy, cx);
-        let h_s = trig::atan2(sy, sx);
-        // Half sum and half difference of the outer angles (intrinsic order).
-        let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
-        if !proper {
-            middle -= T::FRAC_PI_2;
+        match (extrinsic, defined_is_sum) {
+            (false, _) => (2.0 * h, 0.0),
+            (true, true) => (0.0, 2.0 * h),
+            (true, false) => (0.0, -2.0 * h),
         }
-        // Recognise the lock at the rounding level of the quaternion itself (an exactly
-        // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0), and snap
-        // the middle angle onto it: that moves the rotation by at most LOCK_SNAP.
-        let [lo, hi] = convention.lock_angles::<T>();
-        let snap = T::from_f64(LOCK_SNAP_ULPS) * T::EPSILON;
-        if (middle - lo).abs() <= snap {
-            middle = lo;
-        } else if (middle - hi).abs() <= snap {
-            middle = hi;
-        }
-        let locked = middle == lo || middle == hi;
-        let (first, third) = if locked {
-            // Only one half-angle is defined: the polar angle of the longer of C and S. The
-            // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
-            // means the intrinsic third for intrinsic conventions and the intrinsic first for
-            // extrinsic ones (which were reversed).
-            let h = if c_len >= s_len { h_c } else { h_s };
-            let defined_is_sum = if proper {
-                c_len >= s_len
-            } else {
-                s_len >= c_len
-            };
-            match (extrinsic, defined_is_sum) {
-                (false, _) => (T::TWO * h, T::ZERO),
-                (true, true) => (T::ZERO, T::TWO * h),
-                (true, false) => (T::ZERO, -T::TWO * h),
-            }
-        } else {
-            (half_sum + half_diff, half_sum - half_diff)
-        };
-        // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
-        let third = if locked && !extrinsic {
-            // The user's third angle at lock: exactly +0, not the -0 the sign could make.
-            T::ZERO
-        } else if proper {
-            third
-        } else {
-            third * e
-        };
-        let (first, third) = (first.wrap_angle(), third.wrap_angle());
-        let angles = if extrinsic {
-            [third, middle, first]
-        } else {
-            [first, middle, third]
-        };
-        EulerAngles::new(convention, angles)
+    } else {
+        (half_sum + half_diff, half_sum - half_diff)
+    };
+    // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
+    let third = if locked && !extrinsic {
+        // The user's third angle at lock: exactly +0, not the -0 the sign could make.
+        0.0
+    } else if proper {
+        third
+    } else {
+        third * e
+    };
+    let (first, third) = (wrap_sum(first), wrap_sum(third));
+    if extrinsic {
+        [third, middle, first]
+    } else {
+        [first, middle, third]
     }
 }
 

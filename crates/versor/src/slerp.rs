@@ -127,11 +127,7 @@ impl<T: Real> Quat<T> {
         if t == T::ONE {
             return b;
         }
-        let (wa, wb) = if trig::is_f32::<T>() {
-            arc_weights(d, m, t64, trig::atan2_for_f32, trig::sin_for_f32)
-        } else {
-            arc_weights(d, m, t64, trig::atan2_f64, trig::sin_f64)
-        };
+        let (wa, wb) = arc_weights::<T>(d, m, t64);
         let r = a64 * wa + b64 * wb;
         Quat::new(
             T::from_f64(r.x),
@@ -146,15 +142,11 @@ impl<T: Real> Quat<T> {
 /// chord lengths `d = |a - b|` and `m = |a + b|` (both positive): `phi = 2 atan2(d, m)`, and
 /// `sin(phi) = 2 sin(phi/2) cos(phi/2) = d m / 2` for unit `a`, `b`, which stays accurate near
 /// `phi = pi` where `sin(fl(phi))` would lose everything.
+/// The kernels are those for the precision `T` ([`trig::atan2_nonneg_wide`], [`trig::sin_wide`]).
 #[inline(always)]
-fn arc_weights(
-    d: f64,
-    m: f64,
-    t: f64,
-    atan2: impl Fn(f64, f64) -> f64,
-    sin: impl Fn(f64) -> f64,
-) -> (f64, f64) {
-    let phi = 2.0 * atan2(d, m);
+fn arc_weights<T: Real>(d: f64, m: f64, t: f64) -> (f64, f64) {
+    let sin = trig::sin_wide::<T>;
+    let phi = 2.0 * trig::atan2_nonneg_wide::<T>(d, m);
     let s = d * m * 0.5;
     (sin((1.0 - t) * phi) / s, sin(t * phi) / s)
 }
