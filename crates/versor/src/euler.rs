@@ -492,13 +492,10 @@ impl<T: Real> Quat<T> {
 #[inline(always)]
 fn wrap_sum(x: f64) -> f64 {
     use core::f64::consts::{PI, TAU};
-    if x > PI {
-        x - TAU
-    } else if x < -PI {
-        x + TAU
-    } else {
-        x
-    }
+    // Branch-free: subtract TAU, -TAU or +0 (x - +0 is x, also for -0 and NaN).
+    let up = ((x > PI) as u64).wrapping_neg();
+    let down = ((x < -PI) as u64).wrapping_neg();
+    x - f64::from_bits((TAU.to_bits() & up) | ((-TAU).to_bits() & down))
 }
 
 /// The body of [`Quat::to_euler`], in `f64` for both precisions (an `f32` quaternion is

@@ -34,12 +34,7 @@ impl<T: Real> Quat<T> {
     /// assert!(mid.eq_rotation(Quat::from_rotation_z(core::f64::consts::FRAC_PI_4), 1e-15));
     /// ```
     pub fn slerp(self, other: Self, t: T) -> Self {
-        let b = if self.dot(other) < T::ZERO {
-            -other
-        } else {
-            other
-        };
-        self.slerp_arc(b, t)
+        self.slerp_arc(other, t, true)
     }
 
     /// [`slerp`](Self::slerp) that reports bad input instead of returning NaN.
@@ -62,7 +57,7 @@ impl<T: Real> Quat<T> {
     /// return `self` for every `t`; nearly antipodal ones are ill-conditioned (the plane of the
     /// turn is barely determined) and lose accuracy in proportion to `1 / |self + other|`.
     pub fn slerp_long(self, other: Self, t: T) -> Self {
-        self.slerp_arc(other, t)
+        self.slerp_arc(other, t, false)
     }
 
     /// Linear interpolation of the coefficients, `(1 - t) a + t b`, *not* normalised: the
@@ -100,19 +95,32 @@ impl<T: Real> Quat<T> {
         self.lerp(b, t).normalize()
     }
 
-    /// The slerp formula between `self` and `b` as given. `f32` quaternions are interpolated
-    /// in `f64` (exact conversions, one rounding at the end).
+    /// The slerp formula between `self` and `b`; with `shortest`, between `self` and `-b`
+    /// when that is the shorter arc. `f32` quaternions are interpolated in `f64` (exact
+    /// conversions, one rounding at the end).
+    ///
+    /// The shorter arc is the one with the shorter chord: `-b` when `|a + b| < |a - b|`, which
+    /// in exact arithmetic is `a . b < 0` (`|a + b|^2 - |a - b|^2 = 4 a . b` for any `a`, `b`)
+    /// and only differs within rounding of `a . b = 0`, where both arcs have the same length.
+    /// Deciding on the chords the formula needs anyway, by swapping them and flipping the sign
+    /// of `b`'s weight without a branch, keeps the dot product and a mispredicted branch
+    /// (random for random inputs) off the critical path.
     #[inline]
-    fn slerp_arc(self, b: Self, t: T) -> Self {
+    fn slerp_arc(self, b: Self, t: T, shortest: bool) -> Self {
         let wide = |q: Self| Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
         let (a64, b64, t64) = (wide(self), wide(b), t.to_f64());
         let (diff, sum) = (a64 - b64, a64 + b64);
         let (d2, m2) = (diff.length_squared(), sum.length_squared());
+        let flip = shortest && m2 < d2;
+        // Chords from self to the chosen end (b or -b) and to its opposite.
+        let (d2, m2) = if flip { (m2, d2) } else { (d2, m2) };
         let (d, m) = if trig::is_f32::<T>()
             || (d2 >= f64::MIN_POSITIVE && m2 >= f64::MIN_POSITIVE && d2 + m2 <= f64::MAX)
         {
             // f32 operands cannot overflow or underflow these squares in f64.
             (d2.sqrt(), m2.sqrt())
+        } else if flip {
+            (sum.length(), diff.length())
         } else {
             (diff.length(), sum.length())
         };
@@ -125,9 +133,10 @@ impl<T: Real> Quat<T> {
             return self;
         }
         if t == T::ONE {
-            return b;
+            return if flip { -b } else { b };
         }
-        let (wa, wb) = arc_weights::<T>(d, m, t64);
+        let (wa, wb) = arc_weights::<T>(d, m, t64, shortest);
+        let wb = f64::from_bits(wb.to_bits() ^ ((flip as u64) << 63));
         let r = a64 * wa + b64 * wb;
         Quat::new(
             T::from_f64(r.x),
@@ -142,13 +151,21 @@ impl<T: Real> Quat<T> {
 /// chord lengths `d = |a - b|` and `m = |a + b|` (both positive): `phi = 2 atan2(d, m)`, and
 /// `sin(phi) = 2 sin(phi/2) cos(phi/2) = d m / 2` for unit `a`, `b`, which stays accurate near
 /// `phi = pi` where `sin(fl(phi))` would lose everything.
-/// The kernels are those for the precision `T` ([`trig::atan2_nonneg_wide`], [`trig::sin_wide`]).
+/// The kernels are those for the precision `T` ([`trig::atan2_first_octant_wide`] when `d <=
+/// m` is known, [`trig::atan2_nonneg_wide`], [`trig::sin2_wide`]).
 #[inline(always)]
-fn arc_weights<T: Real>(d: f64, m: f64, t: f64) -> (f64, f64) {
-    let sin = trig::sin_wide::<T>;
-    let phi = 2.0 * trig::atan2_nonneg_wide::<T>(d, m);
-    let s = d * m * 0.5;
-    (sin((1.0 - t) * phi) / s, sin(t * phi) / s)
+fn arc_weights<T: Real>(d: f64, m: f64, t: f64, d_le_m: bool) -> (f64, f64) {
+    // 1 / sin(phi), computed while the atan2 runs (a division off the critical path; one
+    // more rounding than dividing the sines by sin(phi)).
+    let inv_s = 2.0 / (d * m);
+    let half = if d_le_m {
+        trig::atan2_first_octant_wide::<T>(d, m)
+    } else {
+        trig::atan2_nonneg_wide::<T>(d, m)
+    };
+    let phi = 2.0 * half;
+    let [sa, sb] = trig::sin2_wide::<T>([(1.0 - t) * phi, t * phi]);
+    (sa * inv_s, sb * inv_s)
 }
 
 #[cfg(test)]

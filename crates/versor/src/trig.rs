@@ -208,16 +208,16 @@ fn poly<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
 /// `atan2 = +-(K + s atan(u))` with `s = +-1` and `K` from [`K_HI`] and [`K_LO`], summed as
 /// `K_hi + (K_lo + s atan(u))` so the result is rounded once at its own scale.
 #[inline(always)]
-fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool>(
+fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTANT: bool>(
     y: f64,
     x: f64,
     q: &[f64; N],
 ) -> f64 {
     let (ax, ay) = if NONNEG { (x, y) } else { (x.abs(), y.abs()) };
-    let swap = ax < ay;
+    let swap = !OCTANT && ax < ay;
     // minsd / maxsd; with a NaN operand n = ay and d = ax, caught just below.
-    let n = if ax < ay { ax } else { ay };
-    let d = if ax < ay { ay } else { ax };
+    let n = if swap { ax } else { ay };
+    let d = if swap { ay } else { ax };
     // Also false for NaN operands (n <= d fails for a NaN y, the range test for a NaN x).
     if !((TINY..=HUGE).contains(&d) && n <= d) {
         return atan2_library(y, x);
@@ -232,11 +232,11 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool>(
     // Negated (without a branch) when exactly one of swap and xneg holds.
     let a = f64::from_bits(a.to_bits() ^ (((swap != xneg) as u64) << 63));
     let r = if EXACT {
-        // K_hi + a as an exact sum `s + e` (Knuth's two-sum), then the small parts.
+        // K_hi + a as an exact sum `s + e` (Dekker's fast two-sum: |K_hi| >= atan(1/4) >
+        // atan(0.2166) >= |a| unless K_hi = 0, where it is exact too), then the small parts.
         let kh = K_HI[k];
         let s = kh + a;
-        let b = s - kh;
-        let e = (kh - (s - b)) + (a - b);
+        let e = (kh - s) + a;
         s + (e + K_LO[k])
     } else {
         K_HI[k] + a
@@ -252,14 +252,14 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool>(
 /// library's results for zero by zero, subnormal or huge operands, infinities and NaN.
 #[inline(always)]
 pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
-    atan2_poly::<8, true, false>(y, x, &ATAN_F64)
+    atan2_poly::<8, true, false, false>(y, x, &ATAN_F64)
 }
 
 /// `atan2(y, x)` for results to be rounded to `f32`: evaluated in `f64` with the short
 /// polynomial (relative error about `1e-10`), the `f64` library function for special operands.
 #[inline(always)]
 pub(crate) fn atan2_for_f32(y: f64, x: f64) -> f64 {
-    atan2_poly::<4, false, false>(y, x, &ATAN_F32)
+    atan2_poly::<4, false, false, false>(y, x, &ATAN_F32)
 }
 
 /// [`atan2_wide`] for operands known to be `+0`, positive or NaN (lengths, square roots):
@@ -267,9 +267,21 @@ pub(crate) fn atan2_for_f32(y: f64, x: f64) -> f64 {
 #[inline(always)]
 pub(crate) fn atan2_nonneg_wide<T: Real>(y: f64, x: f64) -> f64 {
     if is_f32::<T>() {
-        atan2_poly::<4, false, true>(y, x, &ATAN_F32)
+        atan2_poly::<4, false, true, false>(y, x, &ATAN_F32)
     } else {
-        atan2_poly::<8, true, true>(y, x, &ATAN_F64)
+        atan2_poly::<8, true, true, false>(y, x, &ATAN_F64)
+    }
+}
+
+/// [`atan2_nonneg_wide`] for `0 <= y <= x` (the first octant, results in [0, pi/4]), such as
+/// slerp's chords: no swap of the operands. (If `y > x` after all, the fallback check `n <= d`
+/// sends it to the library function, so the result is still right.)
+#[inline(always)]
+pub(crate) fn atan2_first_octant_wide<T: Real>(y: f64, x: f64) -> f64 {
+    if is_f32::<T>() {
+        atan2_poly::<4, false, true, true>(y, x, &ATAN_F32)
+    } else {
+        atan2_poly::<8, true, true, true>(y, x, &ATAN_F64)
     }
 }
 
@@ -308,28 +320,56 @@ fn sin_poly<const N: usize>(x: f64, q: &[f64; N]) -> f64 {
 /// `1 - z/2 + z^2 Q(z)` with [`COS_F64`], the `1 - z/2` rounded once with its error carried
 /// (as in fdlibm's kernel cosine). Both are evaluated on the same `z` and one is selected,
 /// which costs less than a mispredicted branch for random angles.
-#[inline(always)]
-pub(crate) fn sin_f64(x: f64) -> f64 {
+#[cfg(test)]
+fn sin_f64(x: f64) -> f64 {
     let ax = x.abs();
     if ax > SIN_RANGE || ax.is_nan() {
         return sin_library(x);
     }
+    sin_kernel_f64(x)
+}
+
+/// The polynomial part of `sin_f64` (the tests' wrapper), for `|x| <= 1.5708`. Branch-free: both polynomials
+/// are evaluated and the result picked with a bit mask (a branch on `|x| > pi/4` would be
+/// mispredicted about half the time on random angles).
+#[inline(always)]
+fn sin_kernel_f64(x: f64) -> f64 {
+    let ax = x.abs();
     let big = ax > core::f64::consts::FRAC_PI_4;
-    let v = if big { PIO2_HI - ax } else { ax };
+    let mask = (big as u64).wrapping_neg();
+    let pick = |a: f64, b: f64| f64::from_bits((a.to_bits() & mask) | (b.to_bits() & !mask));
+    let v = pick(PIO2_HI - ax, ax);
     let z = v * v;
     let s = v + v * (z * poly(z, &SIN_F64));
     // cos(v + lo) = cos(v) - sin(v) lo, and sin(v) = v to well within the size of lo.
-    let lo = if big { PIO2_LO } else { 0.0 };
+    let lo = f64::from_bits(PIO2_LO.to_bits() & mask);
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     let c = w + (((1.0 - w) - hz) + (z * (z * poly(z, &COS_F64)) - v * lo));
-    (if big { c } else { s }).copysign(x)
+    pick(c, s).copysign(x)
+}
+
+/// Two sines at once, `[sin(x[0]), sin(x[1])]`, to the precision `T` needs (`sin_f64` or
+/// `sin_for_f32` in the tests): the same values, written lane by lane so that the compiler can evaluate
+/// both polynomials in one pair of SIMD lanes; the library function for both if either is
+/// beyond `pi/2` or NaN.
+#[inline(always)]
+pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
+    let m = x[0].abs().max(x[1].abs());
+    if m > SIN_RANGE || x[0].is_nan() || x[1].is_nan() {
+        return [sin_library(x[0]), sin_library(x[1])];
+    }
+    if is_f32::<T>() {
+        [sin_poly(x[0], &SIN_F32), sin_poly(x[1], &SIN_F32)]
+    } else {
+        [sin_kernel_f64(x[0]), sin_kernel_f64(x[1])]
+    }
 }
 
 /// `sin(x)` for results to be rounded to `f32`: the short polynomial in `f64` for `|x| <=
 /// 1.5708` (relative error about `3e-11`), the `f64` library function beyond.
-#[inline(always)]
-pub(crate) fn sin_for_f32(x: f64) -> f64 {
+#[cfg(test)]
+fn sin_for_f32(x: f64) -> f64 {
     if x.abs() <= SIN_RANGE {
         sin_poly(x, &SIN_F32)
     } else {
@@ -342,16 +382,6 @@ pub(crate) fn sin_for_f32(x: f64) -> f64 {
 #[cfg(test)]
 fn sin_f32(x: f32) -> f32 {
     sin_for_f32(x as f64) as f32
-}
-
-/// `sin(x)` in `f64` to the precision `T` needs: [`sin_f64`] or [`sin_for_f32`].
-#[inline(always)]
-pub(crate) fn sin_wide<T: Real>(x: f64) -> f64 {
-    if is_f32::<T>() {
-        sin_for_f32(x)
-    } else {
-        sin_f64(x)
-    }
 }
 
 #[cfg(test)]
@@ -690,7 +720,7 @@ mod tests {
             if x == 0.0 && y == 0.0 {
                 continue;
             }
-            let a = atan2_poly::<8, true, false>(y, x, &bad);
+            let a = atan2_poly::<8, true, false, false>(y, x, &bad);
             worst = worst.max(ulps(a, atan2_ref(y, x), false));
         }
         assert!(worst > 1.4, "{worst}");
