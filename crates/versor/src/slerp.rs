@@ -206,6 +206,52 @@ mod tests {
         );
     }
 
+    /// The textbook formula with the library functions, in f64, as a reference.
+    fn slerp_library(a: Quat<f64>, b: Quat<f64>, t: f64) -> Quat<f64> {
+        let b = if a.dot(b) < 0.0 { -b } else { b };
+        let (d, m) = ((a - b).length(), (a + b).length());
+        let phi = 2.0 * d.atan2(m);
+        let s = d * m * 0.5;
+        a * (((1.0 - t) * phi).sin() / s) + b * ((t * phi).sin() / s)
+    }
+
+    #[test]
+    fn kernels_match_the_library_formula() {
+        let mut state = 99u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        let (mut worst64, mut worst32) = (0.0f64, 0.0f64);
+        for k in 0..20000 {
+            let a = Quat::new(next(), next(), next(), next()).normalize();
+            // Random pairs, and close pairs (angles down to 1e-9) for the small-angle case.
+            let b = if k % 2 == 0 {
+                Quat::new(next(), next(), next(), next()).normalize()
+            } else {
+                let e = 1e-9f64.powf(next().abs());
+                (a + Quat::new(next(), next(), next(), next()) * e).normalize()
+            };
+            let t = (next() + 1.0) / 2.0;
+            let (got, want) = (a.slerp(b, t), slerp_library(a, b, t));
+            worst64 = worst64.max(got.max_abs_diff(want) / f64::EPSILON);
+            // f32: the f64 formula of the f32 inputs, rounded, up to half an f32 ulp (1 eps
+            // of 1) and the f64 rounding.
+            let n = |q: Quat<f64>| Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
+            let (a32, b32) = (n(a), n(b));
+            let wide = |q: Quat<f32>| Quat::new(q.x as f64, q.y as f64, q.z as f64, q.w as f64);
+            let want32 = slerp_library(wide(a32), wide(b32), t as f32 as f64);
+            let got32 = wide(a32.slerp(b32, t as f32));
+            worst32 = worst32.max(got32.max_abs_diff(want32) / f32::EPSILON as f64);
+        }
+        // Measured: 2 eps (f64: both sides round, the reference's library calls too) and 0.25
+        // eps (f32: the rounding of the result, half an f32 ulp of components below 1).
+        assert!(worst64 <= 2.5, "f64 {worst64} eps");
+        assert!(worst32 <= 0.3, "f32 {worst32} eps");
+    }
+
     #[test]
     fn long_way_goes_round() {
         let a = Quat::IDENTITY;
