@@ -456,7 +456,7 @@ impl<T: Real> Quat<T> {
     /// 1e-7 (scipy). The rotation of the returned angles matches `q` to a few ulps everywhere.
     ///
     /// The three `atan2` are versor's polynomial kernel (`trig.rs`: about an ulp in `f64`,
-    /// worst measured 1.0 ulp; in `f32` evaluated in `f64` and rounded once), with the library
+    /// worst measured 1.34 ulp; in `f32` evaluated in `f64` and rounded once), with the library
     /// function for zero by zero and non-finite operands. `q` is not normalised first (the
     /// angles are polar angles of pairs of its components, which scaling does not change)
     /// unless `|q|^2` is outside [1e-30, 1e30], where the squares could underflow or overflow.

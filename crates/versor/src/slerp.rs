@@ -20,7 +20,7 @@ impl<T: Real> Quat<T> {
     /// (possibly negated) exactly. `t` outside [0, 1] extrapolates along the same great
     /// circle. Inputs should be unit quaternions; the result is unit to a few ulps. The
     /// `atan2` and the two sines are versor's own polynomial kernels (`trig.rs`: about an ulp
-    /// in `f64`, worst measured 1.0 ulp for `atan2` and 0.75 for `sin`; library calls only for
+    /// in `f64`, worst measured 1.34 ulp for `atan2` and 0.79 for `sin`; library calls only for
     /// sines beyond `pi/2`, i.e. extrapolation). In `f32` the whole formula is evaluated in
     /// `f64` with shorter polynomials (relative errors near `1e-10`) and each coefficient is
     /// rounded once, which is both faster and more accurate than `f32` arithmetic. Non-finite
@@ -163,8 +163,8 @@ fn arc_weights<T: Real>(d: f64, m: f64, t: f64, d_le_m: bool) -> (f64, f64) {
     } else {
         trig::atan2_nonneg_wide::<T>(d, m)
     };
-    let phi = 2.0 * half;
-    let [sa, sb] = trig::sin2_wide::<T>([(1.0 - t) * phi, t * phi]);
+    // phi = 2 half; the factor 2 goes on (1 - t) and t (exact), off the critical path.
+    let [sa, sb] = trig::sin2_wide::<T>([(2.0 - 2.0 * t) * half, (2.0 * t) * half]);
     (sa * inv_s, sb * inv_s)
 }
 

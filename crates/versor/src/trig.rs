@@ -198,15 +198,25 @@ fn poly<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
     }
 }
 
-/// Four-quadrant `atan2(y, x)` with the polynomial `q`, or NaN for the operands the library
-/// must handle (see [`TINY`]).
+/// Four-quadrant `atan2(y, x)` with the polynomial `q`; the library function for the operands
+/// it must handle (see [`TINY`]).
 ///
 /// With `n <= d` the smaller and larger of `|y|, |x|`, the interval `i` of `n / d` picks `c`
-/// and `u = (n - c d) / (d + c n)`, so `atan(n / d) = atan(c) + atan(u)` with `|u| <= 0.2166`.
-/// `n - c d` is exact (`c` is 0 or a power of two, and the difference is at least as large as
-/// `n`, or Sterbenz's lemma applies), so `u` carries two roundings. The quadrant is folded into the constant:
-/// `atan2 = +-(K + s atan(u))` with `s = +-1` and `K` from [`K_HI`] and [`K_LO`], summed as
-/// `K_hi + (K_lo + s atan(u))` so the result is rounded once at its own scale.
+/// and `u = (n - c d) / (d + c n)`, so `atan(n / d) = atan(c) + atan(u)` with `|u| <= 0.2166`
+/// (Muller, ch. 11; the classic additive reduction of fdlibm's `atan`, with other breakpoints).
+/// `n - c d` is exact (`c` is 0 or a power of two, and Sterbenz's lemma applies in each
+/// interval), so `u` carries two roundings. The quadrant is folded into the constant:
+/// `atan2 = +-(K + s atan(u))` with `s = +-1` and `K = K_hi + K_lo` from [`K_HI`] and
+/// [`K_LO`]; with `EXACT`, `K_hi + s atan(u)` is summed exactly (Dekker's fast two-sum) and
+/// `K_lo` and the sum's error are added to it, so the result is rounded once at its own scale.
+/// `NONNEG` skips the sign handling (operands `+0`, positive or NaN) and `OCTANT` the swap
+/// (`y <= x` as well).
+///
+/// Error: the rounding of `u` (one or two roundings, up to an ulp of `u`) and of the final sum;
+/// the polynomial's own error is below 1e-18. The worst case, 1.34 ulp, is for ratios just
+/// above a power of two `2^-k` in the first interval, where `atan(r)` is just below `2^-k` and
+/// so has ulps half as large as those of `r`. Removing it would need the exact remainder of
+/// the division (an FMA, which plain x86_64 SSE2 lacks, or Dekker's product).
 #[inline(always)]
 fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTANT: bool>(
     y: f64,
@@ -248,7 +258,8 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTAN
     }
 }
 
-/// `atan2(y, x)` in `f64` to about an ulp (worst measured 1.0 ulp; see the tests), with the
+/// `atan2(y, x)` in `f64` to about an ulp (worst measured 1.34 ulp over 20 million operand
+/// pairs, 1.0 over the default 200 000 of the tests; see `atan2_poly` for where), with the
 /// library's results for zero by zero, subnormal or huge operands, infinities and NaN.
 #[inline(always)]
 pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
@@ -312,7 +323,8 @@ fn sin_poly<const N: usize>(x: f64, q: &[f64; N]) -> f64 {
     (ax + ax * (z * poly(z, q))).copysign(x)
 }
 
-/// `sin(x)` in `f64` to about an ulp for `|x| <= 1.5708` (worst measured 0.90 ulp); the
+/// `sin(x)` in `f64` to about an ulp for `|x| <= 1.5708` (worst measured 0.79 ulp over 20
+/// million arguments); the
 /// library function beyond (and for infinities and NaN).
 ///
 /// Up to `pi/4`, `|x| + |x| z Q(z)` with [`SIN_F64`]; above, `cos(y)` with `y = pi/2 - |x|`
