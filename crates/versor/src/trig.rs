@@ -236,20 +236,23 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTAN
     let c = C[i];
     let u = (n - c * d) / (d + c * n);
     let z = u * u;
-    let a = u + u * (z * poly(z, q));
     let xneg = !NONNEG && x.is_sign_negative();
     let k = i + 4 * swap as usize + 8 * xneg as usize;
     // Negated (without a branch) when exactly one of swap and xneg holds.
-    let a = f64::from_bits(a.to_bits() ^ (((swap != xneg) as u64) << 63));
+    let flip = ((swap != xneg) as u64) << 63;
+    let su = f64::from_bits(u.to_bits() ^ flip);
+    // The correction s u z Q(z) of atan(u) = u + u z Q(z); u z is formed beside Q(z).
+    let p = f64::from_bits(((u * z) * poly(z, q)).to_bits() ^ flip);
     let r = if EXACT {
-        // K_hi + a as an exact sum `s + e` (Dekker's fast two-sum: |K_hi| >= atan(1/4) >
-        // atan(0.2166) >= |a| unless K_hi = 0, where it is exact too), then the small parts.
+        // K_hi + s u as an exact sum `h + e` (Dekker's fast two-sum: |K_hi| >= atan(1/4) >
+        // 0.2166 >= |u| unless K_hi = 0, where it is exact too), formed while Q(z) is still
+        // being evaluated; then the small parts, and one rounding at the result's scale.
         let kh = K_HI[k];
-        let s = kh + a;
-        let e = (kh - s) + a;
-        s + (e + K_LO[k])
+        let h = kh + su;
+        let e = (kh - h) + su;
+        h + ((e + K_LO[k]) + p)
     } else {
-        K_HI[k] + a
+        K_HI[k] + (su + p)
     };
     if NONNEG {
         r
