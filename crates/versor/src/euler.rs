@@ -643,6 +643,36 @@ mod tests {
     }
 
     #[test]
+    fn degenerate_quaternions_give_nan_and_scale_does_not_matter() {
+        let conv = EulerConvention::INTRINSIC_ZYX;
+        for q in [
+            Quat::new(0.0, 0.0, 0.0, 0.0f64),
+            Quat::new(f64::INFINITY, 0.0, 0.0, 1.0),
+            Quat::new(f64::NAN, 0.0, 0.0, 1.0),
+        ] {
+            assert!(q.to_euler(conv).angles.iter().all(|a| a.is_nan()), "{q:?}");
+        }
+        let q32 = Quat::new(0.0, 0.0, 0.0, 0.0f32);
+        assert!(q32.to_euler(conv).angles.iter().all(|a| a.is_nan()));
+        // Unnormalised, tiny and huge quaternions give the angles of q / |q|.
+        let q = Quat::new(0.1, -0.2, 0.3, 0.9f64);
+        let want = q.normalize().to_euler(conv).angles;
+        for scale in [1.0, 3.0, 1e-200, 1e200] {
+            let got = (q * scale).to_euler(conv).angles;
+            for k in 0..3 {
+                assert!(
+                    (got[k] - want[k]).abs() <= 4e-16,
+                    "{scale} {got:?} {want:?}"
+                );
+            }
+        }
+        // f32 locks at the f32 lock values.
+        let e = EulerAngles::new(conv, [0.3f32, core::f32::consts::FRAC_PI_2, 0.0]);
+        let back = e.to_quat().to_euler(conv);
+        assert!(back.is_gimbal_locked(), "{back:?}");
+    }
+
+    #[test]
     fn exact_lock_sets_third_angle_zero() {
         for conv in EulerConvention::ALL {
             for lock in conv.lock_angles::<f64>() {

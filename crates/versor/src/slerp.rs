@@ -200,6 +200,14 @@ mod tests {
         let q = a.slerp(-near, 0.5);
         assert!(!q.is_nan());
         assert_eq!(a.try_slerp(a, f64::NAN), Err(Error::NonFinite));
+        // Non-finite input or t gives NaN, in both precisions.
+        let inf = Quat::new(f64::INFINITY, 0.0, 0.0, 1.0);
+        assert!(a.slerp(inf, 0.5).is_nan() && a.slerp(near, f64::NAN).is_nan());
+        let a32 = Quat::from_rotation_x(0.7f32);
+        let inf32 = Quat::new(f32::INFINITY, 0.0, 0.0, 1.0);
+        assert!(a32.slerp(inf32, 0.5).is_nan() && a32.slerp(a32 * 1.5, f32::NAN).is_nan());
+        assert_eq!(a32.slerp(-a32, 0.3), a32);
+        assert_eq!(a32.slerp(a32, 0.3), a32);
         assert_eq!(
             a.try_slerp(Quat::new(0.0, 0.0, 0.0, 0.0), 0.5),
             Err(Error::ZeroNorm)
