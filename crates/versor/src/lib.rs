@@ -131,6 +131,8 @@ mod rotation;
 mod rotvec;
 mod se3;
 mod shear;
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+mod simd;
 mod slerp;
 mod so3;
 #[cfg(feature = "alloc")]

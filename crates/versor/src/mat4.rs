@@ -2,6 +2,7 @@
 
 use core::ops::{Index, Mul};
 
+use crate::real::sealed::Cols4;
 use crate::{Error, Mat3, Real, Shear, Vec3, Vec4};
 
 /// A 4x4 homogeneous matrix, stored column-major and applied to column vectors: `v' = M v`.
@@ -179,48 +180,54 @@ impl<T: Real> Mat4<T> {
         self.row(3) == Vec4::new(T::ZERO, T::ZERO, T::ZERO, T::ONE)
     }
 
-    /// The transpose.
+    /// The columns as arrays, the form the kernels take.
+    #[inline(always)]
+    fn to_cols(self) -> Cols4<T> {
+        self.cols.map(Vec4::to_array)
+    }
+
+    /// The matrix with columns given as arrays.
+    #[inline(always)]
+    fn from_cols_arrays(c: Cols4<T>) -> Self {
+        Self {
+            cols: c.map(Vec4::from_array),
+        }
+    }
+
+    /// The transpose. Exact; an SSE2 kernel (eight shuffles) for `f32` on x86_64.
     #[inline]
     pub fn transpose(&self) -> Self {
-        Self::from_cols(self.row(0), self.row(1), self.row(2), self.row(3))
+        Self::from_cols_arrays(T::mat4_transpose(self.to_cols()))
     }
 
-    /// The twelve 2x2 minors of the column pairs (0,1) and (2,3), shared by the determinant
-    /// and the inverse (Laplace expansion along the first two columns).
-    #[inline]
-    fn minors(&self) -> ([T; 6], [T; 6]) {
-        let [a, b, c, d] = self.cols;
-        let s = [
-            a.x * b.y - a.y * b.x,
-            a.x * b.z - a.z * b.x,
-            a.x * b.w - a.w * b.x,
-            a.y * b.z - a.z * b.y,
-            a.y * b.w - a.w * b.y,
-            a.z * b.w - a.w * b.z,
-        ];
-        let k = [
-            c.x * d.y - c.y * d.x,
-            c.x * d.z - c.z * d.x,
-            c.x * d.w - c.w * d.x,
-            c.y * d.z - c.z * d.y,
-            c.y * d.w - c.w * d.y,
-            c.z * d.w - c.w * d.z,
-        ];
-        (s, k)
-    }
-
-    /// The determinant, by the Laplace expansion in 2x2 minors of column pairs.
+    /// The determinant, by the Laplace expansion along the first two columns: with the 2x2
+    /// minors `s_n` of columns 0 and 1 and `k_n` of columns 2 and 3 (row pairs
+    /// `(0,1) (0,2) (0,3) (1,2) (1,3) (2,3)` for `n = 0..6`), each paired with its
+    /// complementary minor,
+    ///
+    /// ```text
+    /// det M = ((s0 k5 + s5 k0) - (s1 k4 + s4 k1)) + (s2 k3 + s3 k2)
+    /// ```
+    ///
+    /// summed in that order (a tree of depth three, so the rounding error is at most about
+    /// `4 eps` times `sum |s_n k_m|`). Both precisions and both paths (scalar, and the SSE2
+    /// kernel for `f32` on x86_64) give bit-identical results. A matrix with two equal
+    /// columns among 0 and 1 (or 2 and 3) has every minor of that pair exactly zero, so its
+    /// determinant is exactly zero.
     #[inline]
     pub fn determinant(&self) -> T {
-        let (s, k) = self.minors();
-        s[0] * k[5] - s[1] * k[4] + s[2] * k[3] + s[3] * k[2] - s[4] * k[1] + s[5] * k[0]
+        T::mat4_determinant(self.to_cols())
     }
 
     /// The general inverse `adj(M) / det(M)`, for any invertible 4x4 (projective too).
     ///
     /// The adjugate is assembled from the same 2x2 minors as [`determinant`](Self::determinant)
-    /// (Laplace expansion theorem). Accuracy is that of Cramer's rule: fine for
-    /// well-conditioned matrices, degrading with the condition number.
+    /// (Laplace expansion by complementary minors): each cofactor is a sum of three products
+    /// of an element of `M` and a minor, `(e1 m1 - e2 m2) + e3 m3`, and each element of the
+    /// result is the cofactor times `1 / det` (sign included). Accuracy is that of Cramer's
+    /// rule: fine for well-conditioned matrices, degrading with the condition number. For
+    /// `f32` on x86_64 an SSE2 kernel performs the same operations in the same order, so the
+    /// result is bit-identical to the scalar one.
     ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
@@ -228,59 +235,34 @@ impl<T: Real> Mat4<T> {
     ///
     /// See also [`Affine3::inverse`](crate::Affine3::inverse), the cheaper inverse of an affine
     /// transform.
+    #[inline]
     pub fn inverse(&self) -> Result<Self, Error> {
-        let [a, b, c, d] = self.cols;
-        let (s, k) = self.minors();
-        let det = s[0] * k[5] - s[1] * k[4] + s[2] * k[3] + s[3] * k[2] - s[4] * k[1] + s[5] * k[0];
-        // Rows of the adjugate; row i of adj(M) is orthogonal to every column j != i.
-        let r0 = Vec4::new(
-            b.y * k[5] - b.z * k[4] + b.w * k[3],
-            -(b.x * k[5] - b.z * k[2] + b.w * k[1]),
-            b.x * k[4] - b.y * k[2] + b.w * k[0],
-            -(b.x * k[3] - b.y * k[1] + b.z * k[0]),
-        );
-        let r1 = Vec4::new(
-            -(a.y * k[5] - a.z * k[4] + a.w * k[3]),
-            a.x * k[5] - a.z * k[2] + a.w * k[1],
-            -(a.x * k[4] - a.y * k[2] + a.w * k[0]),
-            a.x * k[3] - a.y * k[1] + a.z * k[0],
-        );
-        let r2 = Vec4::new(
-            d.y * s[5] - d.z * s[4] + d.w * s[3],
-            -(d.x * s[5] - d.z * s[2] + d.w * s[1]),
-            d.x * s[4] - d.y * s[2] + d.w * s[0],
-            -(d.x * s[3] - d.y * s[1] + d.z * s[0]),
-        );
-        let r3 = Vec4::new(
-            -(c.y * s[5] - c.z * s[4] + c.w * s[3]),
-            c.x * s[5] - c.z * s[2] + c.w * s[1],
-            -(c.x * s[4] - c.y * s[2] + c.w * s[0]),
-            c.x * s[3] - c.y * s[1] + c.z * s[0],
-        );
-        let inv_det = T::ONE / det;
-        let rows = [r0 * inv_det, r1 * inv_det, r2 * inv_det, r3 * inv_det];
-        let inv = Self::from_rows_array([
-            rows[0].to_array(),
-            rows[1].to_array(),
-            rows[2].to_array(),
-            rows[3].to_array(),
-        ]);
-        // One test on the result covers every failure: a zero determinant makes `1 / det`
-        // infinite, and a NaN or infinite element reaches some element of the adjugate, so
-        // either leaves a non-finite element in `inv`. Only then is the cause looked for.
-        if inv.is_finite() {
-            Ok(inv)
-        } else if !self.is_finite() {
-            Err(Error::NonFinite)
-        } else {
-            Err(Error::Singular)
+        // One test on the result covers every failure (made inside the kernel): a zero
+        // determinant makes `1 / det` infinite, and a NaN or infinite element reaches some
+        // element of the adjugate, so either leaves a non-finite element in the inverse. Only
+        // then is the cause looked for.
+        match T::mat4_inverse(self.to_cols()) {
+            Some(inv) => Ok(Self::from_cols_arrays(inv)),
+            None => Err(self.inverse_error()),
         }
     }
 
-    /// Matrix times homogeneous vector `M v`.
+    /// Why [`inverse`](Self::inverse) failed: non-finite input or else a singular matrix.
+    #[cold]
+    #[inline(never)]
+    fn inverse_error(&self) -> Error {
+        if self.is_finite() {
+            Error::Singular
+        } else {
+            Error::NonFinite
+        }
+    }
+
+    /// Matrix times homogeneous vector `M v = c0 v_x + c1 v_y + c2 v_z + c3 v_w`, summed left
+    /// to right (an SSE2 kernel with the same operations for `f32` on x86_64: bit-identical).
     #[inline]
     pub fn mul_vec4(&self, v: Vec4<T>) -> Vec4<T> {
-        self.cols[0] * v.x + self.cols[1] * v.y + self.cols[2] * v.z + self.cols[3] * v.w
+        Vec4::from_array(T::mat4_mul_vec4(self.to_cols(), v.to_array()))
     }
 
     /// Transforms a point (w = 1): `A p + t`, taking the matrix as affine.
@@ -326,13 +308,11 @@ impl<T: Real> Mul for Mat4<T> {
     type Output = Self;
     /// The product `self * o`: first `o`, then `self`.
     #[inline]
+    ///
+    /// Column `j` is `self * o.cols[j]` ([`Mat4::mul_vec4`]); an SSE2 kernel for `f32` on
+    /// x86_64, bit-identical to the scalar one.
     fn mul(self, o: Self) -> Self {
-        Self::from_cols(
-            self.mul_vec4(o.cols[0]),
-            self.mul_vec4(o.cols[1]),
-            self.mul_vec4(o.cols[2]),
-            self.mul_vec4(o.cols[3]),
-        )
+        Self::from_cols_arrays(T::mat4_mul(self.to_cols(), o.to_cols()))
     }
 }
 
@@ -353,6 +333,122 @@ impl<T: Real> Index<(usize, usize)> for Mat4<T> {
     #[inline]
     fn index(&self, (i, j): (usize, usize)) -> &T {
         &self.cols[j][i]
+    }
+}
+
+/// The portable scalar kernels of the 4x4 operations, on matrices given as their columns
+/// (`m[j][i]` is row `i`, column `j`). They are the defaults of the kernel hooks of the sealed
+/// scalar trait (`real.rs`): `f64` always runs them, `f32` where there is no SSE2 kernel. The
+/// SSE2 kernels (`simd.rs`) perform the same operations in the same order.
+pub(crate) mod scalar {
+    use super::Cols4;
+    use crate::Real;
+
+    /// The transpose.
+    #[inline(always)]
+    pub(crate) fn transpose<T: Real>(m: Cols4<T>) -> Cols4<T> {
+        let [a, b, c, d] = m;
+        [
+            [a[0], b[0], c[0], d[0]],
+            [a[1], b[1], c[1], d[1]],
+            [a[2], b[2], c[2], d[2]],
+            [a[3], b[3], c[3], d[3]],
+        ]
+    }
+
+    /// `M v = ((c0 v0 + c1 v1) + c2 v2) + c3 v3`, per element.
+    #[inline(always)]
+    pub(crate) fn mul_vec4<T: Real>(m: Cols4<T>, v: [T; 4]) -> [T; 4] {
+        let [a, b, c, d] = m;
+        let e = |i: usize| a[i] * v[0] + b[i] * v[1] + c[i] * v[2] + d[i] * v[3];
+        [e(0), e(1), e(2), e(3)]
+    }
+
+    /// The product: column `j` is `a b_j`.
+    #[inline(always)]
+    pub(crate) fn mul<T: Real>(a: Cols4<T>, b: Cols4<T>) -> Cols4<T> {
+        [
+            mul_vec4(a, b[0]),
+            mul_vec4(a, b[1]),
+            mul_vec4(a, b[2]),
+            mul_vec4(a, b[3]),
+        ]
+    }
+
+    /// The 2x2 minors of two columns `u, v`, rows `(0,1) (0,2) (0,3) (1,2) (1,3) (2,3)`:
+    /// `u_p v_q - u_q v_p`.
+    #[inline(always)]
+    fn minors<T: Real>(u: [T; 4], v: [T; 4]) -> [T; 6] {
+        [
+            u[0] * v[1] - u[1] * v[0],
+            u[0] * v[2] - u[2] * v[0],
+            u[0] * v[3] - u[3] * v[0],
+            u[1] * v[2] - u[2] * v[1],
+            u[1] * v[3] - u[3] * v[1],
+            u[2] * v[3] - u[3] * v[2],
+        ]
+    }
+
+    /// `((s0 k5 + s5 k0) - (s1 k4 + s4 k1)) + (s2 k3 + s3 k2)`: the Laplace expansion by
+    /// complementary minors of the first two columns.
+    #[inline(always)]
+    fn det_from_minors<T: Real>(s: &[T; 6], k: &[T; 6]) -> T {
+        ((s[0] * k[5] + s[5] * k[0]) - (s[1] * k[4] + s[4] * k[1])) + (s[2] * k[3] + s[3] * k[2])
+    }
+
+    /// The determinant (see `Mat4::determinant`).
+    #[inline(always)]
+    pub(crate) fn determinant<T: Real>(m: Cols4<T>) -> T {
+        let (s, k) = (minors(m[0], m[1]), minors(m[2], m[3]));
+        det_from_minors(&s, &k)
+    }
+
+    /// The inverse `adj(M) / det(M)` as columns, or `None` if an element of it is not finite.
+    #[inline(always)]
+    pub(crate) fn inverse<T: Real>(m: Cols4<T>) -> Option<Cols4<T>> {
+        let [a, b, c, d] = m;
+        let (s, k) = (minors(a, b), minors(c, d));
+        let det = det_from_minors(&s, &k);
+        // Rows of the adjugate; row i of adj(M) is orthogonal to every column j != i.
+        let rows = [
+            [
+                b[1] * k[5] - b[2] * k[4] + b[3] * k[3],
+                -(b[0] * k[5] - b[2] * k[2] + b[3] * k[1]),
+                b[0] * k[4] - b[1] * k[2] + b[3] * k[0],
+                -(b[0] * k[3] - b[1] * k[1] + b[2] * k[0]),
+            ],
+            [
+                -(a[1] * k[5] - a[2] * k[4] + a[3] * k[3]),
+                a[0] * k[5] - a[2] * k[2] + a[3] * k[1],
+                -(a[0] * k[4] - a[1] * k[2] + a[3] * k[0]),
+                a[0] * k[3] - a[1] * k[1] + a[2] * k[0],
+            ],
+            [
+                d[1] * s[5] - d[2] * s[4] + d[3] * s[3],
+                -(d[0] * s[5] - d[2] * s[2] + d[3] * s[1]),
+                d[0] * s[4] - d[1] * s[2] + d[3] * s[0],
+                -(d[0] * s[3] - d[1] * s[1] + d[2] * s[0]),
+            ],
+            [
+                -(c[1] * s[5] - c[2] * s[4] + c[3] * s[3]),
+                c[0] * s[5] - c[2] * s[2] + c[3] * s[1],
+                -(c[0] * s[4] - c[1] * s[2] + c[3] * s[0]),
+                c[0] * s[3] - c[1] * s[1] + c[2] * s[0],
+            ],
+        ];
+        let inv_det = T::ONE / det;
+        let col = |j: usize| {
+            [
+                rows[0][j] * inv_det,
+                rows[1][j] * inv_det,
+                rows[2][j] * inv_det,
+                rows[3][j] * inv_det,
+            ]
+        };
+        let inv = [col(0), col(1), col(2), col(3)];
+        let finite =
+            |c: &[T; 4]| c[0].is_finite() & c[1].is_finite() & c[2].is_finite() & c[3].is_finite();
+        (finite(&inv[0]) & finite(&inv[1]) & finite(&inv[2]) & finite(&inv[3])).then_some(inv)
     }
 }
 

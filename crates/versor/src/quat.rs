@@ -433,15 +433,15 @@ impl<T: Real> Mul for Quat<T> {
     type Output = Self;
     /// The Hamilton product `q p = (s_q z_p + s_p z_q + z_q x z_p, s_q s_p - z_q . z_p)`.
     /// As rotations: first `p`, then `q`.
+    ///
+    /// Per coefficient (summed left to right):
+    /// `x = qw px + qx pw + qy pz - qz py`, `y = qw py - qx pz + qy pw + qz px`,
+    /// `z = qw pz + qx py - qy px + qz pw`, `w = qw pw - qx px - qy py - qz pz`.
+    /// For `f32` on x86_64 this runs as an SSE2 kernel with the same operations in the same
+    /// order, so the result is bit-identical on every platform.
     #[inline]
     fn mul(self, p: Self) -> Self {
-        let (q, p) = (self, p);
-        Self::new(
-            q.w * p.x + q.x * p.w + q.y * p.z - q.z * p.y,
-            q.w * p.y - q.x * p.z + q.y * p.w + q.z * p.x,
-            q.w * p.z + q.x * p.y - q.y * p.x + q.z * p.w,
-            q.w * p.w - q.x * p.x - q.y * p.y - q.z * p.z,
-        )
+        Self::from_array(T::quat_mul(self.to_array(), p.to_array()))
     }
 }
 

@@ -14,10 +14,130 @@
 use core::fmt::{Debug, Display};
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, SubAssign};
 
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f32 {}
+/// The seal of [`Real`], and the hidden kernel hooks.
+///
+/// `Sealed` is public but lives in a private module, so no other crate can implement it (and
+/// with it [`Real`]) or name its methods. Its methods are the hooks through which the generic
+/// code reaches the platform's fastest kernel for each precision: each has the portable scalar
+/// kernel as its default, and `f32` overrides them with the SSE2 kernels of `simd.rs` on
+/// `x86_64` (the SSE2 kernels are bit-identical to the scalar ones; see there). `f64` keeps
+/// the defaults. Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix
+/// as its columns), so the hooks know nothing of the public types and cost nothing to call.
+pub(crate) mod sealed {
+    use super::Real;
+    use crate::mat4::scalar as mat4;
+
+    /// A 4x4 matrix as its four columns.
+    pub type Cols4<T> = [[T; 4]; 4];
+
+    /// Implemented for `f32` and `f64` only; see the [module](self).
+    pub trait Sealed: Sized {
+        /// The Hamilton product `q p` of `[x, y, z, w]` quaternions (`Quat * Quat`).
+        #[inline(always)]
+        fn quat_mul(q: [Self; 4], p: [Self; 4]) -> [Self; 4]
+        where
+            Self: Real,
+        {
+            super::scalar_quat_mul(q, p)
+        }
+        /// The transpose (`Mat4::transpose`).
+        #[inline(always)]
+        fn mat4_transpose(m: Cols4<Self>) -> Cols4<Self>
+        where
+            Self: Real,
+        {
+            mat4::transpose(m)
+        }
+        /// Matrix times vector (`Mat4::mul_vec4`).
+        #[inline(always)]
+        fn mat4_mul_vec4(m: Cols4<Self>, v: [Self; 4]) -> [Self; 4]
+        where
+            Self: Real,
+        {
+            mat4::mul_vec4(m, v)
+        }
+        /// Matrix product (`Mat4 * Mat4`).
+        #[inline(always)]
+        fn mat4_mul(a: Cols4<Self>, b: Cols4<Self>) -> Cols4<Self>
+        where
+            Self: Real,
+        {
+            mat4::mul(a, b)
+        }
+        /// The determinant (`Mat4::determinant`).
+        #[inline(always)]
+        fn mat4_determinant(m: Cols4<Self>) -> Self
+        where
+            Self: Real,
+        {
+            mat4::determinant(m)
+        }
+        /// The inverse, `None` if an element of it is not finite (`Mat4::inverse`).
+        #[inline(always)]
+        fn mat4_inverse(m: Cols4<Self>) -> Option<Cols4<Self>>
+        where
+            Self: Real,
+        {
+            mat4::inverse(m)
+        }
+    }
+
+    /// `f32` takes the SSE2 kernels where the target has SSE2 (all of x86_64).
+    impl Sealed for f32 {
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn quat_mul(q: [f32; 4], p: [f32; 4]) -> [f32; 4] {
+            crate::simd::quat_mul(q, p)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_transpose(m: Cols4<f32>) -> Cols4<f32> {
+            crate::simd::mat4_transpose(m)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_mul_vec4(m: Cols4<f32>, v: [f32; 4]) -> [f32; 4] {
+            crate::simd::mat4_mul_vec4(m, v)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_mul(a: Cols4<f32>, b: Cols4<f32>) -> Cols4<f32> {
+            crate::simd::mat4_mul(a, b)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_determinant(m: Cols4<f32>) -> f32 {
+            crate::simd::mat4_determinant(m)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_inverse(m: Cols4<f32>) -> Option<Cols4<f32>> {
+            crate::simd::mat4_inverse(m)
+        }
+    }
+
+    /// `f64` keeps the scalar kernels.
     impl Sealed for f64 {}
+}
+
+/// The scalar Hamilton product `q p` of `[x, y, z, w]` quaternions, the default of the
+/// quaternion-product hook (see [`sealed`]):
+///
+/// ```text
+/// q p = (s_q z_p + s_p z_q + z_q x z_p,  s_q s_p - z_q . z_p)
+/// ```
+///
+/// written out per coefficient and summed left to right; the SSE2 kernel keeps this order.
+#[inline(always)]
+pub(crate) fn scalar_quat_mul<T: Real>(q: [T; 4], p: [T; 4]) -> [T; 4] {
+    let [qx, qy, qz, qw] = q;
+    let [px, py, pz, pw] = p;
+    [
+        qw * px + qx * pw + qy * pz - qz * py,
+        qw * py - qx * pz + qy * pw + qz * px,
+        qw * pz + qx * py - qy * px + qz * pw,
+        qw * pw - qx * px - qy * py - qz * pz,
+    ]
 }
 
 /// A floating-point scalar: `f32` or `f64`.

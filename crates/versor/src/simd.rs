@@ -1,0 +1,369 @@
+//! SSE2 kernels for `f32`: the quaternion product and the 4x4 matrix operations.
+//!
+//! Compiled only for `x86_64` with `sse2` (every x86_64 CPU has it, so this is the default
+//! target); elsewhere the scalar kernels are used. They are reached through the hidden kernel
+//! hooks of the sealed scalar trait (`real.rs`), which `f32` overrides with these functions; the
+//! generic code in `quat.rs` and `mat4.rs` calls the hooks and never this module directly.
+//!
+//! The intrinsics come from [`safe_arch`], whose wrappers are safe functions (the workspace
+//! denies `unsafe_code`). A `[f32; 4]` becomes an [`m128`] with `m128::from_array` and back
+//! with `to_array`; matrices are arrays of columns, as `Mat4` stores them.
+//!
+//! # Exactness
+//!
+//! Every kernel performs, in each lane, exactly the IEEE operations of the scalar kernel it
+//! replaces, in the same order: a lane computes `((t0 + t1) + t2) + t3` where the scalar code
+//! computes `t0 + t1 + t2 + t3`, a subtraction `a - b` is kept as `sub`, and a sign change is an
+//! exact flip of the sign bit (`xor` with `-0.0`) or a multiplication by `-r` where the scalar code
+//! multiplies `-x` by `r` (`(-x) r = x (-r)` exactly, rounding to nearest being symmetric).
+//! So the results are bit-identical to the scalar kernels (NaN payloads aside), which the unit
+//! tests below check at random and at edge inputs.
+
+use safe_arch::{
+    add_m128, add_m128_s, bitxor_m128, cmp_eq_mask_m128, get_f32_from_m128_s, m128,
+    move_high_low_m128, move_low_high_m128, move_mask_m128, mul_m128, set_splat_m128,
+    shuffle_abi_f32_all_m128, sub_m128, sub_m128_s, unpack_high_m128, unpack_low_m128, zeroed_m128,
+};
+
+/// The `shufps` immediate selecting lanes `[a[i0], a[i1], b[i2], b[i3]]` from `(a, b)`.
+const fn sel(i0: i32, i1: i32, i2: i32, i3: i32) -> i32 {
+    i0 | (i1 << 2) | (i2 << 4) | (i3 << 6)
+}
+
+/// `[a[i0], a[i1], b[i2], b[i3]]`: one `shufps`.
+macro_rules! shuf {
+    ($a:expr, $b:expr, [$i0:literal, $i1:literal, $i2:literal, $i3:literal]) => {
+        shuffle_abi_f32_all_m128::<{ sel($i0, $i1, $i2, $i3) }>($a, $b)
+    };
+}
+
+/// A vector whose lanes are `+0.0` (no change) or `-0.0` (sign flip) for [`bitxor_m128`].
+#[inline(always)]
+fn signs(s0: bool, s1: bool, s2: bool, s3: bool) -> m128 {
+    let f = |s: bool| if s { -0.0 } else { 0.0 };
+    m128::from_array([f(s0), f(s1), f(s2), f(s3)])
+}
+
+/// The Hamilton product `q p` of quaternions stored `[x, y, z, w]`.
+///
+/// Lane form of the scalar formula (`r = q p`):
+///
+/// ```text
+/// r = q_w [p_x,  p_y,  p_z,  p_w]
+///   + q_x [p_w, -p_z,  p_y, -p_x]
+///   + q_y [p_z,  p_w, -p_x, -p_y]
+///   + q_z [-p_y, p_x,  p_w, -p_z]
+/// ```
+///
+/// summed left to right, the order of the scalar code: bit-identical to it.
+#[inline(always)]
+pub(crate) fn quat_mul(q: [f32; 4], p: [f32; 4]) -> [f32; 4] {
+    let (q, p) = (m128::from_array(q), m128::from_array(p));
+    let t0 = mul_m128(shuf!(q, q, [3, 3, 3, 3]), p);
+    let t1 = mul_m128(shuf!(q, q, [0, 0, 0, 0]), shuf!(p, p, [3, 2, 1, 0]));
+    let t2 = mul_m128(shuf!(q, q, [1, 1, 1, 1]), shuf!(p, p, [2, 3, 0, 1]));
+    let t3 = mul_m128(shuf!(q, q, [2, 2, 2, 2]), shuf!(p, p, [1, 0, 3, 2]));
+    let t1 = bitxor_m128(t1, signs(false, true, false, true));
+    let t2 = bitxor_m128(t2, signs(false, false, true, true));
+    let t3 = bitxor_m128(t3, signs(true, false, false, true));
+    add_m128(add_m128(add_m128(t0, t1), t2), t3).to_array()
+}
+
+/// Loads the four columns of a matrix.
+#[inline(always)]
+fn load4(m: [[f32; 4]; 4]) -> [m128; 4] {
+    m.map(m128::from_array)
+}
+
+/// Stores four columns.
+#[inline(always)]
+fn store4(c: [m128; 4]) -> [[f32; 4]; 4] {
+    c.map(m128::to_array)
+}
+
+/// The transpose of a 4x4 matrix given as columns, as a transpose of 2x2 blocks: the
+/// `movlhps`/`movhlps` pairs gather the top and bottom halves of two columns, and a `shufps`
+/// taking the even (odd) lanes of two of those makes a row. Eight shuffles; exact.
+#[inline(always)]
+pub(crate) fn mat4_transpose(m: [[f32; 4]; 4]) -> [[f32; 4]; 4] {
+    let [c0, c1, c2, c3] = load4(m);
+    let top01 = move_low_high_m128(c0, c1); // c0x c0y c1x c1y
+    let bot01 = move_high_low_m128(c1, c0); // c0z c0w c1z c1w
+    let top23 = move_low_high_m128(c2, c3);
+    let bot23 = move_high_low_m128(c3, c2);
+    store4([
+        shuf!(top01, top23, [0, 2, 0, 2]),
+        shuf!(top01, top23, [1, 3, 1, 3]),
+        shuf!(bot01, bot23, [0, 2, 0, 2]),
+        shuf!(bot01, bot23, [1, 3, 1, 3]),
+    ])
+}
+
+/// `M v = c0 v_x + c1 v_y + c2 v_z + c3 v_w`, summed left to right like the scalar code:
+/// bit-identical to it.
+#[inline(always)]
+fn mul_vec4(c: &[m128; 4], v: m128) -> m128 {
+    let t0 = mul_m128(c[0], shuf!(v, v, [0, 0, 0, 0]));
+    let t1 = mul_m128(c[1], shuf!(v, v, [1, 1, 1, 1]));
+    let t2 = mul_m128(c[2], shuf!(v, v, [2, 2, 2, 2]));
+    let t3 = mul_m128(c[3], shuf!(v, v, [3, 3, 3, 3]));
+    add_m128(add_m128(add_m128(t0, t1), t2), t3)
+}
+
+/// Matrix (columns) times vector: see [`mul_vec4`]. Bit-identical to the scalar kernel.
+#[inline(always)]
+pub(crate) fn mat4_mul_vec4(m: [[f32; 4]; 4], v: [f32; 4]) -> [f32; 4] {
+    mul_vec4(&load4(m), m128::from_array(v)).to_array()
+}
+
+/// The product `a b` of two matrices given as columns: column `j` is `a (b_j)`.
+/// Bit-identical to the scalar kernel.
+#[inline(always)]
+pub(crate) fn mat4_mul(a: [[f32; 4]; 4], b: [[f32; 4]; 4]) -> [[f32; 4]; 4] {
+    let a = load4(a);
+    load4(b).map(|v| mul_vec4(&a, v).to_array())
+}
+
+/// The twelve 2x2 minors of the column pairs `(a, b)` (`s`) and `(c, d)` (`k`), packed as
+/// `[k0, k1, s0, s1]`, `[k2, k3, s2, s3]`, `[k4, k5, s4, s5]`.
+///
+/// With rows `(p, q)` in the order `(0,1) (0,2) (0,3) (1,2) (1,3) (2,3)` for minors 0 to 5,
+/// `s_n = a_p b_q - a_q b_p` and `k_n = c_p d_q - c_q d_p`, each one `mul`, `mul`, `sub`
+/// as in the scalar code. Ten shuffles feed all twelve.
+#[inline(always)]
+fn minors(m: &[m128; 4]) -> [m128; 3] {
+    let [a, b, c, d] = *m;
+    let ca_12 = shuf!(c, a, [1, 2, 1, 2]);
+    let db_12 = shuf!(d, b, [1, 2, 1, 2]);
+    let u01 = sub_m128(
+        mul_m128(shuf!(c, a, [0, 0, 0, 0]), db_12),
+        mul_m128(ca_12, shuf!(d, b, [0, 0, 0, 0])),
+    );
+    let u23 = sub_m128(
+        mul_m128(shuf!(c, a, [0, 1, 0, 1]), shuf!(d, b, [3, 2, 3, 2])),
+        mul_m128(shuf!(c, a, [3, 2, 3, 2]), shuf!(d, b, [0, 1, 0, 1])),
+    );
+    let u45 = sub_m128(
+        mul_m128(ca_12, shuf!(d, b, [3, 3, 3, 3])),
+        mul_m128(shuf!(c, a, [3, 3, 3, 3]), db_12),
+    );
+    [u01, u23, u45]
+}
+
+/// The determinant from the packed minors, in lane 0:
+/// `((s0 k5 + s5 k0) - (s1 k4 + s4 k1)) + (s2 k3 + s3 k2)`, the scalar kernel's order.
+#[inline(always)]
+fn det_from_minors(u: &[m128; 3]) -> m128 {
+    let [u01, u23, u45] = *u;
+    let sk = mul_m128(shuf!(u01, u23, [2, 3, 2, 3]), shuf!(u45, u23, [1, 0, 1, 0]));
+    let ks = mul_m128(shuf!(u45, u23, [3, 2, 3, 2]), shuf!(u01, u23, [0, 1, 0, 1]));
+    let v = add_m128(sk, ks); // [s0k5 + s5k0, s1k4 + s4k1, s2k3 + s3k2, _]
+    add_m128_s(
+        sub_m128_s(v, shuf!(v, v, [1, 1, 1, 1])),
+        move_high_low_m128(v, v),
+    )
+}
+
+/// The determinant of a 4x4 matrix given as columns, by the Laplace expansion along the first
+/// two columns (complementary 2x2 minors; see `Mat4::determinant`). Bit-identical to the
+/// scalar kernel.
+#[inline(always)]
+pub(crate) fn mat4_determinant(m: [[f32; 4]; 4]) -> f32 {
+    get_f32_from_m128_s(det_from_minors(&minors(&load4(m))))
+}
+
+/// The inverse `adj(M) / det(M)` of a 4x4 matrix given as columns, or `None` if an element of
+/// the result is not finite (the single test `Mat4::inverse` documents).
+///
+/// Column `j` of the adjugate holds, in lanes `0..4`, elements `j` of rows 0 to 3 of the
+/// scalar kernel's adjugate. With `X = [b_x, a_x, d_x, c_x]` (and `Y`, `Z`, `W` likewise, a
+/// transpose of `(b, a, d, c)`) and `M_n = [k_n, k_n, s_n, s_n]`, the columns are
+///
+/// ```text
+/// adj_0 = (Y M5 - Z M4) + W M3      scaled by [ r, -r,  r, -r]
+/// adj_1 = (X M5 - Z M2) + W M1      scaled by [-r,  r, -r,  r]
+/// adj_2 = (X M4 - Y M2) + W M0      scaled by [ r, -r,  r, -r]
+/// adj_3 = (X M3 - Y M1) + Z M0      scaled by [-r,  r, -r,  r]
+/// ```
+///
+/// with `r = 1 / det`, each lane the scalar kernel's operations in its order (the alternating
+/// signs of the cofactors are carried by `-r`): bit-identical to it. The finiteness test sums
+/// `c - c` over the columns (`0` for a finite element, NaN otherwise) and compares with zero.
+#[inline(always)]
+pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Option<[[f32; 4]; 4]> {
+    let cols = load4(m);
+    let [a, b, c, d] = cols;
+    let u = minors(&cols);
+    let det = get_f32_from_m128_s(det_from_minors(&u));
+    let [u01, u23, u45] = u;
+    let m0 = shuf!(u01, u01, [0, 0, 2, 2]);
+    let m1 = shuf!(u01, u01, [1, 1, 3, 3]);
+    let m2 = shuf!(u23, u23, [0, 0, 2, 2]);
+    let m3 = shuf!(u23, u23, [1, 1, 3, 3]);
+    let m4 = shuf!(u45, u45, [0, 0, 2, 2]);
+    let m5 = shuf!(u45, u45, [1, 1, 3, 3]);
+    let lo_ba = unpack_low_m128(b, a); // bx ax by ay
+    let lo_dc = unpack_low_m128(d, c); // dx cx dy cy
+    let hi_ba = unpack_high_m128(b, a); // bz az bw aw
+    let hi_dc = unpack_high_m128(d, c); // dz cz dw cw
+    let x = move_low_high_m128(lo_ba, lo_dc);
+    let y = move_high_low_m128(lo_dc, lo_ba);
+    let z = move_low_high_m128(hi_ba, hi_dc);
+    let w = move_high_low_m128(hi_dc, hi_ba);
+    let r = set_splat_m128(1.0 / det);
+    let r_even = bitxor_m128(r, signs(false, true, false, true));
+    let r_odd = bitxor_m128(r, signs(true, false, true, false));
+    let term = |p: m128, mp: m128, q: m128, mq: m128, t: m128, mt: m128, s: m128| {
+        mul_m128(
+            add_m128(sub_m128(mul_m128(p, mp), mul_m128(q, mq)), mul_m128(t, mt)),
+            s,
+        )
+    };
+    let inv = [
+        term(y, m5, z, m4, w, m3, r_even),
+        term(x, m5, z, m2, w, m1, r_odd),
+        term(x, m4, y, m2, w, m0, r_even),
+        term(x, m3, y, m1, z, m0, r_odd),
+    ];
+    let nan_if_not_finite = add_m128(
+        add_m128(
+            add_m128(sub_m128(inv[0], inv[0]), sub_m128(inv[1], inv[1])),
+            sub_m128(inv[2], inv[2]),
+        ),
+        sub_m128(inv[3], inv[3]),
+    );
+    if move_mask_m128(cmp_eq_mask_m128(nan_if_not_finite, zeroed_m128())) == 0b1111 {
+        Some(store4(inv))
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Each SSE2 kernel against the scalar kernel it replaces, bit for bit, at random inputs
+    //! and at edge inputs (zeros of both signs, singular, tiny, huge, infinite and NaN
+    //! elements).
+
+    use crate::mat4::scalar as s;
+
+    /// A small deterministic generator (xorshift64*), so the tests need no dependency.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+        }
+        /// Uniform in [-1, 1), times a random power of two in [2^-e, 2^e].
+        fn value(&mut self, e: i32) -> f32 {
+            let u = (self.next() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0;
+            let k = (self.next() % (2 * e as u64 + 1)) as i32 - e;
+            u * 2f32.powi(k)
+        }
+        /// An element: mostly ordinary values, sometimes an edge value.
+        fn element(&mut self) -> f32 {
+            const EDGE: [f32; 10] = [
+                0.0,
+                -0.0,
+                1.0,
+                -1.0,
+                f32::MIN_POSITIVE,
+                1e-30,
+                3e38,
+                f32::INFINITY,
+                f32::NEG_INFINITY,
+                f32::NAN,
+            ];
+            if self.next().is_multiple_of(16) {
+                EDGE[(self.next() % EDGE.len() as u64) as usize]
+            } else {
+                let e = if self.next().is_multiple_of(4) { 60 } else { 2 };
+                self.value(e)
+            }
+        }
+        fn vec(&mut self) -> [f32; 4] {
+            [
+                self.element(),
+                self.element(),
+                self.element(),
+                self.element(),
+            ]
+        }
+        fn mat(&mut self) -> [[f32; 4]; 4] {
+            let mut m = [self.vec(), self.vec(), self.vec(), self.vec()];
+            // Some singular matrices: a repeated column, or a zero row.
+            match self.next() % 8 {
+                0 => {
+                    let (i, j) = ((self.next() % 4) as usize, (self.next() % 4) as usize);
+                    m[i] = m[j];
+                }
+                1 => {
+                    let i = (self.next() % 4) as usize;
+                    m.iter_mut().for_each(|c| c[i] = 0.0);
+                }
+                _ => {}
+            }
+            m
+        }
+    }
+
+    /// Equal bit for bit, except that any NaN equals any NaN (payloads are not specified).
+    fn same(a: f32, b: f32) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
+
+    fn same4(a: [f32; 4], b: [f32; 4]) -> bool {
+        a.iter().zip(&b).all(|(x, y)| same(*x, *y))
+    }
+
+    fn same16(a: [[f32; 4]; 4], b: [[f32; 4]; 4]) -> bool {
+        a.iter().zip(&b).all(|(x, y)| same4(*x, *y))
+    }
+
+    const N: usize = 20_000;
+
+    #[test]
+    fn quat_mul_is_bit_identical() {
+        let mut r = Rng(0x9E37_79B9_7F4A_7C15);
+        for _ in 0..N {
+            let (q, p) = (r.vec(), r.vec());
+            let (v, w) = (super::quat_mul(q, p), crate::real::scalar_quat_mul(q, p));
+            assert!(same4(v, w), "{q:?} * {p:?}: {v:?} != {w:?}");
+        }
+    }
+
+    #[test]
+    fn mat4_products_and_transpose_are_bit_identical() {
+        let mut r = Rng(0xD1B5_4A32_D192_ED03);
+        for _ in 0..N {
+            let (a, b, v) = (r.mat(), r.mat(), r.vec());
+            assert!(same16(super::mat4_transpose(a), s::transpose(a)));
+            assert!(same4(super::mat4_mul_vec4(a, v), s::mul_vec4(a, v)));
+            assert!(same16(super::mat4_mul(a, b), s::mul(a, b)));
+        }
+    }
+
+    #[test]
+    fn mat4_determinant_and_inverse_are_bit_identical() {
+        let mut r = Rng(0x94D0_49BB_1331_11EB);
+        let (mut some, mut none) = (0, 0);
+        for _ in 0..N {
+            let m = r.mat();
+            let (d, e) = (super::mat4_determinant(m), s::determinant(m));
+            assert!(same(d, e), "{m:?}: {d} != {e}");
+            match (super::mat4_inverse(m), s::inverse(m)) {
+                (Some(v), Some(w)) => {
+                    some += 1;
+                    assert!(same16(v, w), "{m:?}: {v:?} != {w:?}");
+                }
+                (None, None) => none += 1,
+                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
+            }
+        }
+        // Both outcomes were exercised often.
+        assert!(some > N / 4 && none > N / 10, "{some} {none}");
+    }
+}
