@@ -230,6 +230,10 @@ impl<T: Real> Mat3<T> {
 
     /// The inverse `M^-1 = adj(M) / det(M)`, with the adjugate from cross products of columns.
     ///
+    /// With columns `a, b, c`, the rows of the adjugate are `b x c`, `c x a` and `a x b`, and
+    /// `det = a . (b x c)`; each element of the result is an element of the adjugate times
+    /// `1 / det` (one division, then nine products).
+    ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
     /// determinant is zero or the result is not finite (so nearly singular matrices whose
@@ -242,12 +246,23 @@ impl<T: Real> Mat3<T> {
         let r0 = b.cross(c);
         let r1 = c.cross(a);
         let r2 = a.cross(b);
-        let det = a.dot(r0);
-        let inv = Self::from_rows(r0, r1, r2) * (T::ONE / det);
+        let s = T::ONE / a.dot(r0);
+        // The adjugate's rows scaled, written straight into columns of the result.
+        let inv = Self::from_cols(
+            Vec3::new(r0.x * s, r1.x * s, r2.x * s),
+            Vec3::new(r0.y * s, r1.y * s, r2.y * s),
+            Vec3::new(r0.z * s, r1.z * s, r2.z * s),
+        );
         // One test on the result covers every failure: a zero determinant makes `1 / det`
         // infinite, and a NaN or infinite element reaches some element of the adjugate, so
-        // either leaves a non-finite element in `inv`. Only then is the cause looked for.
-        if inv.is_finite() {
+        // either leaves a non-finite element in `inv`. The test is the sum of the elements:
+        // finite when every element is (unless the sum overflows, which the exact test in the
+        // cold path settles), never finite when one is not (an infinity or NaN propagates).
+        // (The sum is grouped as the elements lie in memory, four or two to a register.)
+        let [u, v, w] = inv.cols;
+        let (p0, p1, p2, p3) = (u.x + v.y, u.y + v.z, u.z + w.x, v.x + w.y);
+        let quick = (((p0 + p2) + (p1 + p3)) + w.z).is_finite();
+        if quick || inv.is_finite() {
             Ok(inv)
         } else if !self.is_finite() {
             Err(Error::NonFinite)

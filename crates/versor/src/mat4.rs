@@ -183,15 +183,20 @@ impl<T: Real> Mat4<T> {
     /// The columns as arrays, the form the kernels take.
     #[inline(always)]
     fn to_cols(self) -> Cols4<T> {
-        self.cols.map(Vec4::to_array)
+        let [a, b, c, d] = self.cols;
+        [a.to_array(), b.to_array(), c.to_array(), d.to_array()]
     }
 
     /// The matrix with columns given as arrays.
     #[inline(always)]
     fn from_cols_arrays(c: Cols4<T>) -> Self {
-        Self {
-            cols: c.map(Vec4::from_array),
-        }
+        let [a, b, c, d] = c;
+        Self::from_cols(
+            Vec4::from_array(a),
+            Vec4::from_array(b),
+            Vec4::from_array(c),
+            Vec4::from_array(d),
+        )
     }
 
     /// The transpose. Exact; an SSE2 kernel (eight shuffles) for `f32` on x86_64.
@@ -446,9 +451,10 @@ pub(crate) mod scalar {
             ]
         };
         let inv = [col(0), col(1), col(2), col(3)];
+        let [u, v, w, x] = inv;
         let finite =
-            |c: &[T; 4]| c[0].is_finite() & c[1].is_finite() & c[2].is_finite() & c[3].is_finite();
-        (finite(&inv[0]) & finite(&inv[1]) & finite(&inv[2]) & finite(&inv[3])).then_some(inv)
+            |c: [T; 4]| c[0].is_finite() & c[1].is_finite() & c[2].is_finite() & c[3].is_finite();
+        (finite(u) & finite(v) & finite(w) & finite(x)).then_some(inv)
     }
 }
 

@@ -72,13 +72,20 @@ pub(crate) fn quat_mul(q: [f32; 4], p: [f32; 4]) -> [f32; 4] {
 /// Loads the four columns of a matrix.
 #[inline(always)]
 fn load4(m: [[f32; 4]; 4]) -> [m128; 4] {
-    m.map(m128::from_array)
+    let [a, b, c, d] = m;
+    [
+        m128::from_array(a),
+        m128::from_array(b),
+        m128::from_array(c),
+        m128::from_array(d),
+    ]
 }
 
 /// Stores four columns.
 #[inline(always)]
 fn store4(c: [m128; 4]) -> [[f32; 4]; 4] {
-    c.map(m128::to_array)
+    let [a, b, c, d] = c;
+    [a.to_array(), b.to_array(), c.to_array(), d.to_array()]
 }
 
 /// The transpose of a 4x4 matrix given as columns, as a transpose of 2x2 blocks: the
@@ -121,7 +128,13 @@ pub(crate) fn mat4_mul_vec4(m: [[f32; 4]; 4], v: [f32; 4]) -> [f32; 4] {
 #[inline(always)]
 pub(crate) fn mat4_mul(a: [[f32; 4]; 4], b: [[f32; 4]; 4]) -> [[f32; 4]; 4] {
     let a = load4(a);
-    load4(b).map(|v| mul_vec4(&a, v).to_array())
+    let [b0, b1, b2, b3] = load4(b);
+    store4([
+        mul_vec4(&a, b0),
+        mul_vec4(&a, b1),
+        mul_vec4(&a, b2),
+        mul_vec4(&a, b3),
+    ])
 }
 
 /// The twelve 2x2 minors of the column pairs `(a, b)` (`s`) and `(c, d)` (`k`), packed as
@@ -187,8 +200,8 @@ pub(crate) fn mat4_determinant(m: [[f32; 4]; 4]) -> f32 {
 /// ```
 ///
 /// with `r = 1 / det`, each lane the scalar kernel's operations in its order (the alternating
-/// signs of the cofactors are carried by `-r`): bit-identical to it. The finiteness test sums
-/// `c - c` over the columns (`0` for a finite element, NaN otherwise) and compares with zero.
+/// signs of the cofactors are carried by `-r`): bit-identical to it. The finiteness test is
+/// [`all_finite`].
 #[inline(always)]
 pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Option<[[f32; 4]; 4]> {
     let cols = load4(m);
@@ -225,18 +238,28 @@ pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Option<[[f32; 4]; 4]> {
         term(x, m4, y, m2, w, m0, r_even),
         term(x, m3, y, m1, z, m0, r_odd),
     ];
-    let nan_if_not_finite = add_m128(
-        add_m128(
-            add_m128(sub_m128(inv[0], inv[0]), sub_m128(inv[1], inv[1])),
-            sub_m128(inv[2], inv[2]),
-        ),
-        sub_m128(inv[3], inv[3]),
-    );
-    if move_mask_m128(cmp_eq_mask_m128(nan_if_not_finite, zeroed_m128())) == 0b1111 {
+    if all_finite(&inv) {
         Some(store4(inv))
     } else {
         None
     }
+}
+
+/// Whether all sixteen lanes of four vectors are finite. Quick test first: the lanewise sum
+/// `t = (c0 + c1) + (c2 + c3)` is finite in every lane when every element is (unless a sum
+/// overflows), and never in a lane holding an infinity or NaN; `t - t` is then `0` in a finite
+/// lane and NaN otherwise. Only if that fails, the exact test: `c - c` for every column,
+/// summed, compared with zero.
+#[inline(always)]
+fn all_finite(c: &[m128; 4]) -> bool {
+    let zero_if_finite = |v: m128| sub_m128(v, v);
+    let all_zero = |v: m128| move_mask_m128(cmp_eq_mask_m128(v, zeroed_m128())) == 0b1111;
+    let t = add_m128(add_m128(c[0], c[1]), add_m128(c[2], c[3]));
+    all_zero(zero_if_finite(t))
+        || all_zero(add_m128(
+            add_m128(zero_if_finite(c[0]), zero_if_finite(c[1])),
+            add_m128(zero_if_finite(c[2]), zero_if_finite(c[3])),
+        ))
 }
 
 #[cfg(test)]
