@@ -430,4 +430,52 @@ mod tests {
         assert_eq!(m.to_rows_array()[2], [7.0, 8.0, 9.0]);
         assert_eq!(m.trace(), 15.0);
     }
+
+    /// The quick finiteness test of `inverse` (the sum of the elements) overflows while every
+    /// element is finite: the exact test must then accept the result; and a single infinite or
+    /// NaN element must be refused however the others cancel.
+    #[test]
+    fn inverse_with_huge_finite_elements() {
+        fn check<T: Real>() {
+            let t = T::MAX * T::from_f64(0.6);
+            // Unipotent: det = 1, inverse = [[1, t, t], [0, 1, 0], [0, 0, 1]] exactly.
+            let m = Mat3::from_rows_array([
+                [T::ONE, -t, -t],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, T::ZERO, T::ONE],
+            ]);
+            let expected = Mat3::from_rows_array([
+                [T::ONE, t, t],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, T::ZERO, T::ONE],
+            ]);
+            assert_eq!(m.inverse(), Ok(expected));
+            // One element just past the range: refused as singular (overflowing inverse).
+            let big = Mat3::from_rows_array([
+                [T::ONE, -T::MAX, T::MAX],
+                [T::ZERO, T::from_f64(0.5), T::ZERO],
+                [T::ZERO, T::ZERO, T::ONE],
+            ]);
+            assert_eq!(big.inverse(), Err(Error::Singular));
+            let mut n = Mat3::<T>::IDENTITY;
+            n.cols[2].x = T::MAX * T::TWO; // +inf
+            assert_eq!(n.inverse(), Err(Error::NonFinite));
+        }
+        check::<f32>();
+        check::<f64>();
+    }
+
+    /// `inverse` agrees with the f64 inverse, for f32, to a tolerance scaled by the condition.
+    #[test]
+    fn f32_inverse_matches_f64() {
+        let rows = [[2.0, 0.5, -1.0], [0.25, 1.5, 0.75], [1.0, -0.5, 3.0]];
+        let m64 = Mat3::<f64>::from_rows_array(rows);
+        let m32 = m64.cast::<f32>();
+        let inv = m32.inverse().unwrap().cast::<f64>();
+        let reference = m64.inverse().unwrap();
+        assert!(
+            inv.max_abs_diff(&reference) < 16.0 * f32::EPSILON as f64,
+            "{inv:?}"
+        );
+    }
 }

@@ -532,4 +532,71 @@ mod tests {
         );
         assert!(!p.is_affine());
     }
+
+    /// The f32 matrix of `sample()` and the f64 reference inverse.
+    fn sample_f32() -> (Cols4<f32>, Mat4<f64>) {
+        let m = sample();
+        let c = m.to_cols().map(|v| v.map(|e| e as f32));
+        let exact = Mat4::from_cols_arrays(c.map(|v| v.map(f64::from)));
+        (c, exact.inverse().unwrap())
+    }
+
+    /// The scalar kernels, called directly in f32 (on x86_64 the public methods take the SSE2
+    /// kernels, so this is the only place the f32 scalar path runs there): the inverse against
+    /// the f64 inverse of the same (rounded) matrix, the determinant against its f64 value, the
+    /// products and the transpose exactly against the generic f64 code.
+    #[test]
+    fn scalar_kernels_in_f32() {
+        let (c, reference) = sample_f32();
+        let inv = scalar::inverse(c).unwrap();
+        let inv64 = Mat4::from_cols_arrays(inv.map(|v| v.map(f64::from)));
+        assert!(inv64.max_abs_diff(&reference) < 32.0 * f32::EPSILON as f64);
+        let m64 = Mat4::from_cols_arrays(c.map(|v| v.map(f64::from)));
+        let d = f64::from(scalar::determinant(c));
+        assert!((d - m64.determinant()).abs() < 16.0 * f32::EPSILON as f64);
+        // Products of small integers are exact in both precisions.
+        let k: Cols4<f32> =
+            core::array::from_fn(|j| core::array::from_fn(|i| (i * 4 + j) as f32 - 7.0));
+        let k64 = Mat4::from_cols_arrays(k.map(|v| v.map(f64::from)));
+        let as64 = |a: Cols4<f32>| Mat4::from_cols_arrays(a.map(|v| v.map(f64::from)));
+        assert_eq!(as64(scalar::mul(k, k)), k64 * k64);
+        assert_eq!(as64(scalar::transpose(k)), k64.transpose());
+        let v = [1.0, -2.0, 3.0, 0.5];
+        assert_eq!(
+            scalar::mul_vec4(k, v).map(f64::from),
+            (k64 * Vec4::from_array(v.map(f64::from))).to_array()
+        );
+        // The failures: singular, non-finite.
+        let mut s = c;
+        s[1] = s[0];
+        assert_eq!(scalar::inverse(s), None);
+        assert_eq!(scalar::determinant(s), 0.0);
+        s = c;
+        s[2][3] = f32::NAN;
+        assert_eq!(scalar::inverse(s), None);
+    }
+
+    /// Like the Mat3 test: the inverse has huge but finite elements whose sum overflows (the
+    /// SSE2 kernel's quick test fails, its exact test must accept); one more and it overflows.
+    #[test]
+    fn inverse_with_huge_finite_elements() {
+        fn check<T: Real>() {
+            let t = T::MAX * T::from_f64(0.6);
+            let (o, z) = (T::ONE, T::ZERO);
+            let m =
+                Mat4::from_rows_array([[o, -t, -t, z], [z, o, z, z], [z, z, o, z], [z, z, z, o]]);
+            let e = Mat4::from_rows_array([[o, t, t, z], [z, o, z, z], [z, z, o, z], [z, z, z, o]]);
+            assert_eq!(m.inverse(), Ok(e));
+            let h = T::from_f64(0.5);
+            let big = Mat4::from_rows_array([
+                [o, -T::MAX, z, z],
+                [z, h, z, z],
+                [z, z, o, z],
+                [z, z, z, o],
+            ]);
+            assert_eq!(big.inverse(), Err(Error::Singular));
+        }
+        check::<f32>();
+        check::<f64>();
+    }
 }

@@ -19,9 +19,8 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, S
 /// `Sealed` is public but lives in a private module, so no other crate can implement it (and
 /// with it [`Real`]) or name its methods. Its methods are the hooks through which the generic
 /// code reaches the platform's fastest kernel for each precision: each has the portable scalar
-/// kernel as its default, and `f32` overrides them with the SSE2 kernels of `simd.rs` on
-/// `x86_64` (the SSE2 kernels are bit-identical to the scalar ones; see there). `f64` keeps
-/// the defaults. Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix
+/// kernel as its default, and on `x86_64` `f32` overrides all of them and `f64` the 4x4
+/// inverse with the SSE2 kernels of `simd.rs` (bit-identical to the scalar ones; see there). Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix
 /// as its columns), so the hooks know nothing of the public types and cost nothing to call.
 pub(crate) mod sealed {
     use super::Real;
@@ -116,8 +115,16 @@ pub(crate) mod sealed {
         }
     }
 
-    /// `f64` keeps the scalar kernels.
-    impl Sealed for f64 {}
+    /// `f64` takes the SSE2 kernel of the 4x4 inverse (two lanes to a register). Its other
+    /// operations stay scalar: the compiler vectorises those as well as the hand-written
+    /// kernels (for the determinant, `simd::mat4_determinant_f64` measured slower).
+    impl Sealed for f64 {
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_inverse(m: Cols4<f64>) -> Option<Cols4<f64>> {
+            crate::simd::mat4_inverse_f64(m)
+        }
+    }
 }
 
 /// The scalar Hamilton product `q p` of `[x, y, z, w]` quaternions, the default of the

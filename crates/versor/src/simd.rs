@@ -1,4 +1,5 @@
-//! SSE2 kernels for `f32`: the quaternion product and the 4x4 matrix operations.
+//! SSE2 kernels: for `f32` the quaternion product and the 4x4 matrix operations, for `f64`
+//! the 4x4 inverse (two `f64` lanes to a register).
 //!
 //! Compiled only for `x86_64` with `sse2` (every x86_64 CPU has it, so this is the default
 //! target); elsewhere the scalar kernels are used. They are reached through the hidden kernel
@@ -20,9 +21,12 @@
 //! tests below check at random and at edge inputs.
 
 use safe_arch::{
-    add_m128, add_m128_s, bitxor_m128, cmp_eq_mask_m128, get_f32_from_m128_s, m128,
-    move_high_low_m128, move_low_high_m128, move_mask_m128, mul_m128, set_splat_m128,
-    shuffle_abi_f32_all_m128, sub_m128, sub_m128_s, unpack_high_m128, unpack_low_m128, zeroed_m128,
+    add_m128, add_m128_s, add_m128d, add_m128d_s, bitxor_m128, bitxor_m128d, cmp_eq_mask_m128,
+    cmp_eq_mask_m128d, get_f32_from_m128_s, get_f64_from_m128d_s, m128, m128d, move_high_low_m128,
+    move_low_high_m128, move_mask_m128, move_mask_m128d, mul_m128, mul_m128d, set_splat_m128,
+    set_splat_m128d, shuffle_abi_f32_all_m128, sub_m128, sub_m128_s, sub_m128d, sub_m128d_s,
+    unpack_high_m128, unpack_high_m128d, unpack_low_m128, unpack_low_m128d, zeroed_m128,
+    zeroed_m128d,
 };
 
 /// The `shufps` immediate selecting lanes `[a[i0], a[i1], b[i2], b[i3]]` from `(a, b)`.
@@ -262,6 +266,129 @@ fn all_finite(c: &[m128; 4]) -> bool {
         ))
 }
 
+/// A column of `f64` as two registers: `(x, y)` and `(z, w)`.
+type Col2 = (m128d, m128d);
+
+/// Loads a column of `f64`.
+#[inline(always)]
+fn load_col(c: [f64; 4]) -> Col2 {
+    (
+        m128d::from_array([c[0], c[1]]),
+        m128d::from_array([c[2], c[3]]),
+    )
+}
+
+/// Element `p` of two columns side by side, `[(u_p, v_p); 4]`: four `unpck` shuffles.
+#[inline(always)]
+fn pairs(u: Col2, v: Col2) -> [m128d; 4] {
+    [
+        unpack_low_m128d(u.0, v.0),
+        unpack_high_m128d(u.0, v.0),
+        unpack_low_m128d(u.1, v.1),
+        unpack_high_m128d(u.1, v.1),
+    ]
+}
+
+/// The 2x2 minors of an `f64` matrix, paired `(k_n, s_n)` for `n = 0..6` (rows
+/// `(0,1) (0,2) (0,3) (1,2) (1,3) (2,3)`; `s` of columns 0 and 1, `k` of columns 2 and 3): with
+/// `ca_p = (c_p, a_p)` and `db_p = (d_p, b_p)`, the pair is `ca_p db_q - ca_q db_p`, the scalar
+/// kernel's `u_p v_q - u_q v_p` in each lane.
+#[inline(always)]
+fn minors_f64(a: Col2, b: Col2, c: Col2, d: Col2) -> [m128d; 6] {
+    let (ca, db) = (pairs(c, a), pairs(d, b));
+    let minor = |p: usize, q: usize| sub_m128d(mul_m128d(ca[p], db[q]), mul_m128d(ca[q], db[p]));
+    [
+        minor(0, 1),
+        minor(0, 2),
+        minor(0, 3),
+        minor(1, 2),
+        minor(1, 3),
+        minor(2, 3),
+    ]
+}
+
+/// `((s0 k5 + s5 k0) - (s1 k4 + s4 k1)) + (s2 k3 + s3 k2)` from the paired minors, in lane 0:
+/// the scalar kernel's operations (products and sums of two terms commute exactly).
+#[inline(always)]
+fn det_f64(ks: &[m128d; 6]) -> m128d {
+    let s01 = unpack_high_m128d(ks[0], ks[1]);
+    let k54 = unpack_low_m128d(ks[5], ks[4]);
+    let s54 = unpack_high_m128d(ks[5], ks[4]);
+    let k01 = unpack_low_m128d(ks[0], ks[1]);
+    // [s0 k5 + s5 k0, s1 k4 + s4 k1]
+    let ab = add_m128d(mul_m128d(s01, k54), mul_m128d(s54, k01));
+    // [s2 k3, s3 k2]
+    let c = mul_m128d(
+        unpack_high_m128d(ks[2], ks[3]),
+        unpack_low_m128d(ks[3], ks[2]),
+    );
+    let c = add_m128d_s(c, unpack_high_m128d(c, c));
+    add_m128d_s(sub_m128d_s(ab, unpack_high_m128d(ab, ab)), c)
+}
+
+/// The inverse `adj(M) / det(M)` of an `f64` 4x4 matrix given as columns, or `None` if an
+/// element of it is not finite; the `f64` form of [`mat4_inverse`].
+///
+/// Column `j` of the result is `[r0_j, r1_j]` and `[r2_j, r3_j]` (rows of the scalar kernel's
+/// adjugate): the first from `ba_p = (b_p, a_p)` and `kk_n = (k_n, k_n)`, the second from
+/// `dc_p = (d_p, c_p)` and `ss_n = (s_n, s_n)`, with the same three-term formulas as the `f32`
+/// kernel and scaled by `(r, -r)` or `(-r, r)`, `r = 1 / det`. Bit-identical to the scalar
+/// kernel.
+#[inline(always)]
+pub(crate) fn mat4_inverse_f64(m: [[f64; 4]; 4]) -> Option<[[f64; 4]; 4]> {
+    let [a, b, c, d] = m;
+    let (a, b, c, d) = (load_col(a), load_col(b), load_col(c), load_col(d));
+    let ks = minors_f64(a, b, c, d);
+    let det = get_f64_from_m128d_s(det_f64(&ks));
+    let (ba, dc) = (pairs(b, a), pairs(d, c));
+    let kk = |n: usize| unpack_low_m128d(ks[n], ks[n]);
+    let ss = |n: usize| unpack_high_m128d(ks[n], ks[n]);
+    let r = set_splat_m128d(1.0 / det);
+    let r_even = bitxor_m128d(r, m128d::from_array([0.0, -0.0]));
+    let r_odd = bitxor_m128d(r, m128d::from_array([-0.0, 0.0]));
+    // ((e[p] m[u] - e[q] m[v]) + e[t] m[w]) * sign
+    let term =
+        |e: &[m128d; 4], m: &dyn Fn(usize) -> m128d, [p, u, q, v, t, w]: [usize; 6], sign| {
+            let x = sub_m128d(mul_m128d(e[p], m(u)), mul_m128d(e[q], m(v)));
+            mul_m128d(add_m128d(x, mul_m128d(e[t], m(w))), sign)
+        };
+    const FORMULAS: [[usize; 6]; 4] = [
+        [1, 5, 2, 4, 3, 3],
+        [0, 5, 2, 2, 3, 1],
+        [0, 4, 1, 2, 3, 0],
+        [0, 3, 1, 1, 2, 0],
+    ];
+    let sign = [r_even, r_odd, r_even, r_odd];
+    let col = |j: usize| {
+        (
+            term(&ba, &kk, FORMULAS[j], sign[j]),
+            term(&dc, &ss, FORMULAS[j], sign[j]),
+        )
+    };
+    let cols = [col(0), col(1), col(2), col(3)];
+    let v = [
+        cols[0].0, cols[0].1, cols[1].0, cols[1].1, cols[2].0, cols[2].1, cols[3].0, cols[3].1,
+    ];
+    // Quick test (see `all_finite`), then the exact one.
+    let zero_if_finite = |x: m128d| sub_m128d(x, x);
+    let all_zero = |x: m128d| move_mask_m128d(cmp_eq_mask_m128d(x, zeroed_m128d())) == 0b11;
+    let sum = |f: &dyn Fn(m128d) -> m128d| {
+        add_m128d(
+            add_m128d(add_m128d(f(v[0]), f(v[1])), add_m128d(f(v[2]), f(v[3]))),
+            add_m128d(add_m128d(f(v[4]), f(v[5])), add_m128d(f(v[6]), f(v[7]))),
+        )
+    };
+    if all_zero(zero_if_finite(sum(&|x| x))) || all_zero(sum(&zero_if_finite)) {
+        let out = |(lo, hi): Col2| {
+            let (lo, hi) = (lo.to_array(), hi.to_array());
+            [lo[0], lo[1], hi[0], hi[1]]
+        };
+        Some([out(cols[0]), out(cols[1]), out(cols[2]), out(cols[3])])
+    } else {
+        None
+    }
+}
+
 #[cfg(test)]
 mod tests {
     //! Each SSE2 kernel against the scalar kernel it replaces, bit for bit, at random inputs
@@ -333,6 +460,39 @@ mod tests {
         }
     }
 
+    impl Rng {
+        /// An `f64` element: an `f32` one widened, with a random extra power of two up to
+        /// `2^±500` sometimes, or an `f64` edge value.
+        fn element64(&mut self) -> f64 {
+            const EDGE: [f64; 4] = [f64::MIN_POSITIVE, 1e-300, 1e300, f64::MAX];
+            match self.next() % 32 {
+                0 => EDGE[(self.next() % EDGE.len() as u64) as usize],
+                1..=4 => {
+                    let k = (self.next() % 1001) as i32 - 500;
+                    f64::from(self.element()) * 2f64.powi(k)
+                }
+                _ => f64::from(self.element()) + f64::from(self.element()) * 1e-9,
+            }
+        }
+        fn mat64(&mut self) -> [[f64; 4]; 4] {
+            let m = self.mat(); // for its singular patterns
+            let mut out = [[0.0; 4]; 4];
+            for j in 0..4 {
+                for i in 0..4 {
+                    out[j][i] = if m[j][i] == 0.0 {
+                        0.0
+                    } else {
+                        self.element64()
+                    };
+                }
+            }
+            if self.next().is_multiple_of(8) {
+                out[1] = out[0];
+            }
+            out
+        }
+    }
+
     /// Equal bit for bit, except that any NaN equals any NaN (payloads are not specified).
     fn same(a: f32, b: f32) -> bool {
         a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
@@ -388,5 +548,30 @@ mod tests {
         }
         // Both outcomes were exercised often.
         assert!(some > N / 4 && none > N / 10, "{some} {none}");
+    }
+
+    #[test]
+    fn f64_inverse_is_bit_identical() {
+        let same64 = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        let same64x16 = |a: [[f64; 4]; 4], b: [[f64; 4]; 4]| {
+            a.iter()
+                .flatten()
+                .zip(b.iter().flatten())
+                .all(|(x, y)| same64(*x, *y))
+        };
+        let mut r = Rng(0xBF58_476D_1CE4_E5B9);
+        let (mut some, mut none) = (0, 0);
+        for _ in 0..N {
+            let m = r.mat64();
+            match (super::mat4_inverse_f64(m), s::inverse(m)) {
+                (Some(v), Some(w)) => {
+                    some += 1;
+                    assert!(same64x16(v, w), "{m:?}: {v:?} != {w:?}");
+                }
+                (None, None) => none += 1,
+                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
+            }
+        }
+        assert!(some > N / 4 && none > N / 20, "{some} {none}");
     }
 }
