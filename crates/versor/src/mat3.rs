@@ -242,32 +242,19 @@ impl<T: Real> Mat3<T> {
     /// See also [`transpose`](Self::transpose), the cheap inverse of a rotation.
     #[inline]
     pub fn inverse(&self) -> Result<Self, Error> {
+        // One test on the result covers every failure (made in the kernel): a zero determinant
+        // makes `1 / det` infinite, and a NaN or infinite element reaches some element of the
+        // adjugate, so either leaves a non-finite element in the inverse. Only then is the
+        // cause looked for.
         let [a, b, c] = self.cols;
-        let r0 = b.cross(c);
-        let r1 = c.cross(a);
-        let r2 = a.cross(b);
-        let s = T::ONE / a.dot(r0);
-        // The adjugate's rows scaled, written straight into columns of the result.
-        let inv = Self::from_cols(
-            Vec3::new(r0.x * s, r1.x * s, r2.x * s),
-            Vec3::new(r0.y * s, r1.y * s, r2.y * s),
-            Vec3::new(r0.z * s, r1.z * s, r2.z * s),
-        );
-        // One test on the result covers every failure: a zero determinant makes `1 / det`
-        // infinite, and a NaN or infinite element reaches some element of the adjugate, so
-        // either leaves a non-finite element in `inv`. The test is the sum of the elements:
-        // finite when every element is (unless the sum overflows, which the exact test in the
-        // cold path settles), never finite when one is not (an infinity or NaN propagates).
-        // (The sum is grouped as the elements lie in memory, four or two to a register.)
-        let [u, v, w] = inv.cols;
-        let (p0, p1, p2, p3) = (u.x + v.y, u.y + v.z, u.z + w.x, v.x + w.y);
-        let quick = (((p0 + p2) + (p1 + p3)) + w.z).is_finite();
-        if quick || inv.is_finite() {
-            Ok(inv)
-        } else if !self.is_finite() {
-            Err(Error::NonFinite)
-        } else {
-            Err(Error::Singular)
+        match T::mat3_inverse([a.to_array(), b.to_array(), c.to_array()]) {
+            Some([a, b, c]) => Ok(Self::from_cols(
+                Vec3::from_array(a),
+                Vec3::from_array(b),
+                Vec3::from_array(c),
+            )),
+            None if !self.is_finite() => Err(Error::NonFinite),
+            None => Err(Error::Singular),
         }
     }
 
@@ -389,6 +376,40 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
     fn index(&self, (i, j): (usize, usize)) -> &T {
         &self.cols[j][i]
     }
+}
+
+/// The 3x3 inverse as the portable scalar kernel, on a matrix given as its columns; the
+/// default of the kernel hook of the sealed scalar trait (`real.rs`), taken by `f64` and by
+/// `f32` where there is no SSE2 kernel (`simd::mat3_inverse` performs the same operations).
+///
+/// With columns `a, b, c`: rows `r0 = b x c`, `r1 = c x a`, `r2 = a x b` of the adjugate,
+/// `det = a . r0` (summed left to right), `s = 1 / det`, and element `(i, j)` of the result
+/// `r_i[j] * s`. `None` if an element of the result is not finite.
+#[inline(always)]
+pub(crate) fn scalar_inverse<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
+    let (a, b, c) = (
+        Vec3::from_array(m[0]),
+        Vec3::from_array(m[1]),
+        Vec3::from_array(m[2]),
+    );
+    let r0 = b.cross(c);
+    let r1 = c.cross(a);
+    let r2 = a.cross(b);
+    let s = T::ONE / a.dot(r0);
+    // The adjugate's rows scaled, written straight into columns of the result.
+    let [u, v, w] = [
+        [r0.x * s, r1.x * s, r2.x * s],
+        [r0.y * s, r1.y * s, r2.y * s],
+        [r0.z * s, r1.z * s, r2.z * s],
+    ];
+    // The quick test is the sum of the elements: finite when every element is (unless the sum
+    // overflows; then the exact test decides), never finite when one is not (an infinity or
+    // NaN propagates). It is grouped as the elements lie in memory, four (f32) or two (f64)
+    // to a register.
+    let (p0, p1, p2, p3) = (u[0] + v[1], u[1] + v[2], u[2] + w[0], v[0] + w[1]);
+    let quick = (((p0 + p2) + (p1 + p3)) + w[2]).is_finite();
+    let finite = |c: [T; 3]| c[0].is_finite() && c[1].is_finite() && c[2].is_finite();
+    (quick || (finite(u) && finite(v) && finite(w))).then_some([u, v, w])
 }
 
 #[cfg(test)]

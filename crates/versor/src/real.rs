@@ -79,6 +79,14 @@ pub(crate) mod sealed {
         {
             mat4::inverse(m)
         }
+        /// The 3x3 inverse, `None` if an element of it is not finite (`Mat3::inverse`).
+        #[inline(always)]
+        fn mat3_inverse(m: [[Self; 3]; 3]) -> Option<[[Self; 3]; 3]>
+        where
+            Self: Real,
+        {
+            crate::mat3::scalar_inverse(m)
+        }
     }
 
     /// `f32` takes the SSE2 kernels where the target has SSE2 (all of x86_64).
@@ -112,6 +120,11 @@ pub(crate) mod sealed {
         #[inline(always)]
         fn mat4_inverse(m: Cols4<f32>) -> Option<Cols4<f32>> {
             crate::simd::mat4_inverse(m)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
+            crate::simd::mat3_inverse(m)
         }
     }
 

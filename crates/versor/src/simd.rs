@@ -266,6 +266,62 @@ fn all_finite(c: &[m128; 4]) -> bool {
         ))
 }
 
+/// The 3x3 inverse of an `f32` matrix given as columns, or `None` if an element of it is
+/// not finite; the SSE2 form of `mat3::scalar_inverse`, bit-identical to it.
+///
+/// Columns are loaded with a zero fourth lane. The adjugate's rows are cross products,
+/// `u x v = u_yzx v_zxy - u_zxy v_yzx` (six shuffles for all three), `det = (a_x r0_x +
+/// a_y r0_y) + a_z r0_z` as in the scalar code, and the scaled rows are transposed into
+/// columns by five shuffles; each column's fourth lane then repeats one of its real elements,
+/// so the finiteness test ([`all_finite3`]) can look at all lanes.
+#[inline(always)]
+pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
+    let load = |c: [f32; 3]| m128::from_array([c[0], c[1], c[2], 0.0]);
+    let (a, b, c) = (load(m[0]), load(m[1]), load(m[2]));
+    let yzx = |v: m128| shuf!(v, v, [1, 2, 0, 3]);
+    let zxy = |v: m128| shuf!(v, v, [2, 0, 1, 3]);
+    let (a1, a2, b1, b2, c1, c2) = (yzx(a), zxy(a), yzx(b), zxy(b), yzx(c), zxy(c));
+    let r0 = sub_m128(mul_m128(b1, c2), mul_m128(b2, c1));
+    let r1 = sub_m128(mul_m128(c1, a2), mul_m128(c2, a1));
+    let r2 = sub_m128(mul_m128(a1, b2), mul_m128(a2, b1));
+    let p = mul_m128(a, r0);
+    let det = add_m128_s(
+        add_m128_s(p, shuf!(p, p, [1, 1, 1, 1])),
+        move_high_low_m128(p, p),
+    );
+    let s = set_splat_m128(1.0 / get_f32_from_m128_s(det));
+    let (r0, r1, r2) = (mul_m128(r0, s), mul_m128(r1, s), mul_m128(r2, s));
+    let lo = unpack_low_m128(r0, r1); // r0x r1x r0y r1y
+    let hi = unpack_high_m128(r0, r1); // r0z r1z r0w r1w
+    let inv = [
+        move_low_high_m128(lo, r2),  // r0x r1x r2x r2y
+        shuf!(lo, r2, [2, 3, 1, 1]), // r0y r1y r2y r2y
+        shuf!(hi, r2, [0, 1, 2, 2]), // r0z r1z r2z r2z
+    ];
+    if all_finite3(&inv) {
+        let out = |v: m128| {
+            let v = v.to_array();
+            [v[0], v[1], v[2]]
+        };
+        Some([out(inv[0]), out(inv[1]), out(inv[2])])
+    } else {
+        None
+    }
+}
+
+/// [`all_finite`] for three vectors.
+#[inline(always)]
+fn all_finite3(c: &[m128; 3]) -> bool {
+    let zero_if_finite = |v: m128| sub_m128(v, v);
+    let all_zero = |v: m128| move_mask_m128(cmp_eq_mask_m128(v, zeroed_m128())) == 0b1111;
+    let t = add_m128(add_m128(c[0], c[1]), c[2]);
+    all_zero(zero_if_finite(t))
+        || all_zero(add_m128(
+            add_m128(zero_if_finite(c[0]), zero_if_finite(c[1])),
+            zero_if_finite(c[2]),
+        ))
+}
+
 /// A column of `f64` as two registers: `(x, y)` and `(z, w)`.
 type Col2 = (m128d, m128d);
 
@@ -567,6 +623,30 @@ mod tests {
                 (Some(v), Some(w)) => {
                     some += 1;
                     assert!(same64x16(v, w), "{m:?}: {v:?} != {w:?}");
+                }
+                (None, None) => none += 1,
+                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
+            }
+        }
+        assert!(some > N / 4 && none > N / 20, "{some} {none}");
+    }
+
+    #[test]
+    fn mat3_inverse_is_bit_identical() {
+        let mut r = Rng(0x2545_F491_4F6C_DD1D);
+        let (mut some, mut none) = (0, 0);
+        for _ in 0..N {
+            let m4 = r.mat();
+            let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
+            match (super::mat3_inverse(m), crate::mat3::scalar_inverse(m)) {
+                (Some(v), Some(w)) => {
+                    some += 1;
+                    let ok = v
+                        .iter()
+                        .flatten()
+                        .zip(w.iter().flatten())
+                        .all(|(x, y)| same(*x, *y));
+                    assert!(ok, "{m:?}: {v:?} != {w:?}");
                 }
                 (None, None) => none += 1,
                 (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
