@@ -291,19 +291,15 @@ pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
     );
     let s = set_splat_m128(1.0 / get_f32_from_m128_s(det));
     let (r0, r1, r2) = (mul_m128(r0, s), mul_m128(r1, s), mul_m128(r2, s));
-    let lo = unpack_low_m128(r0, r1); // r0x r1x r0y r1y
-    let hi = unpack_high_m128(r0, r1); // r0z r1z r0w r1w
-    let inv = [
-        move_low_high_m128(lo, r2),  // r0x r1x r2x r2y
-        shuf!(lo, r2, [2, 3, 1, 1]), // r0y r1y r2y r2y
-        shuf!(hi, r2, [0, 1, 2, 2]), // r0z r1z r2z r2z
-    ];
-    if all_finite3(&inv) {
-        let out = |v: m128| {
-            let v = v.to_array();
-            [v[0], v[1], v[2]]
-        };
-        Some([out(inv[0]), out(inv[1]), out(inv[2])])
+    // The test looks at the scaled rows: the same nine elements, and a fourth lane that is
+    // `0 * s`, zero unless `s` (and with it the result) is not finite.
+    if all_finite3(&[r0, r1, r2]) {
+        let (r0, r1, r2) = (r0.to_array(), r1.to_array(), r2.to_array());
+        Some([
+            [r0[0], r1[0], r2[0]],
+            [r0[1], r1[1], r2[1]],
+            [r0[2], r1[2], r2[2]],
+        ])
     } else {
         None
     }
