@@ -214,9 +214,10 @@ impl<T: Real> Mat4<T> {
     /// det M = ((s0 k5 + s5 k0) - (s1 k4 + s4 k1)) + (s2 k3 + s3 k2)
     /// ```
     ///
-    /// summed in that order (a tree of depth three, so the rounding error is at most about
-    /// `4 eps` times `sum |s_n k_m|`). Both precisions and both paths (scalar, and the SSE2
-    /// kernel for `f32` on x86_64) give bit-identical results. A matrix with two equal
+    /// summed in that order: a tree of depth three, so given the minors the rounding error of
+    /// this sum is at most about `4 eps` times the sum of the six `|s_n k_m|` (each minor
+    /// carries its own error of at most about `2 eps (|a_p b_q| + |a_q b_p|)`). The scalar
+    /// code and the SSE2 kernel (`f32` on x86_64) give bit-identical results. A matrix with two equal
     /// columns among 0 and 1 (or 2 and 3) has every minor of that pair exactly zero, so its
     /// determinant is exactly zero.
     #[inline]
@@ -230,9 +231,9 @@ impl<T: Real> Mat4<T> {
     /// (Laplace expansion by complementary minors): each cofactor is a sum of three products
     /// of an element of `M` and a minor, `(e1 m1 - e2 m2) + e3 m3`, and each element of the
     /// result is the cofactor times `1 / det` (sign included). Accuracy is that of Cramer's
-    /// rule: fine for well-conditioned matrices, degrading with the condition number. For
-    /// `f32` on x86_64 an SSE2 kernel performs the same operations in the same order, so the
-    /// result is bit-identical to the scalar one.
+    /// rule: fine for well-conditioned matrices, degrading with the condition number. On
+    /// x86_64 SSE2 kernels (`f32` four lanes, `f64` two lanes to a register) perform the same
+    /// operations in the same order, so the result is bit-identical to the scalar one.
     ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the

@@ -20,8 +20,9 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, S
 /// with it [`Real`]) or name its methods. Its methods are the hooks through which the generic
 /// code reaches the platform's fastest kernel for each precision: each has the portable scalar
 /// kernel as its default, and on `x86_64` `f32` overrides all of them and `f64` the 4x4
-/// inverse with the SSE2 kernels of `simd.rs` (bit-identical to the scalar ones; see there). Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix
-/// as its columns), so the hooks know nothing of the public types and cost nothing to call.
+/// inverse with the SSE2 kernels of `simd.rs` (bit-identical to the scalar ones; see there).
+/// Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix as its
+/// columns), so the hooks know nothing of the public types and cost nothing to call.
 pub(crate) mod sealed {
     use super::Real;
     use crate::mat4::scalar as mat4;
@@ -129,8 +130,8 @@ pub(crate) mod sealed {
     }
 
     /// `f64` takes the SSE2 kernel of the 4x4 inverse (two lanes to a register). Its other
-    /// operations stay scalar: the compiler vectorises those as well as the hand-written
-    /// kernels (for the determinant, `simd::mat4_determinant_f64` measured slower).
+    /// operations stay scalar: the compiler vectorises those about as well (a hand-written
+    /// two-lane determinant measured slower than the compiler's code for the scalar one).
     impl Sealed for f64 {
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
