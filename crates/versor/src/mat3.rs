@@ -478,6 +478,20 @@ mod tests {
                 [T::ZERO, T::ZERO, T::ONE],
             ]);
             assert_eq!(big.inverse(), Err(Error::Singular));
+            // Products of two elements overflow (2^140) though the inverse is modest: the
+            // SSE2 kernel's spare lanes hold such products and must not cause a refusal.
+            let h = T::from_f64(2f64.powi(70));
+            let m = Mat3::from_rows_array([
+                [T::ONE, h, T::ZERO],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, h, T::ONE],
+            ]);
+            let expected = Mat3::from_rows_array([
+                [T::ONE, -h, T::ZERO],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, -h, T::ONE],
+            ]);
+            assert_eq!(m.inverse(), Ok(expected));
             let mut n = Mat3::<T>::IDENTITY;
             n.cols[2].x = T::MAX * T::TWO; // +inf
             assert_eq!(n.inverse(), Err(Error::NonFinite));

@@ -269,15 +269,19 @@ fn all_finite(c: &[m128; 4]) -> bool {
 /// The 3x3 inverse of an `f32` matrix given as columns, or `None` if an element of it is
 /// not finite; the SSE2 form of `mat3::scalar_inverse`, bit-identical to it.
 ///
-/// Columns are loaded with a zero fourth lane. The adjugate's rows are cross products,
+/// Columns are loaded 16 bytes at a time (the fourth lane holds a neighbouring element and
+/// is ignored: the shuffles keep it in lane 3). The adjugate's rows are cross products,
 /// `u x v = u_yzx v_zxy - u_zxy v_yzx` (six shuffles for all three), `det = (a_x r0_x +
 /// a_y r0_y) + a_z r0_z` as in the scalar code, and the scaled rows are transposed into
 /// columns by five shuffles; each column's fourth lane then repeats one of its real elements,
 /// so the finiteness test ([`all_finite3`]) can look at all lanes.
 #[inline(always)]
 pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
-    let load = |c: [f32; 3]| m128::from_array([c[0], c[1], c[2], 0.0]);
-    let (a, b, c) = (load(m[0]), load(m[1]), load(m[2]));
+    // Whole 16-byte loads: the fourth lane holds a neighbouring element (b_x, c_x, b_z).
+    let a = m128::from_array([m[0][0], m[0][1], m[0][2], m[1][0]]);
+    let b = m128::from_array([m[1][0], m[1][1], m[1][2], m[2][0]]);
+    let c = m128::from_array([m[1][2], m[2][0], m[2][1], m[2][2]]);
+    let c = shuf!(c, c, [1, 2, 3, 0]);
     let yzx = |v: m128| shuf!(v, v, [1, 2, 0, 3]);
     let zxy = |v: m128| shuf!(v, v, [2, 0, 1, 3]);
     let (a1, a2, b1, b2, c1, c2) = (yzx(a), zxy(a), yzx(b), zxy(b), yzx(c), zxy(c));
@@ -291,8 +295,8 @@ pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
     );
     let s = set_splat_m128(1.0 / get_f32_from_m128_s(det));
     let (r0, r1, r2) = (mul_m128(r0, s), mul_m128(r1, s), mul_m128(r2, s));
-    // The test looks at the scaled rows: the same nine elements, and a fourth lane that is
-    // `0 * s`, zero unless `s` (and with it the result) is not finite.
+    // The test looks at the scaled rows: the same nine elements in lanes 0 to 2, and in lane
+    // 3 a value made from input elements (see `all_finite3`).
     if all_finite3(&[r0, r1, r2]) {
         let (r0, r1, r2) = (r0.to_array(), r1.to_array(), r2.to_array());
         Some([
@@ -305,17 +309,23 @@ pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
     }
 }
 
-/// [`all_finite`] for three vectors.
+/// Whether lanes 0 to 2 of three vectors are all finite: [`all_finite`]'s quick test on all
+/// four lanes, then the exact test on lanes 0 to 2 only.
+///
+/// The quick test may also fail because of lane 3 (in [`mat3_inverse`] a product of input
+/// elements, which can overflow), and then the exact test decides; when it passes, lanes 0
+/// to 2 are finite. So the answer is exact whatever lane 3 holds.
 #[inline(always)]
 fn all_finite3(c: &[m128; 3]) -> bool {
     let zero_if_finite = |v: m128| sub_m128(v, v);
-    let all_zero = |v: m128| move_mask_m128(cmp_eq_mask_m128(v, zeroed_m128())) == 0b1111;
+    let zero_mask = |v: m128| move_mask_m128(cmp_eq_mask_m128(v, zeroed_m128()));
     let t = add_m128(add_m128(c[0], c[1]), c[2]);
-    all_zero(zero_if_finite(t))
-        || all_zero(add_m128(
+    zero_mask(zero_if_finite(t)) == 0b1111
+        || zero_mask(add_m128(
             add_m128(zero_if_finite(c[0]), zero_if_finite(c[1])),
             zero_if_finite(c[2]),
-        ))
+        )) & 0b0111
+            == 0b0111
 }
 
 /// A column of `f64` as two registers: `(x, y)` and `(z, w)`.
