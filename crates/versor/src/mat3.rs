@@ -230,6 +230,10 @@ impl<T: Real> Mat3<T> {
 
     /// The inverse `M^-1 = adj(M) / det(M)`, with the adjugate from cross products of columns.
     ///
+    /// With columns `a, b, c`, the rows of the adjugate are `b x c`, `c x a` and `a x b`, and
+    /// `det = a . (b x c)`; each element of the result is an element of the adjugate times
+    /// `1 / det` (one division, then nine products).
+    ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
     /// determinant is zero or the result is not finite (so nearly singular matrices whose
@@ -238,21 +242,19 @@ impl<T: Real> Mat3<T> {
     /// See also [`transpose`](Self::transpose), the cheap inverse of a rotation.
     #[inline]
     pub fn inverse(&self) -> Result<Self, Error> {
+        // One test on the result covers every failure (made in the kernel): a zero determinant
+        // makes `1 / det` infinite, and a NaN or infinite element reaches some element of the
+        // adjugate, so either leaves a non-finite element in the inverse. Only then is the
+        // cause looked for.
         let [a, b, c] = self.cols;
-        let r0 = b.cross(c);
-        let r1 = c.cross(a);
-        let r2 = a.cross(b);
-        let det = a.dot(r0);
-        let inv = Self::from_rows(r0, r1, r2) * (T::ONE / det);
-        // One test on the result covers every failure: a zero determinant makes `1 / det`
-        // infinite, and a NaN or infinite element reaches some element of the adjugate, so
-        // either leaves a non-finite element in `inv`. Only then is the cause looked for.
-        if inv.is_finite() {
-            Ok(inv)
-        } else if !self.is_finite() {
-            Err(Error::NonFinite)
-        } else {
-            Err(Error::Singular)
+        match T::mat3_inverse([a.to_array(), b.to_array(), c.to_array()]) {
+            Some([a, b, c]) => Ok(Self::from_cols(
+                Vec3::from_array(a),
+                Vec3::from_array(b),
+                Vec3::from_array(c),
+            )),
+            None if !self.is_finite() => Err(Error::NonFinite),
+            None => Err(Error::Singular),
         }
     }
 
@@ -376,6 +378,40 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
     }
 }
 
+/// The 3x3 inverse as the portable scalar kernel, on a matrix given as its columns; the
+/// default of the kernel hook of the sealed scalar trait (`real.rs`), taken by `f64` and by
+/// `f32` where there is no SSE2 kernel (`simd::mat3_inverse` performs the same operations).
+///
+/// With columns `a, b, c`: rows `r0 = b x c`, `r1 = c x a`, `r2 = a x b` of the adjugate,
+/// `det = a . r0` (summed left to right), `s = 1 / det`, and element `(i, j)` of the result
+/// `r_i[j] * s`. `None` if an element of the result is not finite.
+#[inline(always)]
+pub(crate) fn scalar_inverse<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
+    let (a, b, c) = (
+        Vec3::from_array(m[0]),
+        Vec3::from_array(m[1]),
+        Vec3::from_array(m[2]),
+    );
+    let r0 = b.cross(c);
+    let r1 = c.cross(a);
+    let r2 = a.cross(b);
+    let s = T::ONE / a.dot(r0);
+    // The adjugate's rows scaled, written straight into columns of the result.
+    let [u, v, w] = [
+        [r0.x * s, r1.x * s, r2.x * s],
+        [r0.y * s, r1.y * s, r2.y * s],
+        [r0.z * s, r1.z * s, r2.z * s],
+    ];
+    // The quick test is the sum of the elements: finite when every element is (unless the sum
+    // overflows; then the exact test decides), never finite when one is not (an infinity or
+    // NaN propagates). It is grouped as the elements lie in memory, four (f32) or two (f64)
+    // to a register.
+    let (p0, p1, p2, p3) = (u[0] + v[1], u[1] + v[2], u[2] + w[0], v[0] + w[1]);
+    let quick = (((p0 + p2) + (p1 + p3)) + w[2]).is_finite();
+    let finite = |c: [T; 3]| c[0].is_finite() && c[1].is_finite() && c[2].is_finite();
+    (quick || (finite(u) && finite(v) && finite(w))).then_some([u, v, w])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -414,5 +450,67 @@ mod tests {
         assert_eq!(m.transpose().get(0, 2), 7.0);
         assert_eq!(m.to_rows_array()[2], [7.0, 8.0, 9.0]);
         assert_eq!(m.trace(), 15.0);
+    }
+
+    /// The quick finiteness test of `inverse` (the sum of the elements) overflows while every
+    /// element is finite: the exact test must then accept the result; and a single infinite or
+    /// NaN element must be refused however the others cancel.
+    #[test]
+    fn inverse_with_huge_finite_elements() {
+        fn check<T: Real>() {
+            let t = T::MAX * T::from_f64(0.6);
+            // Unipotent: det = 1, inverse = [[1, t, t], [0, 1, 0], [0, 0, 1]] exactly.
+            let m = Mat3::from_rows_array([
+                [T::ONE, -t, -t],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, T::ZERO, T::ONE],
+            ]);
+            let expected = Mat3::from_rows_array([
+                [T::ONE, t, t],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, T::ZERO, T::ONE],
+            ]);
+            assert_eq!(m.inverse(), Ok(expected));
+            // One element just past the range: refused as singular (overflowing inverse).
+            let big = Mat3::from_rows_array([
+                [T::ONE, -T::MAX, T::MAX],
+                [T::ZERO, T::from_f64(0.5), T::ZERO],
+                [T::ZERO, T::ZERO, T::ONE],
+            ]);
+            assert_eq!(big.inverse(), Err(Error::Singular));
+            // Products of two elements overflow (2^140) though the inverse is modest: the
+            // SSE2 kernel's spare lanes hold such products and must not cause a refusal.
+            let h = T::from_f64(2f64.powi(70));
+            let m = Mat3::from_rows_array([
+                [T::ONE, h, T::ZERO],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, h, T::ONE],
+            ]);
+            let expected = Mat3::from_rows_array([
+                [T::ONE, -h, T::ZERO],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, -h, T::ONE],
+            ]);
+            assert_eq!(m.inverse(), Ok(expected));
+            let mut n = Mat3::<T>::IDENTITY;
+            n.cols[2].x = T::MAX * T::TWO; // +inf
+            assert_eq!(n.inverse(), Err(Error::NonFinite));
+        }
+        check::<f32>();
+        check::<f64>();
+    }
+
+    /// `inverse` agrees with the f64 inverse, for f32, to a tolerance scaled by the condition.
+    #[test]
+    fn f32_inverse_matches_f64() {
+        let rows = [[2.0, 0.5, -1.0], [0.25, 1.5, 0.75], [1.0, -0.5, 3.0]];
+        let m64 = Mat3::<f64>::from_rows_array(rows);
+        let m32 = m64.cast::<f32>();
+        let inv = m32.inverse().unwrap().cast::<f64>();
+        let reference = m64.inverse().unwrap();
+        assert!(
+            inv.max_abs_diff(&reference) < 16.0 * f32::EPSILON as f64,
+            "{inv:?}"
+        );
     }
 }

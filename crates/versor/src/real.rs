@@ -14,10 +14,151 @@
 use core::fmt::{Debug, Display};
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, SubAssign};
 
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f32 {}
-    impl Sealed for f64 {}
+/// The seal of [`Real`], and the hidden kernel hooks.
+///
+/// `Sealed` is public but lives in a private module, so no other crate can implement it (and
+/// with it [`Real`]) or name its methods. Its methods are the hooks through which the generic
+/// code reaches the platform's fastest kernel for each precision: each has the portable scalar
+/// kernel as its default, and on `x86_64` `f32` overrides all of them and `f64` the 4x4
+/// inverse with the SSE2 kernels of `simd.rs` (bit-identical to the scalar ones; see there).
+/// Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix as its
+/// columns), so the hooks know nothing of the public types and cost nothing to call.
+pub(crate) mod sealed {
+    use super::Real;
+    use crate::mat4::scalar as mat4;
+
+    /// A 4x4 matrix as its four columns.
+    pub type Cols4<T> = [[T; 4]; 4];
+
+    /// Implemented for `f32` and `f64` only; see the [module](self).
+    pub trait Sealed: Sized {
+        /// The Hamilton product `q p` of `[x, y, z, w]` quaternions (`Quat * Quat`).
+        #[inline(always)]
+        fn quat_mul(q: [Self; 4], p: [Self; 4]) -> [Self; 4]
+        where
+            Self: Real,
+        {
+            super::scalar_quat_mul(q, p)
+        }
+        /// The transpose (`Mat4::transpose`).
+        #[inline(always)]
+        fn mat4_transpose(m: Cols4<Self>) -> Cols4<Self>
+        where
+            Self: Real,
+        {
+            mat4::transpose(m)
+        }
+        /// Matrix times vector (`Mat4::mul_vec4`).
+        #[inline(always)]
+        fn mat4_mul_vec4(m: Cols4<Self>, v: [Self; 4]) -> [Self; 4]
+        where
+            Self: Real,
+        {
+            mat4::mul_vec4(m, v)
+        }
+        /// Matrix product (`Mat4 * Mat4`).
+        #[inline(always)]
+        fn mat4_mul(a: Cols4<Self>, b: Cols4<Self>) -> Cols4<Self>
+        where
+            Self: Real,
+        {
+            mat4::mul(a, b)
+        }
+        /// The determinant (`Mat4::determinant`).
+        #[inline(always)]
+        fn mat4_determinant(m: Cols4<Self>) -> Self
+        where
+            Self: Real,
+        {
+            mat4::determinant(m)
+        }
+        /// The inverse, `None` if an element of it is not finite (`Mat4::inverse`).
+        #[inline(always)]
+        fn mat4_inverse(m: Cols4<Self>) -> Option<Cols4<Self>>
+        where
+            Self: Real,
+        {
+            mat4::inverse(m)
+        }
+        /// The 3x3 inverse, `None` if an element of it is not finite (`Mat3::inverse`).
+        #[inline(always)]
+        fn mat3_inverse(m: [[Self; 3]; 3]) -> Option<[[Self; 3]; 3]>
+        where
+            Self: Real,
+        {
+            crate::mat3::scalar_inverse(m)
+        }
+    }
+
+    /// `f32` takes the SSE2 kernels where the target has SSE2 (all of x86_64).
+    impl Sealed for f32 {
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn quat_mul(q: [f32; 4], p: [f32; 4]) -> [f32; 4] {
+            crate::simd::quat_mul(q, p)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_transpose(m: Cols4<f32>) -> Cols4<f32> {
+            crate::simd::mat4_transpose(m)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_mul_vec4(m: Cols4<f32>, v: [f32; 4]) -> [f32; 4] {
+            crate::simd::mat4_mul_vec4(m, v)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_mul(a: Cols4<f32>, b: Cols4<f32>) -> Cols4<f32> {
+            crate::simd::mat4_mul(a, b)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_determinant(m: Cols4<f32>) -> f32 {
+            crate::simd::mat4_determinant(m)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_inverse(m: Cols4<f32>) -> Option<Cols4<f32>> {
+            crate::simd::mat4_inverse(m)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
+            crate::simd::mat3_inverse(m)
+        }
+    }
+
+    /// `f64` takes the SSE2 kernel of the 4x4 inverse (two lanes to a register). Its other
+    /// operations stay scalar: the compiler vectorises those about as well (a hand-written
+    /// two-lane determinant measured slower than the compiler's code for the scalar one).
+    impl Sealed for f64 {
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat4_inverse(m: Cols4<f64>) -> Option<Cols4<f64>> {
+            crate::simd::mat4_inverse_f64(m)
+        }
+    }
+}
+
+/// The scalar Hamilton product `q p` of `[x, y, z, w]` quaternions, the default of the
+/// quaternion-product hook (see [`sealed`]):
+///
+/// ```text
+/// q p = (s_q z_p + s_p z_q + z_q x z_p,  s_q s_p - z_q . z_p)
+/// ```
+///
+/// written out per coefficient and summed left to right; the SSE2 kernel keeps this order.
+#[inline(always)]
+pub(crate) fn scalar_quat_mul<T: Real>(q: [T; 4], p: [T; 4]) -> [T; 4] {
+    let [qx, qy, qz, qw] = q;
+    let [px, py, pz, pw] = p;
+    [
+        qw * px + qx * pw + qy * pz - qz * py,
+        qw * py - qx * pz + qy * pw + qz * px,
+        qw * pz + qx * py - qy * px + qz * pw,
+        qw * pw - qx * px - qy * py - qz * pz,
+    ]
 }
 
 /// A floating-point scalar: `f32` or `f64`.
