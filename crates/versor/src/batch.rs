@@ -202,11 +202,14 @@ fn rotate_each<T: Real>(rotations: &[Quat<T>], points: &mut [Vec3<T>]) {
     }
 }
 
-/// `out[i] <- a[i] b[i]` (lengths already checked).
+/// `out[i] <- a[i] b[i]` (lengths already checked), by the scalar formula of the product
+/// rather than `Quat * Quat` (which for `f32` is an SSE2 kernel per product): the scalar form
+/// lets the compiler vectorise across products, eight or sixteen at a time in the AVX clones,
+/// and gives the same bits (the SSE2 kernel keeps the scalar order; `tests/batch.rs` checks).
 #[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
 fn compose_quats<T: Real>(a: &[Quat<T>], b: &[Quat<T>], out: &mut [Quat<T>]) {
     for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
-        *o = *a * *b;
+        *o = Quat::from_array(crate::real::scalar_quat_mul(a.to_array(), b.to_array()));
     }
 }
 
