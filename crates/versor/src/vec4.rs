@@ -16,8 +16,14 @@ use crate::{Error, Real, Vec3};
 /// assert_eq!(p, Vec4::new(1.0, 2.0, 3.0, 1.0));
 /// assert_eq!(Vec4::new(2.0, 4.0, 6.0, 2.0).to_point(), Ok(Vec3::new(1.0, 2.0, 3.0)));
 /// ```
+///
+/// Layout: `#[repr(C)]`, the four values in order, aligned to 16 bytes (as glam's `Vec4`), so
+/// a `Vec4<f32>` and each column of a [`Mat4<f32>`](crate::Mat4) is one aligned SSE register
+/// load; the size is exactly four values (no padding, 16 bytes for `f32`, 32 for `f64`).
+/// Reinterpreting a `&[f32]` as vectors (with the `bytemuck` feature) therefore needs
+/// 16-byte-aligned data.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[repr(C)]
+#[repr(C, align(16))]
 pub struct Vec4<T> {
     /// The x coordinate.
     pub x: T,
