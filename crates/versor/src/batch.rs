@@ -43,22 +43,12 @@ fn check_len(function: &str, a: usize, b: usize) {
     assert!(a == b, "{function}: slice lengths differ ({a} and {b})");
 }
 
-/// The linear map `v -> q v q*` as the columns of a 3x3 matrix, with the same formula as
-/// [`Quat::rotate`] (so for a non-unit `q` it is the same scaled map, not a rotation):
-/// `M = (1 - 2|u|^2) I + 2 u u^T + 2 w [u]x`.
+/// The linear map `v -> q v q*` as a 3x3 matrix, with the same formula as [`Quat::rotate`]:
+/// `M = (1 - 2|u|^2) I + 2 u u^T + 2 w [u]x`, which is [`Quat::to_rotation_matrix_unit`]
+/// (so for a non-unit `q` it is the same scaled map as `rotate`, not a rotation).
 #[inline]
 fn rotate_matrix<T: Real>(q: Quat<T>) -> Mat3<T> {
-    let Quat { x, y, z, w } = q;
-    let (x2, y2, z2) = (x + x, y + y, z + z);
-    let (xx, yy, zz) = (x * x2, y * y2, z * z2);
-    let (xy, xz, yz) = (x * y2, x * z2, y * z2);
-    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-    let one = T::ONE;
-    Mat3::from_cols(
-        Vec3::new(one - (yy + zz), xy + wz, xz - wy),
-        Vec3::new(xy - wz, one - (xx + zz), yz + wx),
-        Vec3::new(xz + wy, yz - wx, one - (xx + yy)),
-    )
+    *q.to_rotation_matrix_unit().as_mat3()
 }
 
 /// `p <- m p` for one point (the products and sums of [`Mat3::mul_vec3`], in its order).

@@ -363,8 +363,14 @@ impl<T: Real> Quat<T> {
     /// checked constructors never produce one.
     #[inline]
     pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
+        self.rotation_matrix_scaled(T::TWO / self.length_squared())
+    }
+
+    /// The matrix of [`to_rotation_matrix`](Self::to_rotation_matrix) with `s` in place of
+    /// `2 / |q|^2`.
+    #[inline(always)]
+    fn rotation_matrix_scaled(self, s: T) -> RotationMatrix<T> {
         let Self { x, y, z, w } = self;
-        let s = T::TWO / self.length_squared();
         let (xs, ys, zs) = (x * s, y * s, z * s);
         let (wx, wy, wz) = (w * xs, w * ys, w * zs);
         let (xx, xy, xz) = (x * xs, x * ys, x * zs);
@@ -399,17 +405,8 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn to_rotation_matrix_unit(self) -> RotationMatrix<T> {
-        let Self { x, y, z, w } = self;
-        let (x2, y2, z2) = (x + x, y + y, z + z);
-        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-        let (xx, xy, xz) = (x * x2, x * y2, x * z2);
-        let (yy, yz, zz) = (y * y2, y * z2, z * z2);
-        let one = T::ONE;
-        RotationMatrix::from_orthonormal_unchecked(Mat3::from_rows_array([
-            [one - (yy + zz), xy - wz, xz + wy],
-            [xy + wz, one - (xx + zz), yz - wx],
-            [xz - wy, yz + wx, one - (xx + yy)],
-        ]))
+        // x * 2 is exact, the same bits as x + x.
+        self.rotation_matrix_scaled(T::TWO)
     }
 
     /// The unit quaternion of a rotation matrix; see [`RotationMatrix::to_quat`].
