@@ -1,6 +1,6 @@
 //! [`RotationVector`]: the exponential map, `r = theta * axis`.
 
-use crate::{Mat3, Quat, Real, RotationMatrix, Vec3};
+use crate::{trig, Mat3, Quat, Real, RotationMatrix, Vec3};
 
 /// A rotation vector (exponential coordinates, angular displacement vector): the rotation by
 /// `theta = |r|` radians about the axis `r / |r|`.
@@ -70,42 +70,99 @@ impl<T: Real> RotationVector<T> {
     /// `sin(theta/2) / theta = 1/2 - theta^2 / 48`. The result is not made canonical: for
     /// `pi < theta < 3 pi` it has `w < 0`, which keeps sequences of rotation vectors continuous
     /// in quaternion space. Each coefficient is within about an ulp of exact.
+    ///
+    /// Evaluated in `f64` for both precisions (an `f32` vector is converted exactly and each
+    /// coefficient rounded once; the angle is `f32`'s [`angle`](Self::angle)). For `theta/2 <= pi/2` (the pi-ball and a little beyond) the
+    /// sine and cosine are versor's polynomial kernel (`trig.rs`, about an ulp in `f64`, one
+    /// evaluation for both), the library `sin_cos` beyond; `1 / theta` is computed beside
+    /// them, off the critical path, and multiplied in (one more rounding than a division).
+    #[inline]
     pub fn to_quat(&self) -> Quat<T> {
-        let theta = self.angle();
-        let half = theta * T::HALF;
-        let (s, c) = half.sin_cos();
-        let k = if theta < Self::series_threshold() {
-            T::HALF - theta * theta / T::from_f64(48.0)
+        let r = Vec3::new(self.r.x.to_f64(), self.r.y.to_f64(), self.r.z.to_f64());
+        // The angle in the caller's precision, as `angle()` gives it: for f32 the rounded
+        // f32 norm, so that the sign of w near a half turn (|r| within f32 rounding of pi)
+        // is the one the f32 angle implies, as consistent with f32 arithmetic elsewhere.
+        let theta = self.angle().to_f64();
+        let (s, c) = trig::sin_cos_wide::<T>(0.5 * theta);
+        let inv = 1.0 / theta;
+        let k = if theta < RotationVector::<f64>::series_threshold() {
+            0.5 - theta * theta / 48.0
         } else {
-            s / theta
+            s * inv
         };
-        Quat::from_parts(self.r * k, c)
+        let v = r * k;
+        Quat::new(
+            T::from_f64(v.x),
+            T::from_f64(v.y),
+            T::from_f64(v.z),
+            T::from_f64(c),
+        )
     }
 
     /// The logarithm of a unit quaternion: the rotation vector with `|r| <= pi`.
     ///
     /// With the canonical `q` (`w >= 0`), `theta = 2 atan2(|z|, w)` and `r = z theta / |z|`.
     /// The `atan2` form is accurate near pi, where `2 acos(w)` and `asin` forms lose digits.
-    /// When `u = |z| / w = tan(theta / 2)` is below [`series_threshold`](Self::series_threshold),
-    /// `r = z (2 / w)(1 - u^2 / 3)` (the series of `atan(u) / u`, truncation error below
-    /// `eps / 5`). Both forms are invariant under scaling `q`, so a non-unit `q` needs no
-    /// normalisation: the result is that of `q / |q|`. A zero or non-finite `q` gives a NaN
-    /// vector (normalise with [`Quat::try_normalize`] to get an error instead).
+    /// When `u = |z| / w = tan(theta / 2)` is below the `f64`
+    /// [`series_threshold`](Self::series_threshold), `r = z (2 / w)(1 - u^2 / 3)` (the series
+    /// of `atan(u) / u`, truncation error below `eps / 5`). Both forms are invariant under
+    /// scaling `q`, so a non-unit `q` needs no normalisation: the result is that of `q / |q|`.
+    /// A zero or non-finite `q` gives a NaN vector (normalise with [`Quat::try_normalize`] to
+    /// get an error instead).
+    ///
+    /// Evaluated in `f64` for both precisions (each `f32` component rounded once at the end).
+    /// The canonical sign is applied to the factor (`r = z k sign(w)` with `k` computed from
+    /// `|w|`), without a branch; only `w = 0` (a half turn, where the canonical form looks at
+    /// the other components) takes a separate path. The `atan2` is versor's kernel
+    /// (`trig.rs`: about an ulp in `f64`, worst measured 1.34 ulp), and `1 / |z|` is computed
+    /// beside it, off the critical path (one more rounding than a division).
+    #[inline]
     pub fn from_quat(q: Quat<T>) -> Self {
-        let q = q.canonical();
-        let v = q.vector();
-        let (s, w) = (v.length(), q.w);
-        if !(s.is_finite() && w.is_finite()) {
+        let (v, w) = (
+            Vec3::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64()),
+            q.w.to_f64(),
+        );
+        if w == 0.0 {
+            return Self::from_half_turn(q);
+        }
+        let s2 = v.length_squared();
+        let s = if trig::is_f32::<T>() || (f64::MIN_POSITIVE..=f64::MAX).contains(&s2) {
+            s2.sqrt()
+        } else {
+            v.length()
+        };
+        let aw = w.abs();
+        if !(s.is_finite() && aw.is_finite()) {
             return Self::new(Vec3::splat(T::NAN));
         }
-        let k = if s < Self::series_threshold() * w {
-            let u = s / w;
-            T::TWO / w * (T::ONE - u * u / T::from_f64(3.0))
+        let inv = 2.0 / s;
+        let k = if s < RotationVector::<f64>::series_threshold() * aw {
+            let u = s / aw;
+            2.0 / aw * (1.0 - u * u / 3.0)
         } else {
-            // Zero by zero (a zero q) gives NaN here.
-            T::TWO * s.atan2(w) / s
+            trig::atan2_nonneg_wide::<T>(s, aw) * inv
         };
-        Self::new(v * k)
+        let r = v * k.copysign(w);
+        Self::new(Vec3::new(
+            T::from_f64(r.x),
+            T::from_f64(r.y),
+            T::from_f64(r.z),
+        ))
+    }
+
+    /// [`from_quat`](Self::from_quat) for `w = +-0` (a half turn, or a zero `q`): the
+    /// canonical sign follows the first non-zero component, and `theta = pi`.
+    #[cold]
+    #[inline(never)]
+    fn from_half_turn(q: Quat<T>) -> Self {
+        let q = q.canonical();
+        let v = q.vector();
+        let s = v.length();
+        if !s.is_finite() {
+            return Self::new(Vec3::splat(T::NAN));
+        }
+        // Zero by zero (a zero q) gives NaN here.
+        Self::new(v * (T::TWO * s.atan2(q.w) / s))
     }
 
     /// The rotation matrix, through [`to_quat`](Self::to_quat) (each element within a few ulps).
@@ -310,6 +367,60 @@ mod tests {
             0.0,
             1.0
         ))));
+    }
+
+    /// A small deterministic generator in [-1, 1).
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*state >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    #[test]
+    fn kernels_match_the_library_formulas() {
+        // exp and log against the textbook formulas with the library functions (f64), for
+        // angles across the pi-ball and beyond it (the library fallback), and w of both signs.
+        let mut g = 5u64;
+        let (mut e64, mut l64, mut e32, mut l32) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for k in 0..20000 {
+            let scale = if k % 4 == 0 { 6.0 } else { 1.8 };
+            let r = Vec3::new(lcg(&mut g), lcg(&mut g), lcg(&mut g)) * scale;
+            let theta = r.length();
+            let (s, c) = (theta / 2.0).sin_cos();
+            let want = Quat::from_parts(r * (s / theta), c);
+            let got = RotationVector::new(r).to_quat();
+            e64 = e64.max(got.max_abs_diff(want) / f64::EPSILON);
+            let q = Quat::new(lcg(&mut g), lcg(&mut g), lcg(&mut g), lcg(&mut g));
+            let qc = q.canonical();
+            let v = qc.vector();
+            let want = v * (2.0 * v.length().atan2(qc.w) / v.length());
+            let got = RotationVector::from_quat(q).r;
+            l64 = l64.max((got - want).max_abs_element() / f64::EPSILON);
+            // f32: the f64 formulas of the f32 inputs, rounded once.
+            let r32 = Vec3::new(r.x as f32, r.y as f32, r.z as f32);
+            let rw = Vec3::new(r32.x as f64, r32.y as f64, r32.z as f64);
+            let th = r32.length() as f64; // exp uses the f32 angle
+            let (s, c) = (th / 2.0).sin_cos();
+            let want = Quat::from_parts(rw * (s / th), c);
+            let got = RotationVector::new(r32).to_quat();
+            let got = Quat::new(got.x as f64, got.y as f64, got.z as f64, got.w as f64);
+            e32 = e32.max(got.max_abs_diff(want) / f32::EPSILON as f64);
+            let q32 = Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
+            let qw = Quat::new(q32.x as f64, q32.y as f64, q32.z as f64, q32.w as f64);
+            let qc = qw.canonical();
+            let v = qc.vector();
+            let want = v * (2.0 * v.length().atan2(qc.w) / v.length());
+            let got = RotationVector::from_quat(q32).r;
+            let got = Vec3::new(got.x as f64, got.y as f64, got.z as f64);
+            l32 = l32.max((got - want).max_abs_element() / f32::EPSILON as f64);
+        }
+        // Measured: exp 1 and log 4 eps in f64 (both sides round; log's components reach pi,
+        // whose ulp is 2 eps), exp 0.25 and log 1.0 eps in f32 (half an f32 ulp, for
+        // components below 2 and below 4).
+        std::println!("f64 exp {e64} log {l64} eps; f32 exp {e32} log {l32} eps");
+        assert!(e64 <= 2.0 && l64 <= 5.0, "f64 exp {e64} log {l64} eps");
+        assert!(e32 <= 0.3 && l32 <= 1.05, "f32 exp {e32} log {l32} eps");
     }
 
     #[test]

@@ -166,20 +166,218 @@ pub(crate) fn is_f32<T: Real>() -> bool {
     core::mem::size_of::<T>() == 4
 }
 
+/// Values the kernels can be evaluated on: one `f64`, or two `f64` lanes ([`F2`]) holding
+/// two independent arguments. Every operation is the IEEE operation lane by lane, so both
+/// give the same bits for the same argument.
+trait Lanes: Copy + core::ops::Add<Output = Self> + core::ops::Mul<Output = Self> {
+    /// Every lane `c`.
+    fn splat(c: f64) -> Self;
+    /// `self - o`, lane by lane.
+    fn sub(self, o: Self) -> Self;
+    /// `|self|`, lane by lane (the sign bit cleared).
+    fn abs(self) -> Self;
+    /// `self` with the sign bits of `sign`, lane by lane.
+    fn copysign(self, sign: Self) -> Self;
+    /// Per lane: all ones where `self > c`, zero elsewhere (false for NaN).
+    fn gt_mask(self, c: f64) -> Self;
+    /// Per lane: `a` where `mask` is all ones, `b` where it is zero.
+    fn select(mask: Self, a: Self, b: Self) -> Self;
+}
+
+impl Lanes for f64 {
+    #[inline(always)]
+    fn splat(c: f64) -> Self {
+        c
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        self - o
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        f64::copysign(self, sign)
+    }
+    #[inline(always)]
+    fn gt_mask(self, c: f64) -> Self {
+        f64::from_bits(((self > c) as u64).wrapping_neg())
+    }
+    #[inline(always)]
+    fn select(mask: Self, a: Self, b: Self) -> Self {
+        let m = mask.to_bits();
+        f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+    }
+}
+
+/// Two `f64` lanes in one SSE2 register (`safe_arch`'s wrappers of `addpd`, `mulpd`, `andpd`,
+/// ...), so that two polynomials are evaluated for the price of one.
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+#[derive(Clone, Copy)]
+struct F2(safe_arch::m128d);
+
+/// Two `f64` lanes as an array: the portable fallback of the SSE2 [`F2`], the same values.
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+#[derive(Clone, Copy)]
+struct F2([f64; 2]);
+
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl F2 {
+    /// `[a, b]` (`a` in the low lane).
+    #[inline(always)]
+    fn new(a: f64, b: f64) -> Self {
+        F2(safe_arch::set_reversed_m128d(a, b))
+    }
+    /// The two lanes, low first.
+    #[inline(always)]
+    fn to_array(self) -> [f64; 2] {
+        self.0.to_array()
+    }
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl core::ops::Add for F2 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        F2(safe_arch::add_m128d(self.0, o.0))
+    }
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl core::ops::Mul for F2 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        F2(safe_arch::mul_m128d(self.0, o.0))
+    }
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl Lanes for F2 {
+    #[inline(always)]
+    fn splat(c: f64) -> Self {
+        F2(safe_arch::set_splat_m128d(c))
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        F2(safe_arch::sub_m128d(self.0, o.0))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F2(safe_arch::bitandnot_m128d(
+            safe_arch::set_splat_m128d(-0.0),
+            self.0,
+        ))
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        let s = safe_arch::set_splat_m128d(-0.0);
+        F2(safe_arch::bitor_m128d(
+            safe_arch::bitandnot_m128d(s, self.0),
+            safe_arch::bitand_m128d(s, sign.0),
+        ))
+    }
+    #[inline(always)]
+    fn gt_mask(self, c: f64) -> Self {
+        F2(safe_arch::cmp_gt_mask_m128d(
+            self.0,
+            safe_arch::set_splat_m128d(c),
+        ))
+    }
+    #[inline(always)]
+    fn select(mask: Self, a: Self, b: Self) -> Self {
+        F2(safe_arch::bitor_m128d(
+            safe_arch::bitand_m128d(mask.0, a.0),
+            safe_arch::bitandnot_m128d(mask.0, b.0),
+        ))
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl F2 {
+    /// `[a, b]`.
+    #[inline(always)]
+    fn new(a: f64, b: f64) -> Self {
+        F2([a, b])
+    }
+    /// The two lanes.
+    #[inline(always)]
+    fn to_array(self) -> [f64; 2] {
+        self.0
+    }
+    /// `f` lane by lane.
+    #[inline(always)]
+    fn map2(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
+        F2([f(self.0[0], o.0[0]), f(self.0[1], o.0[1])])
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl core::ops::Add for F2 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        self.map2(o, |a, b| a + b)
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl core::ops::Mul for F2 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        self.map2(o, |a, b| a * b)
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl Lanes for F2 {
+    #[inline(always)]
+    fn splat(c: f64) -> Self {
+        F2([c, c])
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        self.map2(o, |a, b| a - b)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        self.map2(self, |a, _| a.abs())
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        self.map2(sign, f64::copysign)
+    }
+    #[inline(always)]
+    fn gt_mask(self, c: f64) -> Self {
+        self.map2(self, |a, _| a.gt_mask(c))
+    }
+    #[inline(always)]
+    fn select(mask: Self, a: Self, b: Self) -> Self {
+        F2([
+            <f64 as Lanes>::select(mask.0[0], a.0[0], b.0[0]),
+            <f64 as Lanes>::select(mask.0[1], a.0[1], b.0[1]),
+        ])
+    }
+}
+
 /// The polynomial `sum c[k] z^k` by Estrin's scheme (pairs, then pairs of pairs, with `z^2`,
 /// `z^4`, `z^8`): the same terms as Horner's rule in about half the dependent steps, which is
 /// what bounds a call's latency. For `N <= 12`.
 #[inline(always)]
-fn poly<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
+fn poly<V: Lanes, const N: usize>(z: V, c: &[f64; N]) -> V {
     let z2 = z * z;
     let z4 = z2 * z2;
     let pair = |k: usize| {
         if k + 1 < N {
-            c[k] + c[k + 1] * z
+            V::splat(c[k]) + V::splat(c[k + 1]) * z
         } else if k < N {
-            c[k]
+            V::splat(c[k])
         } else {
-            0.0
+            V::splat(0.0)
         }
     };
     let quad = |k: usize| {
@@ -242,7 +440,7 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTAN
     let flip = ((swap != xneg) as u64) << 63;
     let su = f64::from_bits(u.to_bits() ^ flip);
     // The correction s u z Q(z) of atan(u) = u + u z Q(z); u z is formed beside Q(z).
-    let p = f64::from_bits(((u * z) * poly(z, q)).to_bits() ^ flip);
+    let p = f64::from_bits(((u * z) * poly::<f64, N>(z, q)).to_bits() ^ flip);
     let r = if EXACT {
         // K_hi + s u as an exact sum `h + e` (Dekker's fast two-sum: |K_hi| >= atan(1/4) >
         // 0.2166 >= |u| unless K_hi = 0, where it is exact too), formed while Q(z) is still
@@ -320,7 +518,7 @@ pub(crate) fn atan2_wide<T: Real>(y: f64, x: f64) -> f64 {
 /// `sin(x)` for `|x| <= 1.5708` as `|x| + |x| z Q(z)` with the sign of `x` (so `sin(-0) =
 /// -0`).
 #[inline(always)]
-fn sin_poly<const N: usize>(x: f64, q: &[f64; N]) -> f64 {
+fn sin_poly<V: Lanes, const N: usize>(x: V, q: &[f64; N]) -> V {
     let ax = x.abs();
     let z = x * x;
     (ax + ax * (z * poly(z, q))).copysign(x)
@@ -341,33 +539,50 @@ fn sin_f64(x: f64) -> f64 {
     if ax > SIN_RANGE || ax.is_nan() {
         return sin_library(x);
     }
-    sin_kernel_f64(x)
+    sin_kernel_f64::<f64>(x)
 }
 
-/// The polynomial part of `sin_f64` (the tests' wrapper), for `|x| <= 1.5708`. Branch-free: both polynomials
-/// are evaluated and the result picked with a bit mask (a branch on `|x| > pi/4` would be
-/// mispredicted about half the time on random angles).
+/// The two polynomials of the `f64` sine and cosine kernels, for `|x| <= 1.5708`:
+/// `(s, c, big)` with `v = |x|` (`big` clear) or `v = pi/2 - |x|` (`big` set, `|x| > pi/4`),
+/// `s = sin(v)` and `c = cos(v)` for the exact `v`, the low part of `pi/2` included in both
+/// (`sin(v + lo) = sin(v) + lo cos(v)`, `cos(v + lo) = cos(v) - lo sin(v)`, with `cos(v)` as
+/// `1 - v^2/2` and `sin(v)` as `v`, which is well within the size of `lo`). Branch-free: a
+/// branch on `|x| > pi/4` would be mispredicted about half the time on random angles.
+/// With `COS_LO` clear the low part is left out of `s` (when `s` serves only as a sine below
+/// `pi/4`, where it is zero anyway): two operations fewer.
 #[inline(always)]
-fn sin_kernel_f64(x: f64) -> f64 {
+fn sin_cos_parts<V: Lanes, const COS_LO: bool>(x: V) -> (V, V, V) {
     let ax = x.abs();
-    let big = ax > core::f64::consts::FRAC_PI_4;
-    let mask = (big as u64).wrapping_neg();
-    let pick = |a: f64, b: f64| f64::from_bits((a.to_bits() & mask) | (b.to_bits() & !mask));
-    let v = pick(PIO2_HI - ax, ax);
+    let big = ax.gt_mask(core::f64::consts::FRAC_PI_4);
+    let v = V::select(big, V::splat(PIO2_HI).sub(ax), ax);
     let z = v * v;
-    let s = v + v * (z * poly(z, &SIN_F64));
-    // cos(v + lo) = cos(v) - sin(v) lo, and sin(v) = v to well within the size of lo.
-    let lo = f64::from_bits(PIO2_LO.to_bits() & mask);
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    let c = w + (((1.0 - w) - hz) + (z * (z * poly(z, &COS_F64)) - v * lo));
-    pick(c, s).copysign(x)
+    let lo = V::select(big, V::splat(PIO2_LO), V::splat(0.0));
+    let hz = V::splat(0.5) * z;
+    let w = V::splat(1.0).sub(hz);
+    let s = if COS_LO {
+        v + (v * (z * poly(z, &SIN_F64)) + lo * w)
+    } else {
+        v + v * (z * poly(z, &SIN_F64))
+    };
+    let c = w + ((V::splat(1.0).sub(w)).sub(hz) + (z * (z * poly(z, &COS_F64))).sub(v * lo));
+    (s, c, big)
+}
+
+/// The `f64` sine kernel for `|x| <= 1.5708` (`sin_f64`, the tests' wrapper, adds the range
+/// check): `sin(|x|)` is `s` or `c` of [`sin_cos_parts`], with the sign of `x`.
+#[inline(always)]
+fn sin_kernel_f64<V: Lanes>(x: V) -> V {
+    let (s, c, big) = sin_cos_parts::<V, false>(x);
+    V::select(big, c, s).copysign(x)
 }
 
 /// Two sines at once, `[sin(x[0]), sin(x[1])]`, to the precision `T` needs (`sin_f64` or
-/// `sin_for_f32` in the tests): the same values, written lane by lane so that the compiler can evaluate
-/// both polynomials in one pair of SIMD lanes; the library function for both if either is
-/// beyond `pi/2` or NaN.
+/// `sin_for_f32` in the tests); the library function for both if either is beyond `pi/2` or
+/// NaN. For `f32` results both polynomials run in the two lanes of one [`F2`] (SSE2 on
+/// x86_64, an array elsewhere; the same bits either way: 10 instructions fewer per slerp).
+/// The `f64` kernel stays scalar: its two-lane form (select by masks, `andpd`/`andnpd`/`orpd`)
+/// measured slightly more instructions and no faster than what the compiler makes of the
+/// scalar code.
 #[inline(always)]
 pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     let m = x[0].abs().max(x[1].abs());
@@ -375,9 +590,42 @@ pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
         return [sin_library(x[0]), sin_library(x[1])];
     }
     if is_f32::<T>() {
-        [sin_poly(x[0], &SIN_F32), sin_poly(x[1], &SIN_F32)]
+        sin_poly(F2::new(x[0], x[1]), &SIN_F32).to_array()
     } else {
-        [sin_kernel_f64(x[0]), sin_kernel_f64(x[1])]
+        [sin_kernel_f64::<f64>(x[0]), sin_kernel_f64::<f64>(x[1])]
+    }
+}
+
+/// The library `sin_cos`, out of line (the fallback beyond `pi/2`).
+#[cold]
+#[inline(never)]
+fn sin_cos_library(x: f64) -> (f64, f64) {
+    Real::sin_cos(x)
+}
+
+/// `(sin(x), cos(x))` to the precision `T` needs, for `|x| <= 1.5708` by the kernels, the
+/// library function beyond (and for infinities and NaN).
+///
+/// `f64`: one evaluation of [`sin_cos_parts`], whose `s` and `c` are the sine and the cosine
+/// of `|x|` or the other way round (above `pi/4`); each about an ulp (worst measured 0.79 ulp
+/// for the sine, 0.8 for the cosine, in the tests). `f32` results: the short sine polynomial
+/// [`SIN_F32`] in both lanes of an [`F2`], on `x` and on `pi/2 - |x|` (`PIO2_HI - |x|`, exact
+/// above `pi/4` and rounded below, where the cosine is at least `0.7`, plus `PIO2_LO`):
+/// relative errors near `1e-10`.
+#[inline(always)]
+pub(crate) fn sin_cos_wide<T: Real>(x: f64) -> (f64, f64) {
+    let ax = x.abs();
+    if ax > SIN_RANGE || ax.is_nan() {
+        return sin_cos_library(x);
+    }
+    if is_f32::<T>() {
+        let [s, c] = sin_poly(F2::new(x, (PIO2_HI - ax) + PIO2_LO), &SIN_F32).to_array();
+        (s, c)
+    } else {
+        let (s, c, big) = sin_cos_parts::<f64, true>(x);
+        let sin = <f64 as Lanes>::select(big, c, s).copysign(x);
+        let cos = <f64 as Lanes>::select(big, s, c);
+        (sin, cos)
     }
 }
 
@@ -386,7 +634,7 @@ pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 fn sin_for_f32(x: f64) -> f64 {
     if x.abs() <= SIN_RANGE {
-        sin_poly(x, &SIN_F32)
+        sin_poly::<f64, 5>(x, &SIN_F32)
     } else {
         sin_library(x)
     }
@@ -670,6 +918,112 @@ mod tests {
         let w = worst_sin(true);
         assert!(w <= 0.501, "sin_f32 worst {w} ulps");
         println!("sin_f32 worst {w} ulps");
+    }
+
+    /// `cos(x)` for `|x| <= 1.6` in double-double: 24 Taylor terms.
+    fn cos_ref(x: f64) -> Dd {
+        let x2 = mul((x, 0.0), (x, 0.0));
+        let mut term = (1.0, 0.0);
+        let mut sum = term;
+        for j in 1..24 {
+            let f = ((2 * j - 1) * (2 * j)) as f64;
+            term = neg(div(mul(term, x2), (f, 0.0)));
+            sum = add(sum, term);
+        }
+        sum
+    }
+
+    /// The worst errors (ulps) of `sin_cos_wide` for `T`: `(sine, cosine)`, over `[0, 1.5708]`
+    /// with extra samples near both ends.
+    fn worst_sin_cos<T: Real>() -> (f64, f64) {
+        let mut g = Lcg(0x5c);
+        let f32_ulp = is_f32::<T>();
+        let (mut ws, mut wc) = (0.0f64, 0.0f64);
+        for k in 0..samples() {
+            let mut x = match k % 3 {
+                0 => g.unit() * SIN_RANGE,
+                1 => SIN_RANGE - (2.0f64).powf(-40.0 * g.unit()),
+                _ => (2.0f64).powf(-40.0 * g.unit()),
+            };
+            if k % 7 == 3 {
+                x = -x;
+            }
+            let (s, c) = sin_cos_wide::<T>(x);
+            let (s, c) = if f32_ulp {
+                (s as f32 as f64, c as f32 as f64)
+            } else {
+                (s, c)
+            };
+            let es = ulps(s, sin_ref(x), f32_ulp);
+            let ec = ulps(c, cos_ref(x), f32_ulp);
+            if es > ws || ec > wc {
+                println!("sin_cos({x:e}) = ({s:e}, {c:e}): {es}, {ec} ulps");
+            }
+            ws = ws.max(es);
+            wc = wc.max(ec);
+        }
+        (ws, wc)
+    }
+
+    #[test]
+    fn sin_cos_within_an_ulp() {
+        let (s, c) = worst_sin_cos::<f64>();
+        println!("sin_cos f64 worst {s}, {c} ulps");
+        assert!(s <= 0.8 && c <= 0.8, "sin_cos f64 worst {s}, {c} ulps");
+        let (s, c) = worst_sin_cos::<f32>();
+        println!("sin_cos for f32 worst {s}, {c} ulps");
+        assert!(s <= 0.501 && c <= 0.501, "sin_cos f32 worst {s}, {c} ulps");
+        // The sine is the sine kernel's, bit for bit.
+        let mut g = Lcg(3);
+        for _ in 0..10_000 {
+            let x = (g.unit() - 0.5) * 2.0 * SIN_RANGE;
+            assert_eq!(sin_cos_wide::<f64>(x).0.to_bits(), sin_f64(x).to_bits());
+        }
+        // Beyond pi/2, infinities and NaN: the library.
+        for x in [2.0, -3.0, 1e300, f64::INFINITY, f64::NAN] {
+            let (s, c) = sin_cos_wide::<f64>(x);
+            let (ls, lc) = x.sin_cos();
+            assert!(
+                s.to_bits() == ls.to_bits() && c.to_bits() == lc.to_bits(),
+                "{x}"
+            );
+        }
+    }
+
+    #[test]
+    fn two_lanes_give_the_scalar_bits() {
+        // F2 (SSE2 on x86_64) against the scalar code, lane by lane, for both sine kernels,
+        // signed zeros and the ends of the range included.
+        let mut g = Lcg(17);
+        let mut xs: Vec<f64> = (0..20_000)
+            .map(|_| (g.unit() - 0.5) * 2.0 * SIN_RANGE)
+            .collect();
+        xs.extend([
+            0.0,
+            -0.0,
+            1e-300,
+            -5e-324,
+            SIN_RANGE,
+            -SIN_RANGE,
+            0.7853981633974483,
+        ]);
+        for p in xs.chunks(2) {
+            let (a, b) = (p[0], p[p.len() - 1]);
+            let two = sin_kernel_f64(F2::new(a, b)).to_array();
+            let one = [sin_kernel_f64::<f64>(a), sin_kernel_f64::<f64>(b)];
+            assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{a} {b}");
+            let two = sin2_wide::<f32>([a, b]);
+            let one = [
+                sin_poly::<f64, 5>(a, &SIN_F32),
+                sin_poly::<f64, 5>(b, &SIN_F32),
+            ];
+            assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{a} {b}");
+            let two = sin_poly(F2::new(a, b), &SIN_F32)
+                .abs()
+                .copysign(F2::new(-1.0, 1.0));
+            let one = [-sin_poly::<f64, 5>(a, &SIN_F32).abs(), one[1].abs()];
+            assert_eq!(two.to_array().map(f64::to_bits), one.map(f64::to_bits));
+        }
     }
 
     #[test]
