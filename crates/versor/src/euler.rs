@@ -536,9 +536,10 @@ fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64
     // |C|^2 + |S|^2 is |q|^2 (proper) or 2 |q|^2 (Tait-Bryan), with |q|^2 in [1e-30, 1e30],
     // so the plain norms cannot overflow, and where one underflows it is below 1e-150
     // (1e-15 in f32) and only its tiny angle is affected.
-    let c_len = (cx * cx + cy * cy).sqrt();
-    let s_len = (sx * sx + sy * sy).sqrt();
-    let mut middle = 2.0 * trig::atan2_nonneg_wide::<T>(s_len, c_len);
+    let (c2, s2) = (cx * cx + cy * cy, sx * sx + sy * sy);
+    let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
+    // The kernel's interval is chosen on the squares, beside the square roots.
+    let mut middle = 2.0 * trig::atan2_sqrt_wide::<T>(s_len, c_len, s2, c2);
     let h_c = atan2(cy, cx);
     let h_s = atan2(sy, sx);
     // Half sum and half difference of the outer angles (intrinsic order).

@@ -74,8 +74,10 @@ impl<T: Real> RotationVector<T> {
     /// Evaluated in `f64` for both precisions (an `f32` vector is converted exactly and each
     /// coefficient rounded once; the angle is `f32`'s [`angle`](Self::angle)). For `theta/2 <= pi/2` (the pi-ball and a little beyond) the
     /// sine and cosine are versor's polynomial kernel (`trig.rs`, about an ulp in `f64`, one
-    /// evaluation for both), the library `sin_cos` beyond; `1 / theta` is computed beside
-    /// them, off the critical path, and multiplied in (one more rounding than a division).
+    /// evaluation for both), the library `sin_cos` beyond; in `f64` `1 / theta` is computed
+    /// beside them, off the critical path, and multiplied in (one more rounding than a
+    /// division); for `f32` results `sin(theta/2) / (theta/2)` comes from the sine polynomial
+    /// itself (`1 + z Q(z)`), with no division and no series branch.
     #[inline]
     pub fn to_quat(&self) -> Quat<T> {
         let r = Vec3::new(self.r.x.to_f64(), self.r.y.to_f64(), self.r.z.to_f64());
@@ -83,12 +85,19 @@ impl<T: Real> RotationVector<T> {
         // f32 norm, so that the sign of w near a half turn (|r| within f32 rounding of pi)
         // is the one the f32 angle implies, as consistent with f32 arithmetic elsewhere.
         let theta = self.angle().to_f64();
-        let (s, c) = trig::sin_cos_wide::<T>(0.5 * theta);
-        let inv = 1.0 / theta;
-        let k = if theta < RotationVector::<f64>::series_threshold() {
-            0.5 - theta * theta / 48.0
+        let (k, c) = if trig::is_f32::<T>() {
+            // sin(theta/2) / theta straight from the polynomial, no division, no series.
+            let (sinc, c) = trig::sinc_cos_for_f32(0.5 * theta);
+            (0.5 * sinc, c)
         } else {
-            s * inv
+            let (s, c) = trig::sin_cos_wide::<T>(0.5 * theta);
+            let inv = 1.0 / theta;
+            let k = if theta < RotationVector::<f64>::series_threshold() {
+                0.5 - theta * theta / 48.0
+            } else {
+                s * inv
+            };
+            (k, c)
         };
         let v = r * k;
         Quat::new(
@@ -126,12 +135,16 @@ impl<T: Real> RotationVector<T> {
             return Self::from_half_turn(q);
         }
         let s2 = v.length_squared();
-        let s = if trig::is_f32::<T>() || (f64::MIN_POSITIVE..=f64::MAX).contains(&s2) {
-            s2.sqrt()
-        } else {
-            v.length()
-        };
         let aw = w.abs();
+        // s = |z|, and squares of s and |w| in the same ratio for the atan2 kernel's interval
+        // choice (neither underflowing where the ratio matters).
+        let (s, s2, w2) = if trig::is_f32::<T>() || (f64::MIN_POSITIVE..=f64::MAX).contains(&s2) {
+            (s2.sqrt(), s2, aw * aw)
+        } else {
+            let s = v.length();
+            let sc = 1.0 / s.max(aw);
+            (s, (s * sc) * (s * sc), (aw * sc) * (aw * sc))
+        };
         if !(s.is_finite() && aw.is_finite()) {
             return Self::new(Vec3::splat(T::NAN));
         }
@@ -140,7 +153,7 @@ impl<T: Real> RotationVector<T> {
             let u = s / aw;
             2.0 / aw * (1.0 - u * u / 3.0)
         } else {
-            trig::atan2_nonneg_wide::<T>(s, aw) * inv
+            trig::atan2_sqrt_wide::<T>(s, aw, s2, w2) * inv
         };
         let r = v * k.copysign(w);
         Self::new(Vec3::new(

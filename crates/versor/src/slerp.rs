@@ -114,15 +114,21 @@ impl<T: Real> Quat<T> {
         let flip = shortest && m2 < d2;
         // Chords from self to the chosen end (b or -b) and to its opposite.
         let (d2, m2) = if flip { (m2, d2) } else { (d2, m2) };
-        let (d, m) = if trig::is_f32::<T>()
+        let (d, m, d2, m2) = if trig::is_f32::<T>()
             || (d2 >= f64::MIN_POSITIVE && m2 >= f64::MIN_POSITIVE && d2 + m2 <= f64::MAX)
         {
             // f32 operands cannot overflow or underflow these squares in f64.
-            (d2.sqrt(), m2.sqrt())
-        } else if flip {
-            (sum.length(), diff.length())
+            (d2.sqrt(), m2.sqrt(), d2, m2)
         } else {
-            (diff.length(), sum.length())
+            let (d, m) = if flip {
+                (sum.length(), diff.length())
+            } else {
+                (diff.length(), sum.length())
+            };
+            // Squares with the same ratio that neither underflow nor overflow, for the atan2
+            // kernel's interval choice (used only when both lengths are positive and finite).
+            let sc = 1.0 / d.max(m);
+            (d, m, (d * sc) * (d * sc), (m * sc) * (m * sc))
         };
         if d == 0.0 || m == 0.0 {
             // Identical (the arc is empty) or antipodal (the great circle is undefined): self
@@ -135,7 +141,7 @@ impl<T: Real> Quat<T> {
         if t == T::ONE {
             return if flip { -b } else { b };
         }
-        let (wa, wb) = arc_weights::<T>(d, m, t64, shortest);
+        let (wa, wb) = arc_weights::<T>([d, m, d2, m2], t64, shortest);
         let wb = f64::from_bits(wb.to_bits() ^ ((flip as u64) << 63));
         let r = a64 * wa + b64 * wb;
         Quat::new(
@@ -148,20 +154,23 @@ impl<T: Real> Quat<T> {
 }
 
 /// The slerp weights `(sin((1 - t) phi) / sin(phi), sin(t phi) / sin(phi))` for the arc with
-/// chord lengths `d = |a - b|` and `m = |a + b|` (both positive): `phi = 2 atan2(d, m)`, and
+/// chord lengths `d = |a - b|` and `m = |a + b|` (both positive) and their squares `d2`, `m2`
+/// (`[d, m, d2, m2]`): `phi = 2 atan2(d, m)`, and
 /// `sin(phi) = 2 sin(phi/2) cos(phi/2) = d m / 2` for unit `a`, `b`, which stays accurate near
 /// `phi = pi` where `sin(fl(phi))` would lose everything.
 /// The kernels are those for the precision `T` ([`trig::atan2_first_octant_wide`] when `d <=
-/// m` is known, [`trig::atan2_nonneg_wide`], [`trig::sin2_wide`]).
+/// m` is known, [`trig::atan2_sqrt_wide`], both choosing their reduction on the squares while
+/// the square roots run, and [`trig::sin2_wide`]).
 #[inline(always)]
-fn arc_weights<T: Real>(d: f64, m: f64, t: f64, d_le_m: bool) -> (f64, f64) {
+fn arc_weights<T: Real>(chords: [f64; 4], t: f64, d_le_m: bool) -> (f64, f64) {
+    let [d, m, d2, m2] = chords;
     // 1 / sin(phi), computed while the atan2 runs (a division off the critical path; one
     // more rounding than dividing the sines by sin(phi)).
     let inv_s = 2.0 / (d * m);
     let half = if d_le_m {
-        trig::atan2_first_octant_wide::<T>(d, m)
+        trig::atan2_first_octant_wide::<T>(d, m, d2, m2)
     } else {
-        trig::atan2_nonneg_wide::<T>(d, m)
+        trig::atan2_sqrt_wide::<T>(d, m, d2, m2)
     };
     // phi = 2 half; the factor 2 goes on (1 - t) and t (exact), off the critical path.
     let [sa, sb] = trig::sin2_wide::<T>([(2.0 - 2.0 * t) * half, (2.0 * t) * half]);

@@ -95,6 +95,8 @@ const PIO2_LO: f64 = 6.123233995736766e-17;
 /// it stays below 15% of the result, so the rounding of `u` is not amplified by
 /// cancellation; `c` is a power of two (or 0), so `n - c d` is exact.
 const T: [f64; 3] = [0.2165, 0.4375, 0.75];
+/// [`T`] squared, for deciding the interval on squared operands.
+const T2: [f64; 3] = [T[0] * T[0], T[1] * T[1], T[2] * T[2]];
 /// `c` of each reduction interval: `atan(r) = atan(c) + atan((r - c) / (1 + r c))`.
 const C: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
 
@@ -415,14 +417,28 @@ fn poly<V: Lanes, const N: usize>(z: V, c: &[f64; N]) -> V {
 /// above a power of two `2^-k` in the first interval, where `atan(r)` is just below `2^-k` and
 /// so has ulps half as large as those of `r`. Removing it would need the exact remainder of
 /// the division (an FMA, which plain x86_64 SSE2 lacks, or Dekker's product).
+///
+/// With `SQ`, `sq = (y2, x2)` are the squares the non-negative `y`, `x` are the square roots of
+/// (`y = sqrt(y2)`), and the swap and the interval are decided on them (with the thresholds
+/// squared, [`T2`]): those comparisons then run beside the square roots instead of after them,
+/// which takes them and the load of `c` off the critical path. (Thresholds a rounding away
+/// from [`T`] make no difference: the reduction is valid, and `n - c d` exact, a little
+/// beyond each interval.)
 #[inline(always)]
-fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTANT: bool>(
+fn atan2_poly<
+    const N: usize,
+    const EXACT: bool,
+    const NONNEG: bool,
+    const OCTANT: bool,
+    const SQ: bool,
+>(
     y: f64,
     x: f64,
+    sq: (f64, f64),
     q: &[f64; N],
 ) -> f64 {
     let (ax, ay) = if NONNEG { (x, y) } else { (x.abs(), y.abs()) };
-    let swap = !OCTANT && ax < ay;
+    let swap = !OCTANT && if SQ { sq.1 < sq.0 } else { ax < ay };
     // minsd / maxsd; with a NaN operand n = ay and d = ax, caught just below.
     let n = if swap { ax } else { ay };
     let d = if swap { ay } else { ax };
@@ -430,7 +446,12 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTAN
     if !((TINY..=HUGE).contains(&d) && n <= d) {
         return atan2_library(y, x);
     }
-    let i = (n > T[0] * d) as usize + (n > T[1] * d) as usize + (n > T[2] * d) as usize;
+    let i = if SQ {
+        let (n2, d2) = if swap { (sq.1, sq.0) } else { sq };
+        (n2 > T2[0] * d2) as usize + (n2 > T2[1] * d2) as usize + (n2 > T2[2] * d2) as usize
+    } else {
+        (n > T[0] * d) as usize + (n > T[1] * d) as usize + (n > T[2] * d) as usize
+    };
     let c = C[i];
     let u = (n - c * d) / (d + c * n);
     let z = u * u;
@@ -464,14 +485,14 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTAN
 /// library's results for zero by zero, subnormal or huge operands, infinities and NaN.
 #[inline(always)]
 pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
-    atan2_poly::<8, true, false, false>(y, x, &ATAN_F64)
+    atan2_poly::<8, true, false, false, false>(y, x, (0.0, 0.0), &ATAN_F64)
 }
 
 /// `atan2(y, x)` for results to be rounded to `f32`: evaluated in `f64` with the short
 /// polynomial (relative error about `1e-10`), the `f64` library function for special operands.
 #[inline(always)]
 pub(crate) fn atan2_for_f32(y: f64, x: f64) -> f64 {
-    atan2_poly::<4, false, false, false>(y, x, &ATAN_F32)
+    atan2_poly::<4, false, false, false, false>(y, x, (0.0, 0.0), &ATAN_F32)
 }
 
 /// [`atan2_wide`] for operands known to be `+0`, positive or NaN (lengths, square roots):
@@ -479,21 +500,36 @@ pub(crate) fn atan2_for_f32(y: f64, x: f64) -> f64 {
 #[inline(always)]
 pub(crate) fn atan2_nonneg_wide<T: Real>(y: f64, x: f64) -> f64 {
     if is_f32::<T>() {
-        atan2_poly::<4, false, true, false>(y, x, &ATAN_F32)
+        atan2_poly::<4, false, true, false, false>(y, x, (0.0, 0.0), &ATAN_F32)
     } else {
-        atan2_poly::<8, true, true, false>(y, x, &ATAN_F64)
+        atan2_poly::<8, true, true, false, false>(y, x, (0.0, 0.0), &ATAN_F64)
     }
 }
 
-/// [`atan2_nonneg_wide`] for `0 <= y <= x` (the first octant, results in [0, pi/4]), such as
+/// `atan2(sqrt(y2), sqrt(x2))` for `y2`, `x2` non-negative or NaN, given also `y =
+/// sqrt(y2)` and `x = sqrt(x2)`: the values of [`atan2_nonneg_wide`]`(y, x)` (but for the
+/// interval chosen on either side of a threshold's rounding, which changes a result by at
+/// most its rounding), with the swap and the reduction interval decided on the squares, in
+/// parallel with the square roots. The squares must not have underflowed or overflowed
+/// where the ratio matters (callers rescale those rare operands).
+#[inline(always)]
+pub(crate) fn atan2_sqrt_wide<T: Real>(y: f64, x: f64, y2: f64, x2: f64) -> f64 {
+    if is_f32::<T>() {
+        atan2_poly::<4, false, true, false, true>(y, x, (y2, x2), &ATAN_F32)
+    } else {
+        atan2_poly::<8, true, true, false, true>(y, x, (y2, x2), &ATAN_F64)
+    }
+}
+
+/// [`atan2_sqrt_wide`] for `0 <= y <= x` (the first octant, results in [0, pi/4]), such as
 /// slerp's chords: no swap of the operands. (If `y > x` after all, the fallback check `n <= d`
 /// sends it to the library function, so the result is still right.)
 #[inline(always)]
-pub(crate) fn atan2_first_octant_wide<T: Real>(y: f64, x: f64) -> f64 {
+pub(crate) fn atan2_first_octant_wide<T: Real>(y: f64, x: f64, y2: f64, x2: f64) -> f64 {
     if is_f32::<T>() {
-        atan2_poly::<4, false, true, true>(y, x, &ATAN_F32)
+        atan2_poly::<4, false, true, true, true>(y, x, (y2, x2), &ATAN_F32)
     } else {
-        atan2_poly::<8, true, true, true>(y, x, &ATAN_F64)
+        atan2_poly::<8, true, true, true, true>(y, x, (y2, x2), &ATAN_F64)
     }
 }
 
@@ -578,11 +614,10 @@ fn sin_kernel_f64<V: Lanes>(x: V) -> V {
 
 /// Two sines at once, `[sin(x[0]), sin(x[1])]`, to the precision `T` needs (`sin_f64` or
 /// `sin_for_f32` in the tests); the library function for both if either is beyond `pi/2` or
-/// NaN. For `f32` results both polynomials run in the two lanes of one [`F2`] (SSE2 on
-/// x86_64, an array elsewhere; the same bits either way: 10 instructions fewer per slerp).
-/// The `f64` kernel stays scalar: its two-lane form (select by masks, `andpd`/`andnpd`/`orpd`)
-/// measured slightly more instructions and no faster than what the compiler makes of the
-/// scalar code.
+/// NaN. Written lane by lane on scalars: evaluating the two polynomials in the lanes of an
+/// [`F2`] took fewer instructions (212 against 222 per `f32` slerp, 301 against 299 in `f64`)
+/// but measured slower in slerp (about 10% in `f32`), so the compiler's scalar schedule is
+/// kept.
 #[inline(always)]
 pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     let m = x[0].abs().max(x[1].abs());
@@ -590,10 +625,34 @@ pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
         return [sin_library(x[0]), sin_library(x[1])];
     }
     if is_f32::<T>() {
-        sin_poly(F2::new(x[0], x[1]), &SIN_F32).to_array()
+        [
+            sin_poly::<f64, 5>(x[0], &SIN_F32),
+            sin_poly::<f64, 5>(x[1], &SIN_F32),
+        ]
     } else {
         [sin_kernel_f64::<f64>(x[0]), sin_kernel_f64::<f64>(x[1])]
     }
+}
+
+/// `(sin(x) / x, cos(x))` for results to be rounded to `f32` (the exponential map's factor
+/// `sin(theta/2) / theta` is half the first), without a division: for `|x| <= 1.5708` the
+/// short sine polynomial `sin(x) = x (1 + z Q(z))` ([`SIN_F32`]) gives `sin(x) / x = 1 + z
+/// Q(z)` directly (exactly 1 at `x = 0`), in one lane of an [`F2`], and the cosine as
+/// `sin(pi/2 - |x|)` in the other (as in [`sin_cos_wide`]); relative errors near `1e-10`.
+/// Beyond, and for infinities and NaN, the library `sin_cos` and a division.
+#[inline(always)]
+pub(crate) fn sinc_cos_for_f32(x: f64) -> (f64, f64) {
+    let ax = x.abs();
+    if ax > SIN_RANGE || ax.is_nan() {
+        let (s, c) = sin_cos_library(x);
+        return (s / x, c);
+    }
+    let v = F2::new(ax, (PIO2_HI - ax) + PIO2_LO);
+    let z = v * v;
+    let q = z * poly(z, &SIN_F32);
+    let [q0, _] = q.to_array();
+    let [_, c] = (v + v * q).to_array();
+    (1.0 + q0, c)
 }
 
 /// The library `sin_cos`, out of line (the fallback beyond `pi/2`).
@@ -900,6 +959,35 @@ mod tests {
     }
 
     #[test]
+    fn atan2_on_squares_within_an_ulp() {
+        // The interval chosen on the squares (operands whose squares stay normal): the same
+        // accuracy as the plain kernel, in both strengths.
+        let (mut w64, mut w32) = (0.0f64, 0.0f64);
+        for (y, x) in atan2_operands(samples()) {
+            let (y, x) = (y.abs(), x.abs());
+            let (y2, x2) = (y * y, x * x);
+            if !(y2 >= f64::MIN_POSITIVE && x2 >= f64::MIN_POSITIVE && y2 + x2 <= f64::MAX) {
+                continue;
+            }
+            let want = atan2_ref(y, x);
+            w64 = w64.max(ulps(atan2_sqrt_wide::<f64>(y, x, y2, x2), want, false));
+            let got = atan2_sqrt_wide::<f32>(y, x, y2, x2) as f32 as f64;
+            w32 = w32.max(ulps(got, want, true));
+            if y <= x {
+                let o = atan2_first_octant_wide::<f64>(y, x, y2, x2);
+                w64 = w64.max(ulps(o, want, false));
+            }
+        }
+        println!("atan2 on squares worst {w64} ulps (f64), {w32} (f32)");
+        assert!(w64 <= 1.4 && w32 <= 0.501, "{w64} {w32}");
+        assert!(atan2_sqrt_wide::<f64>(f64::NAN, 1.0, f64::NAN, 1.0).is_nan());
+        assert_eq!(
+            atan2_sqrt_wide::<f64>(1.0, 0.0, 1.0, 0.0),
+            core::f64::consts::FRAC_PI_2
+        );
+    }
+
+    #[test]
     fn atan2_f32_correctly_rounded_but_for_ties() {
         let w = worst_atan2(true);
         assert!(w <= 0.501, "atan2_f32 worst {w} ulps");
@@ -973,6 +1061,28 @@ mod tests {
         let (s, c) = worst_sin_cos::<f32>();
         println!("sin_cos for f32 worst {s}, {c} ulps");
         assert!(s <= 0.501 && c <= 0.501, "sin_cos f32 worst {s}, {c} ulps");
+        // sin(x) / x and cos(x) for f32 results, by the polynomial without the division.
+        let mut g = Lcg(11);
+        let (mut ws, mut wc) = (0.0f64, 0.0f64);
+        for k in 0..samples() {
+            let x = if k % 2 == 0 {
+                g.unit() * SIN_RANGE
+            } else {
+                (2.0f64).powf(-40.0 * g.unit())
+            };
+            let (sinc, c) = sinc_cos_for_f32(x);
+            ws = ws.max(ulps((sinc * x) as f32 as f64, sin_ref(x), true));
+            wc = wc.max(ulps(c as f32 as f64, cos_ref(x), true));
+        }
+        println!("sinc_cos_for_f32 worst {ws}, {wc} ulps");
+        assert!(
+            ws <= 0.501 && wc <= 0.501,
+            "sinc_cos_for_f32 worst {ws}, {wc} ulps"
+        );
+        let (sinc, c) = sinc_cos_for_f32(0.0);
+        assert!(sinc == 1.0 && c as f32 == 1.0);
+        let (sinc, c) = sinc_cos_for_f32(3.0);
+        assert!(sinc == 3.0f64.sin() / 3.0 && c == 3.0f64.cos());
         // The sine is the sine kernel's, bit for bit.
         let mut g = Lcg(3);
         for _ in 0..10_000 {
@@ -1089,7 +1199,7 @@ mod tests {
             if x == 0.0 && y == 0.0 {
                 continue;
             }
-            let a = atan2_poly::<8, true, false, false>(y, x, &bad);
+            let a = atan2_poly::<8, true, false, false, false>(y, x, (0.0, 0.0), &bad);
             worst = worst.max(ulps(a, atan2_ref(y, x), false));
         }
         assert!(worst > 1.4, "{worst}");
