@@ -110,10 +110,22 @@ impl<T: Real> Quat<T> {
         let wide = |q: Self| Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
         let (a64, b64, t64) = (wide(self), wide(b), t.to_f64());
         let (diff, sum) = (a64 - b64, a64 + b64);
-        let (d2, m2) = (diff.length_squared(), sum.length_squared());
+        let (d2, m2) = if trig::is_f32::<T>() {
+            (diff.length_squared(), sum.length_squared())
+        } else {
+            // Summed pairwise (two adds deep instead of three): measured faster in f64.
+            let sq = |q: Quat<f64>| (q.x * q.x + q.y * q.y) + (q.z * q.z + q.w * q.w);
+            (sq(diff), sq(sum))
+        };
         let flip = shortest && m2 < d2;
-        // Chords from self to the chosen end (b or -b) and to its opposite.
-        let (d2, m2) = if flip { (m2, d2) } else { (d2, m2) };
+        // Chords from self to the chosen end (b or -b) and to its opposite: the smaller and
+        // the larger square (minsd / maxsd, without the detour of the flag through an integer
+        // register into a mask; with a NaN square one of the two stays NaN).
+        let (d2, m2) = if shortest {
+            (if m2 < d2 { m2 } else { d2 }, if m2 < d2 { d2 } else { m2 })
+        } else {
+            (d2, m2)
+        };
         let (d, m, d2, m2) = if trig::is_f32::<T>()
             || (d2 >= f64::MIN_POSITIVE && m2 >= f64::MIN_POSITIVE && d2 + m2 <= f64::MAX)
         {
@@ -141,9 +153,19 @@ impl<T: Real> Quat<T> {
         if t == T::ONE {
             return if flip { -b } else { b };
         }
-        let (wa, wb) = arc_weights::<T>([d, m, d2, m2], t64, shortest);
-        let wb = f64::from_bits(wb.to_bits() ^ ((flip as u64) << 63));
-        let r = a64 * wa + b64 * wb;
+        let (sa, sb, inv_s) = arc_weights::<T>([d, m, d2, m2], t64, shortest);
+        let r = if trig::is_f32::<T>() {
+            // f32: the weights, then the sum (scaling the quaternions first measured no
+            // faster here and costs instructions).
+            let (wa, wb) = (sa * inv_s, sb * inv_s);
+            let wb = f64::from_bits(wb.to_bits() ^ ((flip as u64) << 63));
+            a64 * wa + b64 * wb
+        } else {
+            // f64: 1 / sin(phi) (with the sign of b's weight) goes on the quaternions while
+            // the sines are evaluated, so only a multiplication and an add follow them.
+            let inv_b = f64::from_bits(inv_s.to_bits() ^ ((flip as u64) << 63));
+            (a64 * inv_s) * sa + (b64 * inv_b) * sb
+        };
         Quat::new(
             T::from_f64(r.x),
             T::from_f64(r.y),
@@ -161,8 +183,10 @@ impl<T: Real> Quat<T> {
 /// The kernels are those for the precision `T` ([`trig::atan2_first_octant_wide`] when `d <=
 /// m` is known, [`trig::atan2_sqrt_wide`], both choosing their reduction on the squares while
 /// the square roots run, and [`trig::sin2_wide`]).
+/// Returned as `(sin((1 - t) phi), sin(t phi), 1 / sin(phi))`, for the caller to apply the
+/// last factor where it is off the critical path.
 #[inline(always)]
-fn arc_weights<T: Real>(chords: [f64; 4], t: f64, d_le_m: bool) -> (f64, f64) {
+fn arc_weights<T: Real>(chords: [f64; 4], t: f64, d_le_m: bool) -> (f64, f64, f64) {
     let [d, m, d2, m2] = chords;
     // 1 / sin(phi), computed while the atan2 runs (a division off the critical path; one
     // more rounding than dividing the sines by sin(phi)).
@@ -174,7 +198,7 @@ fn arc_weights<T: Real>(chords: [f64; 4], t: f64, d_le_m: bool) -> (f64, f64) {
     };
     // phi = 2 half; the factor 2 goes on (1 - t) and t (exact), off the critical path.
     let [sa, sb] = trig::sin2_wide::<T>([(2.0 - 2.0 * t) * half, (2.0 * t) * half]);
-    (sa * inv_s, sb * inv_s)
+    (sa, sb, inv_s)
 }
 
 #[cfg(test)]

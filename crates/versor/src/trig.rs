@@ -551,13 +551,13 @@ pub(crate) fn atan2_wide<T: Real>(y: f64, x: f64) -> f64 {
     }
 }
 
-/// `sin(x)` for `|x| <= 1.5708` as `|x| + |x| z Q(z)` with the sign of `x` (so `sin(-0) =
-/// -0`).
+/// `sin(x)` for `|x| <= 1.5708` as `x + x z Q(z)`, on the signed `x`: every operation is odd
+/// in `x` (round to nearest is symmetric), so `sin(-x) = -sin(x)` bit for bit; only the sign
+/// of `sin(-0)` needs the final `copysign` (`-0 + (+0)` is `+0`).
 #[inline(always)]
 fn sin_poly<V: Lanes, const N: usize>(x: V, q: &[f64; N]) -> V {
-    let ax = x.abs();
     let z = x * x;
-    (ax + ax * (z * poly(z, q))).copysign(x)
+    (x + x * (z * poly(z, q))).copysign(x)
 }
 
 /// `sin(x)` in `f64` to about an ulp for `|x| <= 1.5708` (worst measured 0.79 ulp over 20
