@@ -119,12 +119,12 @@ impl<T: Real> Quat<T> {
         };
         let flip = shortest && m2 < d2;
         // Chords from self to the chosen end (b or -b) and to its opposite: the smaller and
-        // the larger square (minsd / maxsd, without the detour of the flag through an integer
-        // register into a mask; with a NaN square one of the two stays NaN).
-        let (d2, m2) = if shortest {
-            (if m2 < d2 { m2 } else { d2 }, if m2 < d2 { d2 } else { m2 })
+        // the larger square (`trig::sorted_pair`: minpd / maxpd, without the detour of the flag
+        // through an integer register into a mask; with a NaN square one of the two stays NaN).
+        let [d2, m2] = if shortest {
+            trig::sorted_pair(d2, m2)
         } else {
-            (d2, m2)
+            [d2, m2]
         };
         let (d, m, d2, m2) = if trig::is_f32::<T>()
             || (d2 >= f64::MIN_POSITIVE && m2 >= f64::MIN_POSITIVE && d2 + m2 <= f64::MAX)

@@ -366,6 +366,33 @@ impl Lanes for F2 {
     }
 }
 
+/// `[if b < a { b } else { a }, if b < a { a } else { b }]`: the smaller and the larger of
+/// `a`, `b`, with a NaN kept in one of the two (the first if `a` is NaN, the second if `b`
+/// is). On x86_64 one `minpd` and one `maxpd` of the pair against itself swapped, so that a
+/// pair the compiler holds in one register is not sorted through a flag in an integer
+/// register and a mask (about ten cycles on slerp's critical path); elsewhere the two
+/// comparisons, the same values.
+#[inline(always)]
+pub(crate) fn sorted_pair(a: f64, b: f64) -> [f64; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use safe_arch::{copy_replace_low_f64_m128d, max_m128d, min_m128d};
+        let v = safe_arch::set_reversed_m128d(a, b);
+        let s = safe_arch::shuffle_abi_f64_all_m128d::<0b01>(v, v);
+        // Lane 0: b < a ? b : a; lane 1: a > b ? a : b (minpd / maxpd return the second
+        // operand when the comparison fails, NaN included).
+        copy_replace_low_f64_m128d(max_m128d(s, v), min_m128d(s, v)).to_array()
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        if b < a {
+            [b, a]
+        } else {
+            [a, b]
+        }
+    }
+}
+
 /// The polynomial `sum c[k] z^k` by Estrin's scheme (pairs, then pairs of pairs, with `z^2`,
 /// `z^4`, `z^8`): the same terms as Horner's rule in about half the dependent steps, which is
 /// what bounds a call's latency. For `N <= 12`.
@@ -1097,6 +1124,18 @@ mod tests {
                 s.to_bits() == ls.to_bits() && c.to_bits() == lc.to_bits(),
                 "{x}"
             );
+        }
+    }
+
+    #[test]
+    fn sorted_pair_as_the_comparisons() {
+        let vals = [0.0, -0.0, 1.0, 2.0, -1.0, 1e-300, f64::INFINITY, f64::NAN];
+        for a in vals {
+            for b in vals {
+                let want = [if b < a { b } else { a }, if b < a { a } else { b }];
+                let got = sorted_pair(a, b);
+                assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{a} {b}");
+            }
         }
     }
 
