@@ -641,10 +641,11 @@ fn sin_kernel_f64<V: Lanes>(x: V) -> V {
 
 /// Two sines at once, `[sin(x[0]), sin(x[1])]`, to the precision `T` needs (`sin_f64` or
 /// `sin_for_f32` in the tests); the library function for both if either is beyond `pi/2` or
-/// NaN. Written lane by lane on scalars: evaluating the two polynomials in the lanes of an
-/// [`F2`] took fewer instructions (212 against 222 per `f32` slerp, 301 against 299 in `f64`)
-/// but measured slower in slerp (about 10% in `f32`), so the compiler's scalar schedule is
-/// kept.
+/// NaN. Written lane by lane on scalars (which the compiler itself packs into `mulpd` /
+/// `addpd` where it pays): evaluating the two polynomials explicitly in the lanes of an
+/// [`F2`] took fewer instructions in `f32` (212 against 222 per slerp) and a few more in `f64`
+/// (301 against 299), and measured about 10% slower in the `f32` slerp, so the compiler's
+/// schedule is kept.
 #[inline(always)]
 pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     let m = x[0].abs().max(x[1].abs());
