@@ -95,6 +95,8 @@ const PIO2_LO: f64 = 6.123233995736766e-17;
 /// it stays below 15% of the result, so the rounding of `u` is not amplified by
 /// cancellation; `c` is a power of two (or 0), so `n - c d` is exact.
 const T: [f64; 3] = [0.2165, 0.4375, 0.75];
+/// [`T`] squared, for deciding the interval on squared operands.
+const T2: [f64; 3] = [T[0] * T[0], T[1] * T[1], T[2] * T[2]];
 /// `c` of each reduction interval: `atan(r) = atan(c) + atan((r - c) / (1 + r c))`.
 const C: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
 
@@ -166,20 +168,245 @@ pub(crate) fn is_f32<T: Real>() -> bool {
     core::mem::size_of::<T>() == 4
 }
 
+/// Values the kernels can be evaluated on: one `f64`, or two `f64` lanes ([`F2`]) holding
+/// two independent arguments. Every operation is the IEEE operation lane by lane, so both
+/// give the same bits for the same argument.
+trait Lanes: Copy + core::ops::Add<Output = Self> + core::ops::Mul<Output = Self> {
+    /// Every lane `c`.
+    fn splat(c: f64) -> Self;
+    /// `self - o`, lane by lane.
+    fn sub(self, o: Self) -> Self;
+    /// `|self|`, lane by lane (the sign bit cleared).
+    fn abs(self) -> Self;
+    /// `self` with the sign bits of `sign`, lane by lane.
+    fn copysign(self, sign: Self) -> Self;
+    /// Per lane: all ones where `self > c`, zero elsewhere (false for NaN).
+    fn gt_mask(self, c: f64) -> Self;
+    /// Per lane: `a` where `mask` is all ones, `b` where it is zero.
+    fn select(mask: Self, a: Self, b: Self) -> Self;
+}
+
+impl Lanes for f64 {
+    #[inline(always)]
+    fn splat(c: f64) -> Self {
+        c
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        self - o
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        f64::copysign(self, sign)
+    }
+    #[inline(always)]
+    fn gt_mask(self, c: f64) -> Self {
+        f64::from_bits(((self > c) as u64).wrapping_neg())
+    }
+    #[inline(always)]
+    fn select(mask: Self, a: Self, b: Self) -> Self {
+        let m = mask.to_bits();
+        f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+    }
+}
+
+/// Two `f64` lanes in one SSE2 register (`safe_arch`'s wrappers of `addpd`, `mulpd`, `andpd`,
+/// ...), so that two polynomials are evaluated for the price of one.
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+#[derive(Clone, Copy)]
+struct F2(safe_arch::m128d);
+
+/// Two `f64` lanes as an array: the portable fallback of the SSE2 [`F2`], the same values.
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+#[derive(Clone, Copy)]
+struct F2([f64; 2]);
+
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl F2 {
+    /// `[a, b]` (`a` in the low lane).
+    #[inline(always)]
+    fn new(a: f64, b: f64) -> Self {
+        F2(safe_arch::set_reversed_m128d(a, b))
+    }
+    /// The two lanes, low first.
+    #[inline(always)]
+    fn to_array(self) -> [f64; 2] {
+        self.0.to_array()
+    }
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl core::ops::Add for F2 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        F2(safe_arch::add_m128d(self.0, o.0))
+    }
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl core::ops::Mul for F2 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        F2(safe_arch::mul_m128d(self.0, o.0))
+    }
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl Lanes for F2 {
+    #[inline(always)]
+    fn splat(c: f64) -> Self {
+        F2(safe_arch::set_splat_m128d(c))
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        F2(safe_arch::sub_m128d(self.0, o.0))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F2(safe_arch::bitandnot_m128d(
+            safe_arch::set_splat_m128d(-0.0),
+            self.0,
+        ))
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        let s = safe_arch::set_splat_m128d(-0.0);
+        F2(safe_arch::bitor_m128d(
+            safe_arch::bitandnot_m128d(s, self.0),
+            safe_arch::bitand_m128d(s, sign.0),
+        ))
+    }
+    #[inline(always)]
+    fn gt_mask(self, c: f64) -> Self {
+        F2(safe_arch::cmp_gt_mask_m128d(
+            self.0,
+            safe_arch::set_splat_m128d(c),
+        ))
+    }
+    #[inline(always)]
+    fn select(mask: Self, a: Self, b: Self) -> Self {
+        F2(safe_arch::bitor_m128d(
+            safe_arch::bitand_m128d(mask.0, a.0),
+            safe_arch::bitandnot_m128d(mask.0, b.0),
+        ))
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl F2 {
+    /// `[a, b]`.
+    #[inline(always)]
+    fn new(a: f64, b: f64) -> Self {
+        F2([a, b])
+    }
+    /// The two lanes.
+    #[inline(always)]
+    fn to_array(self) -> [f64; 2] {
+        self.0
+    }
+    /// `f` lane by lane.
+    #[inline(always)]
+    fn map2(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
+        F2([f(self.0[0], o.0[0]), f(self.0[1], o.0[1])])
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl core::ops::Add for F2 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        self.map2(o, |a, b| a + b)
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl core::ops::Mul for F2 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        self.map2(o, |a, b| a * b)
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl Lanes for F2 {
+    #[inline(always)]
+    fn splat(c: f64) -> Self {
+        F2([c, c])
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        self.map2(o, |a, b| a - b)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        self.map2(self, |a, _| a.abs())
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        self.map2(sign, f64::copysign)
+    }
+    #[inline(always)]
+    fn gt_mask(self, c: f64) -> Self {
+        self.map2(self, |a, _| a.gt_mask(c))
+    }
+    #[inline(always)]
+    fn select(mask: Self, a: Self, b: Self) -> Self {
+        F2([
+            <f64 as Lanes>::select(mask.0[0], a.0[0], b.0[0]),
+            <f64 as Lanes>::select(mask.0[1], a.0[1], b.0[1]),
+        ])
+    }
+}
+
+/// `[if b < a { b } else { a }, if b < a { a } else { b }]`: the smaller and the larger of
+/// `a`, `b`, with a NaN kept in one of the two (the first if `a` is NaN, the second if `b`
+/// is). On x86_64 one `minpd` and one `maxpd` of the pair against itself swapped, so that a
+/// pair the compiler holds in one register is not sorted through a flag in an integer
+/// register and a mask (about ten cycles on slerp's critical path); elsewhere the two
+/// comparisons, the same values.
+#[inline(always)]
+pub(crate) fn sorted_pair(a: f64, b: f64) -> [f64; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use safe_arch::{copy_replace_low_f64_m128d, max_m128d, min_m128d};
+        let v = safe_arch::set_reversed_m128d(a, b);
+        let s = safe_arch::shuffle_abi_f64_all_m128d::<0b01>(v, v);
+        // Lane 0: b < a ? b : a; lane 1: a > b ? a : b (minpd / maxpd return the second
+        // operand when the comparison fails, NaN included).
+        copy_replace_low_f64_m128d(max_m128d(s, v), min_m128d(s, v)).to_array()
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        if b < a {
+            [b, a]
+        } else {
+            [a, b]
+        }
+    }
+}
+
 /// The polynomial `sum c[k] z^k` by Estrin's scheme (pairs, then pairs of pairs, with `z^2`,
 /// `z^4`, `z^8`): the same terms as Horner's rule in about half the dependent steps, which is
 /// what bounds a call's latency. For `N <= 12`.
 #[inline(always)]
-fn poly<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
+fn poly<V: Lanes, const N: usize>(z: V, c: &[f64; N]) -> V {
     let z2 = z * z;
     let z4 = z2 * z2;
     let pair = |k: usize| {
         if k + 1 < N {
-            c[k] + c[k + 1] * z
+            V::splat(c[k]) + V::splat(c[k + 1]) * z
         } else if k < N {
-            c[k]
+            V::splat(c[k])
         } else {
-            0.0
+            V::splat(0.0)
         }
     };
     let quad = |k: usize| {
@@ -217,14 +444,28 @@ fn poly<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
 /// above a power of two `2^-k` in the first interval, where `atan(r)` is just below `2^-k` and
 /// so has ulps half as large as those of `r`. Removing it would need the exact remainder of
 /// the division (an FMA, which plain x86_64 SSE2 lacks, or Dekker's product).
+///
+/// With `SQ`, `sq = (y2, x2)` are the squares the non-negative `y`, `x` are the square roots of
+/// (`y = sqrt(y2)`), and the swap and the interval are decided on them (with the thresholds
+/// squared, [`T2`]): those comparisons then run beside the square roots instead of after them,
+/// which takes them and the load of `c` off the critical path. (Thresholds a rounding away
+/// from [`T`] make no difference: the reduction is valid, and `n - c d` exact, a little
+/// beyond each interval.)
 #[inline(always)]
-fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTANT: bool>(
+fn atan2_poly<
+    const N: usize,
+    const EXACT: bool,
+    const NONNEG: bool,
+    const OCTANT: bool,
+    const SQ: bool,
+>(
     y: f64,
     x: f64,
+    sq: (f64, f64),
     q: &[f64; N],
 ) -> f64 {
     let (ax, ay) = if NONNEG { (x, y) } else { (x.abs(), y.abs()) };
-    let swap = !OCTANT && ax < ay;
+    let swap = !OCTANT && if SQ { sq.1 < sq.0 } else { ax < ay };
     // minsd / maxsd; with a NaN operand n = ay and d = ax, caught just below.
     let n = if swap { ax } else { ay };
     let d = if swap { ay } else { ax };
@@ -232,7 +473,12 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTAN
     if !((TINY..=HUGE).contains(&d) && n <= d) {
         return atan2_library(y, x);
     }
-    let i = (n > T[0] * d) as usize + (n > T[1] * d) as usize + (n > T[2] * d) as usize;
+    let i = if SQ {
+        let (n2, d2) = if swap { (sq.1, sq.0) } else { sq };
+        (n2 > T2[0] * d2) as usize + (n2 > T2[1] * d2) as usize + (n2 > T2[2] * d2) as usize
+    } else {
+        (n > T[0] * d) as usize + (n > T[1] * d) as usize + (n > T[2] * d) as usize
+    };
     let c = C[i];
     let u = (n - c * d) / (d + c * n);
     let z = u * u;
@@ -242,7 +488,7 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTAN
     let flip = ((swap != xneg) as u64) << 63;
     let su = f64::from_bits(u.to_bits() ^ flip);
     // The correction s u z Q(z) of atan(u) = u + u z Q(z); u z is formed beside Q(z).
-    let p = f64::from_bits(((u * z) * poly(z, q)).to_bits() ^ flip);
+    let p = f64::from_bits(((u * z) * poly::<f64, N>(z, q)).to_bits() ^ flip);
     let r = if EXACT {
         // K_hi + s u as an exact sum `h + e` (Dekker's fast two-sum: |K_hi| >= atan(1/4) >
         // 0.2166 >= |u| unless K_hi = 0, where it is exact too), formed while Q(z) is still
@@ -266,14 +512,14 @@ fn atan2_poly<const N: usize, const EXACT: bool, const NONNEG: bool, const OCTAN
 /// library's results for zero by zero, subnormal or huge operands, infinities and NaN.
 #[inline(always)]
 pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
-    atan2_poly::<8, true, false, false>(y, x, &ATAN_F64)
+    atan2_poly::<8, true, false, false, false>(y, x, (0.0, 0.0), &ATAN_F64)
 }
 
 /// `atan2(y, x)` for results to be rounded to `f32`: evaluated in `f64` with the short
 /// polynomial (relative error about `1e-10`), the `f64` library function for special operands.
 #[inline(always)]
 pub(crate) fn atan2_for_f32(y: f64, x: f64) -> f64 {
-    atan2_poly::<4, false, false, false>(y, x, &ATAN_F32)
+    atan2_poly::<4, false, false, false, false>(y, x, (0.0, 0.0), &ATAN_F32)
 }
 
 /// [`atan2_wide`] for operands known to be `+0`, positive or NaN (lengths, square roots):
@@ -281,21 +527,36 @@ pub(crate) fn atan2_for_f32(y: f64, x: f64) -> f64 {
 #[inline(always)]
 pub(crate) fn atan2_nonneg_wide<T: Real>(y: f64, x: f64) -> f64 {
     if is_f32::<T>() {
-        atan2_poly::<4, false, true, false>(y, x, &ATAN_F32)
+        atan2_poly::<4, false, true, false, false>(y, x, (0.0, 0.0), &ATAN_F32)
     } else {
-        atan2_poly::<8, true, true, false>(y, x, &ATAN_F64)
+        atan2_poly::<8, true, true, false, false>(y, x, (0.0, 0.0), &ATAN_F64)
     }
 }
 
-/// [`atan2_nonneg_wide`] for `0 <= y <= x` (the first octant, results in [0, pi/4]), such as
+/// `atan2(sqrt(y2), sqrt(x2))` for `y2`, `x2` non-negative or NaN, given also `y =
+/// sqrt(y2)` and `x = sqrt(x2)`: the values of [`atan2_nonneg_wide`]`(y, x)` (but for the
+/// interval chosen on either side of a threshold's rounding, which changes a result by at
+/// most its rounding), with the swap and the reduction interval decided on the squares, in
+/// parallel with the square roots. The squares must not have underflowed or overflowed
+/// where the ratio matters (callers rescale those rare operands).
+#[inline(always)]
+pub(crate) fn atan2_sqrt_wide<T: Real>(y: f64, x: f64, y2: f64, x2: f64) -> f64 {
+    if is_f32::<T>() {
+        atan2_poly::<4, false, true, false, true>(y, x, (y2, x2), &ATAN_F32)
+    } else {
+        atan2_poly::<8, true, true, false, true>(y, x, (y2, x2), &ATAN_F64)
+    }
+}
+
+/// [`atan2_sqrt_wide`] for `0 <= y <= x` (the first octant, results in [0, pi/4]), such as
 /// slerp's chords: no swap of the operands. (If `y > x` after all, the fallback check `n <= d`
 /// sends it to the library function, so the result is still right.)
 #[inline(always)]
-pub(crate) fn atan2_first_octant_wide<T: Real>(y: f64, x: f64) -> f64 {
+pub(crate) fn atan2_first_octant_wide<T: Real>(y: f64, x: f64, y2: f64, x2: f64) -> f64 {
     if is_f32::<T>() {
-        atan2_poly::<4, false, true, true>(y, x, &ATAN_F32)
+        atan2_poly::<4, false, true, true, true>(y, x, (y2, x2), &ATAN_F32)
     } else {
-        atan2_poly::<8, true, true, true>(y, x, &ATAN_F64)
+        atan2_poly::<8, true, true, true, true>(y, x, (y2, x2), &ATAN_F64)
     }
 }
 
@@ -317,13 +578,13 @@ pub(crate) fn atan2_wide<T: Real>(y: f64, x: f64) -> f64 {
     }
 }
 
-/// `sin(x)` for `|x| <= 1.5708` as `|x| + |x| z Q(z)` with the sign of `x` (so `sin(-0) =
-/// -0`).
+/// `sin(x)` for `|x| <= 1.5708` as `x + x z Q(z)`, on the signed `x`: every operation is odd
+/// in `x` (round to nearest is symmetric), so `sin(-x) = -sin(x)` bit for bit; only the sign
+/// of `sin(-0)` needs the final `copysign` (`-0 + (+0)` is `+0`).
 #[inline(always)]
-fn sin_poly<const N: usize>(x: f64, q: &[f64; N]) -> f64 {
-    let ax = x.abs();
+fn sin_poly<V: Lanes, const N: usize>(x: V, q: &[f64; N]) -> V {
     let z = x * x;
-    (ax + ax * (z * poly(z, q))).copysign(x)
+    (x + x * (z * poly(z, q))).copysign(x)
 }
 
 /// `sin(x)` in `f64` to about an ulp for `|x| <= 1.5708` (worst measured 0.79 ulp over 20
@@ -341,33 +602,50 @@ fn sin_f64(x: f64) -> f64 {
     if ax > SIN_RANGE || ax.is_nan() {
         return sin_library(x);
     }
-    sin_kernel_f64(x)
+    sin_kernel_f64::<f64>(x)
 }
 
-/// The polynomial part of `sin_f64` (the tests' wrapper), for `|x| <= 1.5708`. Branch-free: both polynomials
-/// are evaluated and the result picked with a bit mask (a branch on `|x| > pi/4` would be
-/// mispredicted about half the time on random angles).
+/// The two polynomials of the `f64` sine and cosine kernels, for `|x| <= 1.5708`:
+/// `(s, c, big)` with `v = |x|` (`big` clear) or `v = pi/2 - |x|` (`big` set, `|x| > pi/4`),
+/// `s = sin(v)` and `c = cos(v)` for the exact `v`, the low part of `pi/2` included in both
+/// (`sin(v + lo) = sin(v) + lo cos(v)`, `cos(v + lo) = cos(v) - lo sin(v)`, with `cos(v)` as
+/// `1 - v^2/2` and `sin(v)` as `v`, which is well within the size of `lo`). Branch-free: a
+/// branch on `|x| > pi/4` would be mispredicted about half the time on random angles.
+/// With `COS_LO` clear the low part is left out of `s` (when `s` serves only as a sine below
+/// `pi/4`, where it is zero anyway): two operations fewer.
 #[inline(always)]
-fn sin_kernel_f64(x: f64) -> f64 {
+fn sin_cos_parts<V: Lanes, const COS_LO: bool>(x: V) -> (V, V, V) {
     let ax = x.abs();
-    let big = ax > core::f64::consts::FRAC_PI_4;
-    let mask = (big as u64).wrapping_neg();
-    let pick = |a: f64, b: f64| f64::from_bits((a.to_bits() & mask) | (b.to_bits() & !mask));
-    let v = pick(PIO2_HI - ax, ax);
+    let big = ax.gt_mask(core::f64::consts::FRAC_PI_4);
+    let v = V::select(big, V::splat(PIO2_HI).sub(ax), ax);
     let z = v * v;
-    let s = v + v * (z * poly(z, &SIN_F64));
-    // cos(v + lo) = cos(v) - sin(v) lo, and sin(v) = v to well within the size of lo.
-    let lo = f64::from_bits(PIO2_LO.to_bits() & mask);
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    let c = w + (((1.0 - w) - hz) + (z * (z * poly(z, &COS_F64)) - v * lo));
-    pick(c, s).copysign(x)
+    let lo = V::select(big, V::splat(PIO2_LO), V::splat(0.0));
+    let hz = V::splat(0.5) * z;
+    let w = V::splat(1.0).sub(hz);
+    let s = if COS_LO {
+        v + (v * (z * poly(z, &SIN_F64)) + lo * w)
+    } else {
+        v + v * (z * poly(z, &SIN_F64))
+    };
+    let c = w + ((V::splat(1.0).sub(w)).sub(hz) + (z * (z * poly(z, &COS_F64))).sub(v * lo));
+    (s, c, big)
+}
+
+/// The `f64` sine kernel for `|x| <= 1.5708` (`sin_f64`, the tests' wrapper, adds the range
+/// check): `sin(|x|)` is `s` or `c` of [`sin_cos_parts`], with the sign of `x`.
+#[inline(always)]
+fn sin_kernel_f64<V: Lanes>(x: V) -> V {
+    let (s, c, big) = sin_cos_parts::<V, false>(x);
+    V::select(big, c, s).copysign(x)
 }
 
 /// Two sines at once, `[sin(x[0]), sin(x[1])]`, to the precision `T` needs (`sin_f64` or
-/// `sin_for_f32` in the tests): the same values, written lane by lane so that the compiler can evaluate
-/// both polynomials in one pair of SIMD lanes; the library function for both if either is
-/// beyond `pi/2` or NaN.
+/// `sin_for_f32` in the tests); the library function for both if either is beyond `pi/2` or
+/// NaN. Written lane by lane on scalars (which the compiler itself packs into `mulpd` /
+/// `addpd` where it pays): evaluating the two polynomials explicitly in the lanes of an
+/// [`F2`] took fewer instructions in `f32` (212 against 222 per slerp) and a few more in `f64`
+/// (301 against 299), and measured about 10% slower in the `f32` slerp, so the compiler's
+/// schedule is kept.
 #[inline(always)]
 pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     let m = x[0].abs().max(x[1].abs());
@@ -375,9 +653,66 @@ pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
         return [sin_library(x[0]), sin_library(x[1])];
     }
     if is_f32::<T>() {
-        [sin_poly(x[0], &SIN_F32), sin_poly(x[1], &SIN_F32)]
+        [
+            sin_poly::<f64, 5>(x[0], &SIN_F32),
+            sin_poly::<f64, 5>(x[1], &SIN_F32),
+        ]
     } else {
-        [sin_kernel_f64(x[0]), sin_kernel_f64(x[1])]
+        [sin_kernel_f64::<f64>(x[0]), sin_kernel_f64::<f64>(x[1])]
+    }
+}
+
+/// `(sin(x) / x, cos(x))` for results to be rounded to `f32` (the exponential map's factor
+/// `sin(theta/2) / theta` is half the first), without a division: for `|x| <= 1.5708` the
+/// short sine polynomial `sin(x) = x (1 + z Q(z))` ([`SIN_F32`]) gives `sin(x) / x = 1 + z
+/// Q(z)` directly (exactly 1 at `x = 0`), in one lane of an [`F2`], and the cosine as
+/// `sin(pi/2 - |x|)` in the other (as in [`sin_cos_wide`]); relative errors near `1e-10`.
+/// Beyond, and for infinities and NaN, the library `sin_cos` and a division.
+#[inline(always)]
+pub(crate) fn sinc_cos_for_f32(x: f64) -> (f64, f64) {
+    let ax = x.abs();
+    if ax > SIN_RANGE || ax.is_nan() {
+        let (s, c) = sin_cos_library(x);
+        return (s / x, c);
+    }
+    let v = F2::new(ax, (PIO2_HI - ax) + PIO2_LO);
+    let z = v * v;
+    let q = z * poly(z, &SIN_F32);
+    let [q0, _] = q.to_array();
+    let [_, c] = (v + v * q).to_array();
+    (1.0 + q0, c)
+}
+
+/// The library `sin_cos`, out of line (the fallback beyond `pi/2`).
+#[cold]
+#[inline(never)]
+fn sin_cos_library(x: f64) -> (f64, f64) {
+    Real::sin_cos(x)
+}
+
+/// `(sin(x), cos(x))` to the precision `T` needs, for `|x| <= 1.5708` by the kernels, the
+/// library function beyond (and for infinities and NaN).
+///
+/// `f64`: one evaluation of [`sin_cos_parts`], whose `s` and `c` are the sine and the cosine
+/// of `|x|` or the other way round (above `pi/4`); each about an ulp (worst measured 0.79 ulp
+/// for the sine, 0.8 for the cosine, in the tests). `f32` results: the short sine polynomial
+/// [`SIN_F32`] in both lanes of an [`F2`], on `x` and on `pi/2 - |x|` (`PIO2_HI - |x|`, exact
+/// above `pi/4` and rounded below, where the cosine is at least `0.7`, plus `PIO2_LO`):
+/// relative errors near `1e-10`.
+#[inline(always)]
+pub(crate) fn sin_cos_wide<T: Real>(x: f64) -> (f64, f64) {
+    let ax = x.abs();
+    if ax > SIN_RANGE || ax.is_nan() {
+        return sin_cos_library(x);
+    }
+    if is_f32::<T>() {
+        let [s, c] = sin_poly(F2::new(x, (PIO2_HI - ax) + PIO2_LO), &SIN_F32).to_array();
+        (s, c)
+    } else {
+        let (s, c, big) = sin_cos_parts::<f64, true>(x);
+        let sin = <f64 as Lanes>::select(big, c, s).copysign(x);
+        let cos = <f64 as Lanes>::select(big, s, c);
+        (sin, cos)
     }
 }
 
@@ -386,7 +721,7 @@ pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 fn sin_for_f32(x: f64) -> f64 {
     if x.abs() <= SIN_RANGE {
-        sin_poly(x, &SIN_F32)
+        sin_poly::<f64, 5>(x, &SIN_F32)
     } else {
         sin_library(x)
     }
@@ -652,6 +987,35 @@ mod tests {
     }
 
     #[test]
+    fn atan2_on_squares_within_an_ulp() {
+        // The interval chosen on the squares (operands whose squares stay normal): the same
+        // accuracy as the plain kernel, in both strengths.
+        let (mut w64, mut w32) = (0.0f64, 0.0f64);
+        for (y, x) in atan2_operands(samples()) {
+            let (y, x) = (y.abs(), x.abs());
+            let (y2, x2) = (y * y, x * x);
+            if !(y2 >= f64::MIN_POSITIVE && x2 >= f64::MIN_POSITIVE && y2 + x2 <= f64::MAX) {
+                continue;
+            }
+            let want = atan2_ref(y, x);
+            w64 = w64.max(ulps(atan2_sqrt_wide::<f64>(y, x, y2, x2), want, false));
+            let got = atan2_sqrt_wide::<f32>(y, x, y2, x2) as f32 as f64;
+            w32 = w32.max(ulps(got, want, true));
+            if y <= x {
+                let o = atan2_first_octant_wide::<f64>(y, x, y2, x2);
+                w64 = w64.max(ulps(o, want, false));
+            }
+        }
+        println!("atan2 on squares worst {w64} ulps (f64), {w32} (f32)");
+        assert!(w64 <= 1.4 && w32 <= 0.501, "{w64} {w32}");
+        assert!(atan2_sqrt_wide::<f64>(f64::NAN, 1.0, f64::NAN, 1.0).is_nan());
+        assert_eq!(
+            atan2_sqrt_wide::<f64>(1.0, 0.0, 1.0, 0.0),
+            core::f64::consts::FRAC_PI_2
+        );
+    }
+
+    #[test]
     fn atan2_f32_correctly_rounded_but_for_ties() {
         let w = worst_atan2(true);
         assert!(w <= 0.501, "atan2_f32 worst {w} ulps");
@@ -670,6 +1034,146 @@ mod tests {
         let w = worst_sin(true);
         assert!(w <= 0.501, "sin_f32 worst {w} ulps");
         println!("sin_f32 worst {w} ulps");
+    }
+
+    /// `cos(x)` for `|x| <= 1.6` in double-double: 24 Taylor terms.
+    fn cos_ref(x: f64) -> Dd {
+        let x2 = mul((x, 0.0), (x, 0.0));
+        let mut term = (1.0, 0.0);
+        let mut sum = term;
+        for j in 1..24 {
+            let f = ((2 * j - 1) * (2 * j)) as f64;
+            term = neg(div(mul(term, x2), (f, 0.0)));
+            sum = add(sum, term);
+        }
+        sum
+    }
+
+    /// The worst errors (ulps) of `sin_cos_wide` for `T`: `(sine, cosine)`, over `[0, 1.5708]`
+    /// with extra samples near both ends.
+    fn worst_sin_cos<T: Real>() -> (f64, f64) {
+        let mut g = Lcg(0x5c);
+        let f32_ulp = is_f32::<T>();
+        let (mut ws, mut wc) = (0.0f64, 0.0f64);
+        for k in 0..samples() {
+            let mut x = match k % 3 {
+                0 => g.unit() * SIN_RANGE,
+                1 => SIN_RANGE - (2.0f64).powf(-40.0 * g.unit()),
+                _ => (2.0f64).powf(-40.0 * g.unit()),
+            };
+            if k % 7 == 3 {
+                x = -x;
+            }
+            let (s, c) = sin_cos_wide::<T>(x);
+            let (s, c) = if f32_ulp {
+                (s as f32 as f64, c as f32 as f64)
+            } else {
+                (s, c)
+            };
+            let es = ulps(s, sin_ref(x), f32_ulp);
+            let ec = ulps(c, cos_ref(x), f32_ulp);
+            if es > ws || ec > wc {
+                println!("sin_cos({x:e}) = ({s:e}, {c:e}): {es}, {ec} ulps");
+            }
+            ws = ws.max(es);
+            wc = wc.max(ec);
+        }
+        (ws, wc)
+    }
+
+    #[test]
+    fn sin_cos_within_an_ulp() {
+        let (s, c) = worst_sin_cos::<f64>();
+        println!("sin_cos f64 worst {s}, {c} ulps");
+        assert!(s <= 0.8 && c <= 0.8, "sin_cos f64 worst {s}, {c} ulps");
+        let (s, c) = worst_sin_cos::<f32>();
+        println!("sin_cos for f32 worst {s}, {c} ulps");
+        assert!(s <= 0.501 && c <= 0.501, "sin_cos f32 worst {s}, {c} ulps");
+        // sin(x) / x and cos(x) for f32 results, by the polynomial without the division.
+        let mut g = Lcg(11);
+        let (mut ws, mut wc) = (0.0f64, 0.0f64);
+        for k in 0..samples() {
+            let x = if k % 2 == 0 {
+                g.unit() * SIN_RANGE
+            } else {
+                (2.0f64).powf(-40.0 * g.unit())
+            };
+            let (sinc, c) = sinc_cos_for_f32(x);
+            ws = ws.max(ulps((sinc * x) as f32 as f64, sin_ref(x), true));
+            wc = wc.max(ulps(c as f32 as f64, cos_ref(x), true));
+        }
+        println!("sinc_cos_for_f32 worst {ws}, {wc} ulps");
+        assert!(
+            ws <= 0.501 && wc <= 0.501,
+            "sinc_cos_for_f32 worst {ws}, {wc} ulps"
+        );
+        let (sinc, c) = sinc_cos_for_f32(0.0);
+        assert!(sinc == 1.0 && c as f32 == 1.0);
+        let (sinc, c) = sinc_cos_for_f32(3.0);
+        assert!(sinc == 3.0f64.sin() / 3.0 && c == 3.0f64.cos());
+        // The sine is the sine kernel's, bit for bit.
+        let mut g = Lcg(3);
+        for _ in 0..10_000 {
+            let x = (g.unit() - 0.5) * 2.0 * SIN_RANGE;
+            assert_eq!(sin_cos_wide::<f64>(x).0.to_bits(), sin_f64(x).to_bits());
+        }
+        // Beyond pi/2, infinities and NaN: the library.
+        for x in [2.0, -3.0, 1e300, f64::INFINITY, f64::NAN] {
+            let (s, c) = sin_cos_wide::<f64>(x);
+            let (ls, lc) = x.sin_cos();
+            assert!(
+                s.to_bits() == ls.to_bits() && c.to_bits() == lc.to_bits(),
+                "{x}"
+            );
+        }
+    }
+
+    #[test]
+    fn sorted_pair_as_the_comparisons() {
+        let vals = [0.0, -0.0, 1.0, 2.0, -1.0, 1e-300, f64::INFINITY, f64::NAN];
+        for a in vals {
+            for b in vals {
+                let want = [if b < a { b } else { a }, if b < a { a } else { b }];
+                let got = sorted_pair(a, b);
+                assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{a} {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn two_lanes_give_the_scalar_bits() {
+        // F2 (SSE2 on x86_64) against the scalar code, lane by lane, for both sine kernels,
+        // signed zeros and the ends of the range included.
+        let mut g = Lcg(17);
+        let mut xs: Vec<f64> = (0..20_000)
+            .map(|_| (g.unit() - 0.5) * 2.0 * SIN_RANGE)
+            .collect();
+        xs.extend([
+            0.0,
+            -0.0,
+            1e-300,
+            -5e-324,
+            SIN_RANGE,
+            -SIN_RANGE,
+            0.7853981633974483,
+        ]);
+        for p in xs.chunks(2) {
+            let (a, b) = (p[0], p[p.len() - 1]);
+            let two = sin_kernel_f64(F2::new(a, b)).to_array();
+            let one = [sin_kernel_f64::<f64>(a), sin_kernel_f64::<f64>(b)];
+            assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{a} {b}");
+            let two = sin2_wide::<f32>([a, b]);
+            let one = [
+                sin_poly::<f64, 5>(a, &SIN_F32),
+                sin_poly::<f64, 5>(b, &SIN_F32),
+            ];
+            assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{a} {b}");
+            let two = sin_poly(F2::new(a, b), &SIN_F32)
+                .abs()
+                .copysign(F2::new(-1.0, 1.0));
+            let one = [-sin_poly::<f64, 5>(a, &SIN_F32).abs(), one[1].abs()];
+            assert_eq!(two.to_array().map(f64::to_bits), one.map(f64::to_bits));
+        }
     }
 
     #[test]
@@ -735,7 +1239,7 @@ mod tests {
             if x == 0.0 && y == 0.0 {
                 continue;
             }
-            let a = atan2_poly::<8, true, false, false>(y, x, &bad);
+            let a = atan2_poly::<8, true, false, false, false>(y, x, (0.0, 0.0), &bad);
             worst = worst.max(ulps(a, atan2_ref(y, x), false));
         }
         assert!(worst > 1.4, "{worst}");
