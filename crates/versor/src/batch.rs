@@ -16,9 +16,9 @@
 //! default target and for the x86-64 microarchitecture levels v2 (SSE4.2), v3 (AVX2 and FMA)
 //! and v4 (AVX-512), and the best one the CPU supports is chosen at run time (the
 //! `multiversion` crate, `targets = "simd"`: it detects the features once and caches the
-//! choice; the feature-checked calls are the macro's, versor writes no `unsafe`). AVX2 holds eight `f32` or four `f64` lanes and AVX-512
-//! sixteen or eight, against SSE2's four and two: rotating 4096 points went from 2.4x to about
-//! 8x glam's loop in `f32` (`BENCHMARKS.md`). Rust never fuses a multiply and an add on its
+//! choice; the feature-checked calls are the macro's, versor writes no `unsafe`). AVX2 holds
+//! eight `f32` or four `f64` lanes and AVX-512 sixteen or eight, against SSE2's four and two:
+//! rotating 4096 points went from 2.4x to about 8x glam's loop in `f32` (`BENCHMARKS.md`). Rust never fuses a multiply and an add on its
 //! own, so every version computes the same operations in the same order and gives the same
 //! bits; the unit tests below compare them (the AVX2 one through a copy with only that
 //! clone, so that it runs on AVX-512 machines too). Without `std` there is no detection and
