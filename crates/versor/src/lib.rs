@@ -129,6 +129,7 @@ mod bezier;
 mod bspline;
 mod dual_quat;
 mod eigen;
+mod equilibrate;
 mod error;
 mod euler;
 mod integrate;

@@ -234,28 +234,94 @@ impl<T: Real> Mat3<T> {
     /// `det = a . (b x c)`; each element of the result is an element of the adjugate times
     /// `1 / det` (one division, then nine products).
     ///
+    /// Scale: when `det` or `1 / det` is not a normal number (elements so large or small that
+    /// their cubes overflow or underflow, such as `1e13 I` in `f32`), the inverse is computed
+    /// instead from the matrix with each column scaled by a power of two (column equilibration,
+    /// in `f64`), so every finite matrix whose inverse is representable gets it.
+    ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
-    /// determinant is zero or the result is not finite (so nearly singular matrices whose
-    /// inverse overflows are refused rather than returned as infinities).
+    /// matrix is singular to working precision (also after equilibration its determinant is
+    /// zero or subnormal) or its inverse overflows.
     ///
     /// See also [`transpose`](Self::transpose), the cheap inverse of a rotation.
+    ///
+    /// ```
+    /// use versor::{Error, Mat3, Vec3};
+    /// let m = Mat3::from_diagonal(Vec3::new(2.0, 4.0, 0.5f64));
+    /// assert_eq!(m.inverse(), Ok(Mat3::from_diagonal(Vec3::new(0.5, 0.25, 2.0))));
+    /// // det = 2^135 overflows f32, yet the inverse is representable:
+    /// let big = Mat3::from_diagonal(Vec3::splat(2f32.powi(45)));
+    /// assert_eq!(big.inverse(), Ok(Mat3::from_diagonal(Vec3::splat(2f32.powi(-45)))));
+    /// assert_eq!(Mat3::<f64>::ZERO.inverse(), Err(Error::Singular));
+    /// ```
     #[inline]
     pub fn inverse(&self) -> Result<Self, Error> {
-        // One test on the result covers every failure (made in the kernel): a zero determinant
-        // makes `1 / det` infinite, and a NaN or infinite element reaches some element of the
-        // adjugate, so either leaves a non-finite element in the inverse. Only then is the
+        // One quick test covers every failure (made in the kernel): a zero, subnormal or huge
+        // determinant is refused there, and a NaN or infinite element reaches some element of
+        // the adjugate, so it leaves a non-finite element in the inverse. Only then is the
         // cause looked for.
         let [a, b, c] = self.cols;
-        match T::mat3_inverse([a.to_array(), b.to_array(), c.to_array()]) {
-            Some([a, b, c]) => Ok(Self::from_cols(
-                Vec3::from_array(a),
-                Vec3::from_array(b),
-                Vec3::from_array(c),
-            )),
-            None if !self.is_finite() => Err(Error::NonFinite),
-            None => Err(Error::Singular),
+        let cols = [a.to_array(), b.to_array(), c.to_array()];
+        let inv = match T::mat3_inverse(cols) {
+            Some(inv) => inv,
+            // The nine elements as scalar arguments travel in registers, so the fast path
+            // stores nothing for this call (an array argument would be copied to memory on
+            // every call, which measured 1.3x slower).
+            None => {
+                let [[m00, m10, m20], [m01, m11, m21], [m02, m12, m22]] = cols;
+                Self::inverse_slow(m00, m10, m20, m01, m11, m21, m02, m12, m22)?
+            }
+        };
+        Ok(Self::from_col_arrays(inv))
+    }
+
+    /// [`inverse`](Self::inverse) when the direct kernel's quick test refused, off the fast
+    /// path: the cause for non-finite input; the direct result if the exact test accepts it;
+    /// else the equilibrated inverse in `f64` (see `equilibrate.rs`).
+    #[cold]
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    fn inverse_slow(
+        m00: T,
+        m10: T,
+        m20: T,
+        m01: T,
+        m11: T,
+        m21: T,
+        m02: T,
+        m12: T,
+        m22: T,
+    ) -> Result<[[T; 3]; 3], Error> {
+        let cols = [[m00, m10, m20], [m01, m11, m21], [m02, m12, m22]];
+        if !cols.iter().flatten().all(|x| x.is_finite()) {
+            return Err(Error::NonFinite);
         }
+        // The quick test's false alarm (finite elements whose sum overflows): the direct
+        // result stands.
+        if let Some(inv) = scalar_inverse_exact(cols) {
+            return Ok(inv);
+        }
+        let wide = cols.map(|c| c.map(T::to_f64));
+        let inv = crate::equilibrate::inverse(wide, scalar_inverse_exact::<f64>)
+            .ok_or(Error::Singular)?;
+        let inv = inv.map(|c| c.map(T::from_f64));
+        // An f32 result can overflow where the f64 one did not.
+        if inv.iter().flatten().all(|x| x.is_finite()) {
+            Ok(inv)
+        } else {
+            Err(Error::Singular)
+        }
+    }
+
+    /// A matrix from its columns as arrays.
+    #[inline]
+    fn from_col_arrays([a, b, c]: [[T; 3]; 3]) -> Self {
+        Self::from_cols(
+            Vec3::from_array(a),
+            Vec3::from_array(b),
+            Vec3::from_array(c),
+        )
     }
 
     /// Matrix times column vector `M v`.
@@ -378,15 +444,39 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
     }
 }
 
-/// The 3x3 inverse as the portable scalar kernel, on a matrix given as its columns; the
-/// default of the kernel hook of the sealed scalar trait (`real.rs`), taken by `f64` and by
-/// `f32` where there is no SSE2 kernel (`simd::mat3_inverse` performs the same operations).
+/// The 3x3 inverse of a matrix given as columns: the hook's default kernel, used for `f64` and
+/// for `f32` where there is no SSE2 kernel (`simd::mat3_inverse` performs the same operations).
 ///
 /// With columns `a, b, c`: rows `r0 = b x c`, `r1 = c x a`, `r2 = a x b` of the adjugate,
 /// `det = a . r0` (summed left to right), `s = 1 / det`, and element `(i, j)` of the result
-/// `r_i[j] * s`. `None` if an element of the result is not finite.
+/// `r_i[j] * s`. `Some` only when `det` is usable
+/// ([`det_is_usable`](crate::equilibrate::det_is_usable): not zero, subnormal, or so large that
+/// `1 / det` is) and the quick test finds every element finite; `None` otherwise, also when
+/// the quick test fails on finite elements (its sum overflowing), which
+/// [`scalar_inverse_exact`] then settles off the fast path.
 #[inline(always)]
 pub(crate) fn scalar_inverse<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
+    let (det, [u, v, w]) = adjugate_over_det(m);
+    // The quick test is the sum of the elements: finite when every element is (unless the sum
+    // overflows), never finite when one is not (an infinity or NaN propagates). It is grouped
+    // as the elements lie in memory, four (f32) or two (f64) to a register.
+    let (p0, p1, p2, p3) = (u[0] + v[1], u[1] + v[2], u[2] + w[0], v[0] + w[1]);
+    let quick = (((p0 + p2) + (p1 + p3)) + w[2]).is_finite();
+    (crate::equilibrate::det_is_usable(det) && quick).then_some([u, v, w])
+}
+
+/// [`scalar_inverse`] with the exact test: `Some` whenever `det` is usable and every element
+/// of the result is finite.
+#[inline]
+pub(crate) fn scalar_inverse_exact<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
+    let (det, inv) = adjugate_over_det(m);
+    (crate::equilibrate::det_is_usable(det) && inv.iter().flatten().all(|x| x.is_finite()))
+        .then_some(inv)
+}
+
+/// `(det, adj(M) / det)` for [`scalar_inverse`], the result as columns.
+#[inline(always)]
+fn adjugate_over_det<T: Real>(m: [[T; 3]; 3]) -> (T, [[T; 3]; 3]) {
     let (a, b, c) = (
         Vec3::from_array(m[0]),
         Vec3::from_array(m[1]),
@@ -395,21 +485,17 @@ pub(crate) fn scalar_inverse<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
     let r0 = b.cross(c);
     let r1 = c.cross(a);
     let r2 = a.cross(b);
-    let s = T::ONE / a.dot(r0);
+    let det = a.dot(r0);
+    let s = T::ONE / det;
     // The adjugate's rows scaled, written straight into columns of the result.
-    let [u, v, w] = [
-        [r0.x * s, r1.x * s, r2.x * s],
-        [r0.y * s, r1.y * s, r2.y * s],
-        [r0.z * s, r1.z * s, r2.z * s],
-    ];
-    // The quick test is the sum of the elements: finite when every element is (unless the sum
-    // overflows; then the exact test decides), never finite when one is not (an infinity or
-    // NaN propagates). It is grouped as the elements lie in memory, four (f32) or two (f64)
-    // to a register.
-    let (p0, p1, p2, p3) = (u[0] + v[1], u[1] + v[2], u[2] + w[0], v[0] + w[1]);
-    let quick = (((p0 + p2) + (p1 + p3)) + w[2]).is_finite();
-    let finite = |c: [T; 3]| c[0].is_finite() && c[1].is_finite() && c[2].is_finite();
-    (quick || (finite(u) && finite(v) && finite(w))).then_some([u, v, w])
+    (
+        det,
+        [
+            [r0.x * s, r1.x * s, r2.x * s],
+            [r0.y * s, r1.y * s, r2.y * s],
+            [r0.z * s, r1.z * s, r2.z * s],
+        ],
+    )
 }
 
 #[cfg(test)]
@@ -437,8 +523,12 @@ mod tests {
         let mut n = Mat3::<f64>::IDENTITY;
         n.cols[1].z = f64::NAN;
         assert_eq!(n.inverse(), Err(Error::NonFinite));
-        let tiny = Mat3::from_diagonal(Vec3::splat(1e-120f64));
-        assert_eq!(tiny.inverse(), Err(Error::Singular));
+        // det = 1e-360 underflows, but the inverse is representable (equilibrated path).
+        let tiny = Mat3::from_diagonal(Vec3::splat(2f64.powi(-400)));
+        assert_eq!(
+            tiny.inverse(),
+            Ok(Mat3::from_diagonal(Vec3::splat(2f64.powi(400))))
+        );
     }
 
     #[test]

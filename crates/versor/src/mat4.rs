@@ -235,32 +235,62 @@ impl<T: Real> Mat4<T> {
     /// x86_64 SSE2 kernels (`f32` four lanes, `f64` two lanes to a register) perform the same
     /// operations in the same order, so the result is bit-identical to the scalar one.
     ///
+    /// Scale: when `det` or `1 / det` is not a normal number (elements whose fourth powers
+    /// overflow or underflow, such as `1e10 I` in `f32`, whose `1 / det` would be zero), the inverse is computed instead from
+    /// the matrix with each column scaled by a power of two (column equilibration, in `f64`),
+    /// so every finite matrix whose inverse is representable gets it.
+    ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
-    /// determinant is zero or the inverse overflows.
+    /// matrix is singular to working precision (also after equilibration its determinant is
+    /// zero or subnormal) or the inverse overflows.
     ///
     /// See also [`Affine3::inverse`](crate::Affine3::inverse), the cheaper inverse of an affine
     /// transform.
+    ///
+    /// ```
+    /// use versor::{Mat4, Vec3};
+    /// // det = 2^135 overflows f32, yet the inverse is representable:
+    /// let big = Mat4::from_scale(Vec3::splat(2f32.powi(45)));
+    /// assert_eq!(big.inverse(), Ok(Mat4::from_scale(Vec3::splat(2f32.powi(-45)))));
+    /// ```
     #[inline]
     pub fn inverse(&self) -> Result<Self, Error> {
-        // One test on the result covers every failure (made inside the kernel): a zero
-        // determinant makes `1 / det` infinite, and a NaN or infinite element reaches some
-        // element of the adjugate, so either leaves a non-finite element in the inverse. Only
-        // then is the cause looked for.
-        match T::mat4_inverse(self.to_cols()) {
-            Some(inv) => Ok(Self::from_cols_arrays(inv)),
-            None => Err(self.inverse_error()),
-        }
+        // One quick test covers every failure (made inside the kernel): a zero, subnormal or
+        // huge determinant is refused there, and a NaN or infinite element reaches some
+        // element of the adjugate, so it leaves a non-finite element in the inverse. Only then
+        // is the cause looked for.
+        let cols = self.to_cols();
+        let inv = match T::mat4_inverse(cols) {
+            Some(inv) => inv,
+            None => Self::inverse_slow(cols)?,
+        };
+        Ok(Self::from_cols_arrays(inv))
     }
 
-    /// Why [`inverse`](Self::inverse) failed: non-finite input or else a singular matrix.
+    /// [`inverse`](Self::inverse) when the direct kernel's test refused, off the fast path:
+    /// the cause for non-finite input; the direct result if the exact test accepts it; else
+    /// the equilibrated inverse in `f64` (see `equilibrate.rs`).
     #[cold]
     #[inline(never)]
-    fn inverse_error(&self) -> Error {
-        if self.is_finite() {
-            Error::Singular
+    fn inverse_slow(cols: Cols4<T>) -> Result<Cols4<T>, Error> {
+        if !cols.iter().flatten().all(|x| x.is_finite()) {
+            return Err(Error::NonFinite);
+        }
+        // The quick test's false alarm (finite elements whose sum overflows): the direct
+        // result (the scalar kernel's, which the SSE2 kernels reproduce bit for bit) stands.
+        if let Some(inv) = scalar::inverse(cols) {
+            return Ok(inv);
+        }
+        let wide = cols.map(|c| c.map(T::to_f64));
+        let inv =
+            crate::equilibrate::inverse(wide, scalar::inverse::<f64>).ok_or(Error::Singular)?;
+        let inv = inv.map(|c| c.map(T::from_f64));
+        // An f32 result can overflow where the f64 one did not.
+        if inv.iter().flatten().all(|x| x.is_finite()) {
+            Ok(inv)
         } else {
-            Error::NonFinite
+            Err(Error::Singular)
         }
     }
 
@@ -409,7 +439,9 @@ pub(crate) mod scalar {
         det_from_minors(&s, &k)
     }
 
-    /// The inverse `adj(M) / det(M)` as columns, or `None` if an element of it is not finite.
+    /// The inverse `adj(M) / det(M)` as columns, or `None` if an element of it is not finite
+    /// or the determinant is not usable
+    /// ([`det_is_usable`](crate::equilibrate::det_is_usable)).
     #[inline(always)]
     pub(crate) fn inverse<T: Real>(m: Cols4<T>) -> Option<Cols4<T>> {
         let [a, b, c, d] = m;
@@ -455,7 +487,8 @@ pub(crate) mod scalar {
         let [u, v, w, x] = inv;
         let finite =
             |c: [T; 4]| c[0].is_finite() & c[1].is_finite() & c[2].is_finite() & c[3].is_finite();
-        (finite(u) & finite(v) & finite(w) & finite(x)).then_some(inv)
+        (crate::equilibrate::det_is_usable(det) && (finite(u) & finite(v) & finite(w) & finite(x)))
+            .then_some(inv)
     }
 }
 

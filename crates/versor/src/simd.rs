@@ -29,6 +29,8 @@ use safe_arch::{
     zeroed_m128d,
 };
 
+use crate::equilibrate::det_is_usable;
+
 /// The `shufps` immediate selecting lanes `[a[i0], a[i1], b[i2], b[i3]]` from `(a, b)`.
 const fn sel(i0: i32, i1: i32, i2: i32, i3: i32) -> i32 {
     i0 | (i1 << 2) | (i2 << 4) | (i3 << 6)
@@ -189,8 +191,9 @@ pub(crate) fn mat4_determinant(m: [[f32; 4]; 4]) -> f32 {
     get_f32_from_m128_s(det_from_minors(&minors(&load4(m))))
 }
 
-/// The inverse `adj(M) / det(M)` of a 4x4 matrix given as columns, or `None` if an element of
-/// the result is not finite (the single test `Mat4::inverse` documents).
+/// The inverse `adj(M) / det(M)` of a 4x4 matrix given as columns, or `None` if the
+/// determinant is not usable ([`det_is_usable`]) or the quick test ([`all_finite`]) fails;
+/// when `Some`, bit-identical to the scalar kernel.
 ///
 /// Column `j` of the adjugate holds, in lanes `0..4`, elements `j` of rows 0 to 3 of the
 /// scalar kernel's adjugate. With `X = [b_x, a_x, d_x, c_x]` (and `Y`, `Z`, `W` likewise, a
@@ -242,32 +245,26 @@ pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Option<[[f32; 4]; 4]> {
         term(x, m4, y, m2, w, m0, r_even),
         term(x, m3, y, m1, z, m0, r_odd),
     ];
-    if all_finite(&inv) {
+    if det_is_usable(det) && all_finite(&inv) {
         Some(store4(inv))
     } else {
         None
     }
 }
 
-/// Whether all sixteen lanes of four vectors are finite. Quick test first: the lanewise sum
-/// `t = (c0 + c1) + (c2 + c3)` is finite in every lane when every element is (unless a sum
-/// overflows), and never in a lane holding an infinity or NaN; `t - t` is then `0` in a finite
-/// lane and NaN otherwise. Only if that fails, the exact test: `c - c` for every column,
-/// summed, compared with zero.
+/// The quick finiteness test of four vectors: the lanewise sum `t = (c0 + c1) + (c2 + c3)` is
+/// finite in every lane when every element is (unless a sum overflows: a false alarm, which
+/// the caller's slow path settles with the scalar kernel's exact test), and never in a lane
+/// holding an infinity or NaN; `t - t` is then `0` in a finite lane and NaN otherwise.
 #[inline(always)]
 fn all_finite(c: &[m128; 4]) -> bool {
-    let zero_if_finite = |v: m128| sub_m128(v, v);
-    let all_zero = |v: m128| move_mask_m128(cmp_eq_mask_m128(v, zeroed_m128())) == 0b1111;
     let t = add_m128(add_m128(c[0], c[1]), add_m128(c[2], c[3]));
-    all_zero(zero_if_finite(t))
-        || all_zero(add_m128(
-            add_m128(zero_if_finite(c[0]), zero_if_finite(c[1])),
-            add_m128(zero_if_finite(c[2]), zero_if_finite(c[3])),
-        ))
+    move_mask_m128(cmp_eq_mask_m128(sub_m128(t, t), zeroed_m128())) == 0b1111
 }
 
-/// The 3x3 inverse of an `f32` matrix given as columns, or `None` if an element of it is
-/// not finite; the SSE2 form of `mat3::scalar_inverse`, bit-identical to it.
+/// The 3x3 inverse of an `f32` matrix given as columns, or `None` if the determinant is not
+/// usable ([`det_is_usable`]) or the quick test ([`all_finite3`]) fails; the SSE2 form of
+/// `mat3::scalar_inverse`, bit-identical to it when `Some`.
 ///
 /// Columns are loaded 16 bytes at a time (the fourth lane holds a neighbouring element and
 /// is ignored: the shuffles keep it in lane 3). The adjugate's rows are cross products,
@@ -293,11 +290,12 @@ pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
         add_m128_s(p, shuf!(p, p, [1, 1, 1, 1])),
         move_high_low_m128(p, p),
     );
-    let s = set_splat_m128(1.0 / get_f32_from_m128_s(det));
+    let det = get_f32_from_m128_s(det);
+    let s = set_splat_m128(1.0 / det);
     let (r0, r1, r2) = (mul_m128(r0, s), mul_m128(r1, s), mul_m128(r2, s));
     // The test looks at the scaled rows: the same nine elements in lanes 0 to 2, and in lane
     // 3 a value made from input elements (see `all_finite3`).
-    if all_finite3(&[r0, r1, r2]) {
+    if det_is_usable(det) && all_finite3(&[r0, r1, r2]) {
         let (r0, r1, r2) = (r0.to_array(), r1.to_array(), r2.to_array());
         Some([
             [r0[0], r1[0], r2[0]],
@@ -309,23 +307,14 @@ pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
     }
 }
 
-/// Whether lanes 0 to 2 of three vectors are all finite: [`all_finite`]'s quick test on all
-/// four lanes, then the exact test on lanes 0 to 2 only.
-///
-/// The quick test may also fail because of lane 3 (in [`mat3_inverse`] a product of input
-/// elements, which can overflow), and then the exact test decides; when it passes, lanes 0
-/// to 2 are finite. So the answer is exact whatever lane 3 holds.
+/// The quick finiteness test of lanes 0 to 2 of three vectors, as [`all_finite`]'s on all
+/// four lanes. It may also fail because of lane 3 (in [`mat3_inverse`] a product of input
+/// elements, which can overflow) or an overflowing sum: false alarms, which the caller's slow
+/// path settles with the scalar kernel's exact test. When it passes, lanes 0 to 2 are finite.
 #[inline(always)]
 fn all_finite3(c: &[m128; 3]) -> bool {
-    let zero_if_finite = |v: m128| sub_m128(v, v);
-    let zero_mask = |v: m128| move_mask_m128(cmp_eq_mask_m128(v, zeroed_m128()));
     let t = add_m128(add_m128(c[0], c[1]), c[2]);
-    zero_mask(zero_if_finite(t)) == 0b1111
-        || zero_mask(add_m128(
-            add_m128(zero_if_finite(c[0]), zero_if_finite(c[1])),
-            zero_if_finite(c[2]),
-        )) & 0b0111
-            == 0b0111
+    move_mask_m128(cmp_eq_mask_m128(sub_m128(t, t), zeroed_m128())) == 0b1111
 }
 
 /// A column of `f64` as two registers: `(x, y)` and `(z, w)`.
@@ -388,8 +377,8 @@ fn det_f64(ks: &[m128d; 6]) -> m128d {
     add_m128d_s(sub_m128d_s(ab, unpack_high_m128d(ab, ab)), c)
 }
 
-/// The inverse `adj(M) / det(M)` of an `f64` 4x4 matrix given as columns, or `None` if an
-/// element of it is not finite; the `f64` form of [`mat4_inverse`].
+/// The inverse `adj(M) / det(M)` of an `f64` 4x4 matrix given as columns, or `None` if the
+/// determinant is not usable or the quick test fails; the `f64` form of [`mat4_inverse`].
 ///
 /// Column `j` of the result is `[r0_j, r1_j]` and `[r2_j, r3_j]` (rows of the scalar kernel's
 /// adjugate): the first from `ba_p = (b_p, a_p)` and `kk_n = (k_n, k_n)`, the second from
@@ -431,16 +420,13 @@ pub(crate) fn mat4_inverse_f64(m: [[f64; 4]; 4]) -> Option<[[f64; 4]; 4]> {
     let v = [
         cols[0].0, cols[0].1, cols[1].0, cols[1].1, cols[2].0, cols[2].1, cols[3].0, cols[3].1,
     ];
-    // Quick test (see `all_finite`), then the exact one.
-    let zero_if_finite = |x: m128d| sub_m128d(x, x);
-    let all_zero = |x: m128d| move_mask_m128d(cmp_eq_mask_m128d(x, zeroed_m128d())) == 0b11;
-    let sum = |f: &dyn Fn(m128d) -> m128d| {
-        add_m128d(
-            add_m128d(add_m128d(f(v[0]), f(v[1])), add_m128d(f(v[2]), f(v[3]))),
-            add_m128d(add_m128d(f(v[4]), f(v[5])), add_m128d(f(v[6]), f(v[7]))),
-        )
-    };
-    if all_zero(zero_if_finite(sum(&|x| x))) || all_zero(sum(&zero_if_finite)) {
+    // The quick test (see `all_finite`).
+    let t = add_m128d(
+        add_m128d(add_m128d(v[0], v[1]), add_m128d(v[2], v[3])),
+        add_m128d(add_m128d(v[4], v[5]), add_m128d(v[6], v[7])),
+    );
+    let finite = move_mask_m128d(cmp_eq_mask_m128d(sub_m128d(t, t), zeroed_m128d())) == 0b11;
+    if det_is_usable(det) && finite {
         let out = |(lo, hi): Col2| {
             let (lo, hi) = (lo.to_array(), hi.to_array());
             [lo[0], lo[1], hi[0], hi[1]]
@@ -594,22 +580,29 @@ mod tests {
     #[test]
     fn mat4_determinant_and_inverse_are_bit_identical() {
         let mut r = Rng(0x94D0_49BB_1331_11EB);
-        let (mut some, mut none) = (0, 0);
+        let (mut some, mut none, mut alarms) = (0, 0, 0);
         for _ in 0..N {
             let m = r.mat();
             let (d, e) = (super::mat4_determinant(m), s::determinant(m));
             assert!(same(d, e), "{m:?}: {d} != {e}");
+            // The scalar kernel's test is exact; the SSE2 kernel's quick test may refuse a
+            // finite result (a false alarm, settled by `Mat4::inverse`'s slow path with the
+            // scalar kernel), but never accepts a result the exact test refuses.
             match (super::mat4_inverse(m), s::inverse(m)) {
                 (Some(v), Some(w)) => {
                     some += 1;
                     assert!(same16(v, w), "{m:?}: {v:?} != {w:?}");
                 }
                 (None, None) => none += 1,
+                (None, Some(_)) => alarms += 1,
                 (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
             }
         }
-        // Both outcomes were exercised often.
-        assert!(some > N / 4 && none > N / 10, "{some} {none}");
+        // Both outcomes were exercised often, and false alarms are rare.
+        assert!(
+            some > N / 4 && none > N / 10 && alarms < N / 50,
+            "{some} {none} {alarms}"
+        );
     }
 
     #[test]
@@ -622,42 +615,56 @@ mod tests {
                 .all(|(x, y)| same64(*x, *y))
         };
         let mut r = Rng(0xBF58_476D_1CE4_E5B9);
-        let (mut some, mut none) = (0, 0);
+        let (mut some, mut none, mut alarms) = (0, 0, 0);
         for _ in 0..N {
             let m = r.mat64();
+            // As for f32: false alarms allowed (and rare), false acceptances not.
             match (super::mat4_inverse_f64(m), s::inverse(m)) {
                 (Some(v), Some(w)) => {
                     some += 1;
                     assert!(same64x16(v, w), "{m:?}: {v:?} != {w:?}");
                 }
                 (None, None) => none += 1,
+                (None, Some(_)) => alarms += 1,
                 (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
             }
         }
-        assert!(some > N / 4 && none > N / 20, "{some} {none}");
+        assert!(
+            some > N / 4 && none > N / 20 && alarms < N / 50,
+            "{some} {none} {alarms}"
+        );
     }
 
     #[test]
     fn mat3_inverse_is_bit_identical() {
         let mut r = Rng(0x2545_F491_4F6C_DD1D);
-        let (mut some, mut none) = (0, 0);
+        let (mut some, mut none, mut alarms) = (0, 0, 0);
         for _ in 0..N {
             let m4 = r.mat();
             let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
-            match (super::mat3_inverse(m), crate::mat3::scalar_inverse(m)) {
-                (Some(v), Some(w)) => {
-                    some += 1;
-                    let ok = v
-                        .iter()
-                        .flatten()
-                        .zip(w.iter().flatten())
-                        .all(|(x, y)| same(*x, *y));
-                    assert!(ok, "{m:?}: {v:?} != {w:?}");
+            // Against the exact test: false alarms of the quick tests allowed (and rare),
+            // false acceptances not; the scalar kernel's quick test alike.
+            let exact = crate::mat3::scalar_inverse_exact(m);
+            for quick in [super::mat3_inverse(m), crate::mat3::scalar_inverse(m)] {
+                match (quick, exact) {
+                    (Some(v), Some(w)) => {
+                        some += 1;
+                        let ok = v
+                            .iter()
+                            .flatten()
+                            .zip(w.iter().flatten())
+                            .all(|(x, y)| same(*x, *y));
+                        assert!(ok, "{m:?}: {v:?} != {w:?}");
+                    }
+                    (None, None) => none += 1,
+                    (None, Some(_)) => alarms += 1,
+                    (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
                 }
-                (None, None) => none += 1,
-                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
             }
         }
-        assert!(some > N / 4 && none > N / 20, "{some} {none}");
+        assert!(
+            some > N / 2 && none > N / 10 && alarms < N / 25,
+            "{some} {none} {alarms}"
+        );
     }
 }

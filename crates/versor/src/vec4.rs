@@ -1,6 +1,6 @@
 //! [`Vec4`]: a homogeneous 4-vector.
 
-use core::ops::{Add, Index, Mul, Neg, Sub};
+use core::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
 
 use crate::{Error, Real, Vec3};
 
@@ -168,6 +168,23 @@ impl<T> Index<usize> for Vec4<T> {
             1 => &self.y,
             2 => &self.z,
             3 => &self.w,
+            _ => panic!("Vec4 index {i} out of range 0..4"),
+        }
+    }
+}
+
+impl<T> IndexMut<usize> for Vec4<T> {
+    /// Coordinate `i` (0 = x, 1 = y, 2 = z, 3 = w).
+    ///
+    /// # Panics
+    /// If `i > 3` (a programming error, not bad data).
+    #[inline]
+    fn index_mut(&mut self, i: usize) -> &mut T {
+        match i {
+            0 => &mut self.x,
+            1 => &mut self.y,
+            2 => &mut self.z,
+            3 => &mut self.w,
             _ => panic!("Vec4 index {i} out of range 0..4"),
         }
     }

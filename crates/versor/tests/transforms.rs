@@ -917,6 +917,117 @@ fn check_mat4_inverse<T: Real>(spec: AffSpec, persp: [f64; 4]) -> Check {
     Ok(())
 }
 
+/// Inverses of badly scaled matrices: a well-conditioned `M` with column `j` scaled by
+/// `2^k_j`, `k_j = common + spread_j`, far enough (`common` up to `+-60` in f32, `+-400` in
+/// f64) that the determinant overflows or underflows while the inverse is representable.
+/// `(M D)^-1 = D^-1 M^-1`: row `j` of the result times `2^k_j` (exact) must be `M^-1` to the
+/// tolerance of an inverse, times `2^(max spread - min spread)`. (The spread stays small: the
+/// direct kernel, taken whenever the determinant is usable, is accurate relative to the
+/// largest element of the inverse, not row by row, so columns of wildly different sizes whose
+/// determinant is fine can lose the small rows of the inverse; equilibration is only the
+/// fallback.)
+fn check_scaled_inverse<T: Real>(spec: AffSpec, common: i32, spread: [i32; 4]) -> Check {
+    let reach = if T::EPSILON.to_f64() > 1e-10 {
+        0.6
+    } else {
+        4.0
+    };
+    let common = (common as f64 * reach).round() as i32;
+    let k = spread.map(|d| common + d);
+    let p2 = |e: i32| t::<T>(2f64.powi(e));
+    let a = spec.build::<T>();
+    let m = a.linear;
+    let inv = m.inverse().unwrap();
+    let cond = inf_norm(&rows3(&m)) * inf_norm(&rows3(&inv));
+    let mut scaled = m;
+    for j in 0..3 {
+        scaled.cols[j] *= p2(k[j]);
+    }
+    let si = scaled.inverse().unwrap();
+    let mut back = si;
+    for c in back.cols.iter_mut() {
+        for j in 0..3 {
+            c[j] *= p2(k[j]);
+        }
+    }
+    let width = 2f64.powi(spread.iter().max().unwrap() - spread.iter().min().unwrap());
+    assert_close!(back, inv, tol::<T>(8.0) * cond * width, "{spec:?} {k:?}");
+
+    let m4 = a.to_mat4();
+    let inv4 = m4.inverse().unwrap();
+    let cond4 = inf_norm(&rows4(&m4)) * inf_norm(&rows4(&inv4));
+    let mut scaled4 = m4;
+    for j in 0..4 {
+        scaled4.cols[j] = scaled4.cols[j] * p2(k[j]);
+    }
+    let si4 = scaled4.inverse().unwrap();
+    let mut back4 = si4;
+    for c in back4.cols.iter_mut() {
+        for j in 0..4 {
+            c[j] *= p2(k[j]);
+        }
+    }
+    assert_close!(back4, inv4, tol::<T>(8.0) * cond4 * width, "{spec:?} {k:?}");
+    Ok(())
+}
+
+/// Uniform scales whose determinant overflows or underflows (the cases where the direct
+/// formula's `1 / det` was zero or infinite): the inverse is still the reciprocal scale.
+fn scaled_identity_examples<T: Real>() {
+    let (big, small) = if T::EPSILON.to_f64() > 1e-10 {
+        (1e10, 1e-12)
+    } else {
+        (1e80, 1e-90)
+    };
+    for s in [big, small, -big] {
+        let st = t::<T>(s);
+        let r = (T::ONE / st).to_f64();
+        let m3 = Mat3::from_diagonal(Vec3::splat(st));
+        assert_close!(
+            m3.inverse().unwrap(),
+            Mat3::from_diagonal(Vec3::splat(t::<T>(r))),
+            r.abs() * tol::<T>(1.0),
+            "{s}"
+        );
+        let m4 = Mat4::from_cols(
+            Vec4::new(st, T::ZERO, T::ZERO, T::ZERO),
+            Vec4::new(T::ZERO, st, T::ZERO, T::ZERO),
+            Vec4::new(T::ZERO, T::ZERO, st, T::ZERO),
+            Vec4::new(T::ZERO, T::ZERO, T::ZERO, st),
+        );
+        let i4 = m4.inverse().unwrap();
+        for j in 0..4 {
+            for i in 0..4 {
+                let want = if i == j { r } else { 0.0 };
+                assert_close!(i4.get(i, j).to_f64(), want, r.abs() * tol::<T>(1.0), "{s}");
+            }
+        }
+    }
+    // Columns of very different sizes: diag(2^a, 2^b, 2^b) with a determinant that overflows.
+    let (a, b) = if T::EPSILON.to_f64() > 1e-10 {
+        (60, 40)
+    } else {
+        (600, 300)
+    };
+    let d = Mat3::from_diagonal(Vec3::new(
+        t::<T>(2f64.powi(a)),
+        t(2f64.powi(b)),
+        t(2f64.powi(b)),
+    ));
+    let want = Mat3::from_diagonal(Vec3::new(
+        t::<T>(2f64.powi(-a)),
+        t(2f64.powi(-b)),
+        t(2f64.powi(-b)),
+    ));
+    assert_eq!(d.inverse(), Ok(want));
+    // Equilibration does not rescue a singular matrix or an inverse that overflows.
+    let mut sing = Mat3::from_diagonal(Vec3::splat(t::<T>(big)));
+    sing.cols[2] = sing.cols[0] + sing.cols[1];
+    assert_eq!(sing.inverse(), Err(Error::Singular));
+    let tiny = Mat3::from_diagonal(Vec3::new(T::ONE, T::ONE, T::MIN_POSITIVE * t(0.25)));
+    assert_eq!(tiny.inverse(), Err(Error::Singular));
+}
+
 /// Affine3::inverse is `[A^-1, -A^-1 t]` and undoes the transform.
 fn check_affine_inverse<T: Real>(spec: AffSpec, p: [f64; 3]) -> Check {
     let a = spec.build::<T>();
@@ -1060,14 +1171,25 @@ fn inverse_error_examples<T: Real>() {
     };
     assert_eq!(Mat3::from_shear(fold).inverse(), Err(Error::Singular));
     assert_eq!(Mat4::from_shear(fold).inverse(), Err(Error::Singular));
-    // A determinant that underflows to zero is refused, not turned into infinities.
+    // A determinant that underflows to zero is neither turned into infinities nor refused
+    // when the inverse is representable: the equilibrated path gives it (exactly here).
     let tiny = T::MIN_POSITIVE.sqrt();
     assert_eq!(
         Mat3::from_scale(Vec3::splat(tiny)).inverse(),
-        Err(Error::Singular)
+        Ok(Mat3::from_scale(Vec3::splat(T::ONE / tiny)))
     );
     assert_eq!(
         Mat4::from_scale(Vec3::splat(tiny)).inverse(),
+        Ok(Mat4::from_scale(Vec3::splat(T::ONE / tiny)))
+    );
+    // An inverse beyond the range is refused (1 / (MIN_POSITIVE / 4) overflows).
+    let tinier = T::MIN_POSITIVE * t(0.25);
+    assert_eq!(
+        Mat3::from_scale(Vec3::splat(tinier)).inverse(),
+        Err(Error::Singular)
+    );
+    assert_eq!(
+        Mat4::from_scale(Vec3::splat(tinier)).inverse(),
         Err(Error::Singular)
     );
     // Non-finite input.
@@ -1527,6 +1649,7 @@ both_precisions!(
     shear_xy_shears_y_into_x,
     perspective_fixed_example,
     inverse_error_examples,
+    scaled_identity_examples,
     decompose_examples,
     decompose_zero_z_scale_regressions,
     determinant_examples,
@@ -1560,6 +1683,11 @@ props! {
     ) => check_project_point;
     fn mat3_inverse(spec in aff_spec(), p in point(10.0)) => check_mat3_inverse;
     fn mat4_inverse(spec in aff_spec(), persp in persp_params()) => check_mat4_inverse;
+    fn scaled_inverse(
+        spec in aff_spec(),
+        common in -100i32..=100,
+        spread in prop::array::uniform4(-6i32..=6)
+    ) => check_scaled_inverse;
     fn affine_inverse(spec in aff_spec(), p in point(10.0)) => check_affine_inverse;
     fn rotation_inverse(rot in rot_spec(), theta in angle(), v in point(10.0))
         => check_rotation_inverse;

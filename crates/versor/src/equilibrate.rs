@@ -1,0 +1,104 @@
+//! Inverting badly scaled matrices: the fallback of [`Mat3::inverse`](crate::Mat3::inverse)
+//! and [`Mat4::inverse`](crate::Mat4::inverse) when the direct kernel cannot be trusted.
+//!
+//! The direct kernels form `adj(M) / det(M)`. Their intermediate products grow like the
+//! `n`-th power of the elements, so a matrix whose inverse is perfectly representable can
+//! still overflow or underflow the determinant: `1e10 I` in `f32` 4x4 has `det = 1e40`
+//! (beyond `f32::MAX`), and then `1 / det` is zero. The kernels therefore accept a result
+//! only when `|det|` is a normal number whose reciprocal is normal too
+//! ([`det_is_usable`]), and the public functions send every other finite matrix here.
+//!
+//! Method (column equilibration, e.g. Higham 2002, "Accuracy and Stability of Numerical
+//! Algorithms", 2nd ed., sec. 7.3): write `M = N S^-1` with `S = diag(s_j)` and each `s_j` a
+//! power of two chosen so that column `j` of `N = M S` has its largest element in `[1, 2)`.
+//! Scaling by a power of two is exact, and the elements of `N` are bounded, so its adjugate
+//! and determinant cannot overflow; `det(N)` underflows only when `N` is singular to working
+//! precision (its condition number beyond `1e300`). Then `M^-1 = S N^-1`: row `j` of `N^-1`
+//! times `s_j`, exact again unless the true inverse itself overflows or underflows. All of
+//! it runs in `f64`, also for `f32` matrices (converted exactly, the result rounded once).
+
+/// Whether `1 / det` can scale an adjugate without losing precision: `|det|` and `1 / |det|`
+/// both normal numbers (`MIN_POSITIVE <= |det| <= 1 / MIN_POSITIVE`). False for zero,
+/// subnormal, huge, infinite and NaN determinants.
+#[inline(always)]
+pub(crate) fn det_is_usable<T: crate::Real>(det: T) -> bool {
+    let a = det.abs();
+    a >= T::MIN_POSITIVE && a <= T::ONE / T::MIN_POSITIVE
+}
+
+/// `2^-e` for the binary exponent `e` of a positive finite `x` (`2^e <= x < 2^(e+1)`), with
+/// `e` clamped to `[-1022, 1022]` so that the scale and its reciprocal are normal numbers
+/// (`x` subnormal gets `2^1022`).
+#[inline]
+fn inverse_power_of_two(x: f64) -> f64 {
+    let biased = ((x.to_bits() >> 52) & 0x7ff) as i64;
+    // Biased exponent 0 is a subnormal x: the largest allowed scale.
+    let e = (biased - 1023).clamp(-1022, 1022);
+    f64::from_bits(((1023 - e) as u64) << 52)
+}
+
+/// The inverse of the finite `N x N` matrix with columns `cols`, by column equilibration and
+/// the direct `kernel` (see the module documentation), or `None` if the matrix is singular to
+/// working precision or its inverse overflows `f64`.
+#[cold]
+#[inline(never)]
+pub(crate) fn inverse<const N: usize>(
+    cols: [[f64; N]; N],
+    kernel: impl Fn([[f64; N]; N]) -> Option<[[f64; N]; N]>,
+) -> Option<[[f64; N]; N]> {
+    let mut scales = [0.0; N];
+    let mut n = cols;
+    for (col, s) in n.iter_mut().zip(scales.iter_mut()) {
+        let max = col.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if max == 0.0 {
+            // A zero column: singular.
+            return None;
+        }
+        *s = inverse_power_of_two(max);
+        for x in col.iter_mut() {
+            *x *= *s;
+        }
+    }
+    let mut inv = kernel(n)?;
+    // M^-1 = S N^-1: row j (element j of every column) times s_j.
+    for col in inv.iter_mut() {
+        for (x, s) in col.iter_mut().zip(scales) {
+            *x *= s;
+        }
+    }
+    inv.iter().flatten().all(|x| x.is_finite()).then_some(inv)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn powers_of_two() {
+        assert_eq!(inverse_power_of_two(1.0), 1.0);
+        assert_eq!(inverse_power_of_two(1.999), 1.0);
+        assert_eq!(inverse_power_of_two(2.0), 0.5);
+        assert_eq!(inverse_power_of_two(0.75), 2.0);
+        assert_eq!(inverse_power_of_two(1e300), 2f64.powi(-996));
+        assert_eq!(inverse_power_of_two(f64::MAX), 2f64.powi(-1022));
+        assert_eq!(inverse_power_of_two(f64::MIN_POSITIVE), 2f64.powi(1022));
+        assert_eq!(inverse_power_of_two(5e-324), 2f64.powi(1022));
+    }
+
+    #[test]
+    fn usable_determinants() {
+        assert!(det_is_usable(1.0f64));
+        assert!(det_is_usable(-f64::MIN_POSITIVE));
+        assert!(det_is_usable(1.0 / f64::MIN_POSITIVE));
+        assert!(!det_is_usable(0.0f64));
+        assert!(!det_is_usable(-0.0f64));
+        assert!(!det_is_usable(f64::MIN_POSITIVE / 2.0));
+        assert!(!det_is_usable(2.0 / f64::MIN_POSITIVE));
+        assert!(!det_is_usable(f64::INFINITY));
+        assert!(!det_is_usable(f64::NAN));
+        assert!(det_is_usable(1e37f32));
+        assert!(!det_is_usable(1e38f32));
+        assert!(!det_is_usable(1e-39f32));
+        assert!(!det_is_usable(f32::MAX));
+    }
+}
