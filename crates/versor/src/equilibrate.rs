@@ -26,6 +26,18 @@ pub(crate) fn det_is_usable<T: crate::Real>(det: T) -> bool {
     a >= T::MIN_POSITIVE && a <= T::ONE / T::MIN_POSITIVE
 }
 
+/// The determinant's term of the kernels' quick test, `4 (det + 1 / det)`: finite only when
+/// `|det|` and `1 / |det|` are both below `2^(emax - 1)` (`det` and `1 / det` have the same
+/// sign, so the sum is at least either), hence normal numbers, which is what
+/// [`det_is_usable`] asks; NaN or infinite for zero, subnormal, huge, infinite and NaN
+/// determinants. Added to the quick test's sum of the result's elements, one finiteness test
+/// then covers both (it refuses a little more than [`det_is_usable`] within a factor 4 of
+/// the limits; the slow path settles those).
+#[inline(always)]
+pub(crate) fn det_guard<T: crate::Real>(det: T, inv_det: T) -> T {
+    (det + inv_det) * T::from_f64(4.0)
+}
+
 /// `2^-e` for the binary exponent `e` of a positive finite `x` (`2^e <= x < 2^(e+1)`), with
 /// `e` clamped to `[-1022, 1022]` so that the scale and its reciprocal are normal numbers
 /// (`x` subnormal gets `2^1022`).
@@ -83,6 +95,33 @@ mod tests {
         assert_eq!(inverse_power_of_two(f64::MAX), 2f64.powi(-1022));
         assert_eq!(inverse_power_of_two(f64::MIN_POSITIVE), 2f64.powi(1022));
         assert_eq!(inverse_power_of_two(5e-324), 2f64.powi(1022));
+    }
+
+    #[test]
+    fn guard_is_finite_only_for_usable_determinants() {
+        let g = |d: f64| det_guard(d, 1.0 / d).is_finite();
+        for d in [1.0, -1.0, 1e300, -1e-300, 2f64.powi(1020), 2f64.powi(-1020)] {
+            assert!(g(d) && det_is_usable(d), "{d}");
+        }
+        for d in [
+            0.0,
+            -0.0,
+            1e-310,
+            2f64.powi(1022),
+            1e308,
+            f64::INFINITY,
+            f64::NAN,
+        ] {
+            assert!(!g(d), "{d}");
+        }
+        let g32 = |d: f32| det_guard(d, 1.0 / d).is_finite();
+        assert!(g32(1e37) && g32(-1e-37) && !g32(1e38) && !g32(1e-38) && !g32(0.0));
+        // Finite only where usable.
+        let mut x = 1e-320f64;
+        while x < 1e308 {
+            assert!(!g(x) || det_is_usable(x), "{x}");
+            x *= 1.37;
+        }
     }
 
     #[test]

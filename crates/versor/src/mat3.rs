@@ -265,13 +265,7 @@ impl<T: Real> Mat3<T> {
         let cols = [a.to_array(), b.to_array(), c.to_array()];
         let inv = match T::mat3_inverse(cols) {
             Some(inv) => inv,
-            // The nine elements as scalar arguments travel in registers, so the fast path
-            // stores nothing for this call (an array argument would be copied to memory on
-            // every call, which measured 1.3x slower).
-            None => {
-                let [[m00, m10, m20], [m01, m11, m21], [m02, m12, m22]] = cols;
-                Self::inverse_slow(m00, m10, m20, m01, m11, m21, m02, m12, m22)?
-            }
+            None => Self::inverse_slow(cols)?,
         };
         Ok(Self::from_col_arrays(inv))
     }
@@ -281,19 +275,7 @@ impl<T: Real> Mat3<T> {
     /// else the equilibrated inverse in `f64` (see `equilibrate.rs`).
     #[cold]
     #[inline(never)]
-    #[allow(clippy::too_many_arguments)]
-    fn inverse_slow(
-        m00: T,
-        m10: T,
-        m20: T,
-        m01: T,
-        m11: T,
-        m21: T,
-        m02: T,
-        m12: T,
-        m22: T,
-    ) -> Result<[[T; 3]; 3], Error> {
-        let cols = [[m00, m10, m20], [m01, m11, m21], [m02, m12, m22]];
+    fn inverse_slow(cols: [[T; 3]; 3]) -> Result<[[T; 3]; 3], Error> {
         if !cols.iter().flatten().all(|x| x.is_finite()) {
             return Err(Error::NonFinite);
         }
@@ -449,34 +431,35 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
 ///
 /// With columns `a, b, c`: rows `r0 = b x c`, `r1 = c x a`, `r2 = a x b` of the adjugate,
 /// `det = a . r0` (summed left to right), `s = 1 / det`, and element `(i, j)` of the result
-/// `r_i[j] * s`. `Some` only when `det` is usable
-/// ([`det_is_usable`](crate::equilibrate::det_is_usable): not zero, subnormal, or so large that
-/// `1 / det` is) and the quick test finds every element finite; `None` otherwise, also when
+/// `r_i[j] * s`. `Some` only when the quick test finds every element finite and `det` usable
+/// (not zero, subnormal, or so large that `1 / det` is: see
+/// [`det_guard`](crate::equilibrate::det_guard)); `None` otherwise, also when
 /// the quick test fails on finite elements (its sum overflowing), which
 /// [`scalar_inverse_exact`] then settles off the fast path.
 #[inline(always)]
 pub(crate) fn scalar_inverse<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
-    let (det, [u, v, w]) = adjugate_over_det(m);
+    let (det, s, [u, v, w]) = adjugate_over_det(m);
     // The quick test is the sum of the elements: finite when every element is (unless the sum
     // overflows), never finite when one is not (an infinity or NaN propagates). It is grouped
-    // as the elements lie in memory, four (f32) or two (f64) to a register.
+    // as the elements lie in memory, four (f32) or two (f64) to a register. The determinant's
+    // guard term joins the sum, so one test also refuses an unusable determinant.
     let (p0, p1, p2, p3) = (u[0] + v[1], u[1] + v[2], u[2] + w[0], v[0] + w[1]);
-    let quick = (((p0 + p2) + (p1 + p3)) + w[2]).is_finite();
-    (crate::equilibrate::det_is_usable(det) && quick).then_some([u, v, w])
+    let guard = crate::equilibrate::det_guard(det, s);
+    (((((p0 + p2) + (p1 + p3)) + w[2]) + guard).is_finite()).then_some([u, v, w])
 }
 
 /// [`scalar_inverse`] with the exact test: `Some` whenever `det` is usable and every element
 /// of the result is finite.
 #[inline]
 pub(crate) fn scalar_inverse_exact<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
-    let (det, inv) = adjugate_over_det(m);
+    let (det, _, inv) = adjugate_over_det(m);
     (crate::equilibrate::det_is_usable(det) && inv.iter().flatten().all(|x| x.is_finite()))
         .then_some(inv)
 }
 
-/// `(det, adj(M) / det)` for [`scalar_inverse`], the result as columns.
+/// `(det, 1 / det, adj(M) / det)` for [`scalar_inverse`], the result as columns.
 #[inline(always)]
-fn adjugate_over_det<T: Real>(m: [[T; 3]; 3]) -> (T, [[T; 3]; 3]) {
+fn adjugate_over_det<T: Real>(m: [[T; 3]; 3]) -> (T, T, [[T; 3]; 3]) {
     let (a, b, c) = (
         Vec3::from_array(m[0]),
         Vec3::from_array(m[1]),
@@ -490,6 +473,7 @@ fn adjugate_over_det<T: Real>(m: [[T; 3]; 3]) -> (T, [[T; 3]; 3]) {
     // The adjugate's rows scaled, written straight into columns of the result.
     (
         det,
+        s,
         [
             [r0.x * s, r1.x * s, r2.x * s],
             [r0.y * s, r1.y * s, r2.y * s],

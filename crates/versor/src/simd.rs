@@ -29,7 +29,7 @@ use safe_arch::{
     zeroed_m128d,
 };
 
-use crate::equilibrate::det_is_usable;
+use crate::equilibrate::det_guard;
 
 /// The `shufps` immediate selecting lanes `[a[i0], a[i1], b[i2], b[i3]]` from `(a, b)`.
 const fn sel(i0: i32, i1: i32, i2: i32, i3: i32) -> i32 {
@@ -192,7 +192,7 @@ pub(crate) fn mat4_determinant(m: [[f32; 4]; 4]) -> f32 {
 }
 
 /// The inverse `adj(M) / det(M)` of a 4x4 matrix given as columns, or `None` if the
-/// determinant is not usable ([`det_is_usable`]) or the quick test ([`all_finite`]) fails;
+/// quick test ([`all_finite`], with the determinant's guard) fails;
 /// when `Some`, bit-identical to the scalar kernel.
 ///
 /// Column `j` of the adjugate holds, in lanes `0..4`, elements `j` of rows 0 to 3 of the
@@ -230,7 +230,8 @@ pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Option<[[f32; 4]; 4]> {
     let y = move_high_low_m128(lo_dc, lo_ba);
     let z = move_low_high_m128(hi_ba, hi_dc);
     let w = move_high_low_m128(hi_dc, hi_ba);
-    let r = set_splat_m128(1.0 / det);
+    let inv_det = 1.0 / det;
+    let r = set_splat_m128(inv_det);
     let r_even = bitxor_m128(r, signs(false, true, false, true));
     let r_odd = bitxor_m128(r, signs(true, false, true, false));
     let term = |p: m128, mp: m128, q: m128, mq: m128, t: m128, mt: m128, s: m128| {
@@ -245,25 +246,27 @@ pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Option<[[f32; 4]; 4]> {
         term(x, m4, y, m2, w, m0, r_even),
         term(x, m3, y, m1, z, m0, r_odd),
     ];
-    if det_is_usable(det) && all_finite(&inv) {
+    if all_finite(&inv, det_guard(det, inv_det)) {
         Some(store4(inv))
     } else {
         None
     }
 }
 
-/// The quick finiteness test of four vectors: the lanewise sum `t = (c0 + c1) + (c2 + c3)` is
-/// finite in every lane when every element is (unless a sum overflows: a false alarm, which
-/// the caller's slow path settles with the scalar kernel's exact test), and never in a lane
-/// holding an infinity or NaN; `t - t` is then `0` in a finite lane and NaN otherwise.
+/// The quick test of four vectors and a scalar `g` (the determinant's guard, [`det_guard`]):
+/// the lanewise sum `t = ((c0 + c1) + (c2 + c3)) + g` is finite in every lane when every
+/// element and `g` are (unless a sum overflows: a false alarm, which the caller's slow path
+/// settles with the scalar kernel's exact test), and never in a lane holding an infinity or
+/// NaN; `t - t` is then `0` in a finite lane and NaN otherwise.
 #[inline(always)]
-fn all_finite(c: &[m128; 4]) -> bool {
+fn all_finite(c: &[m128; 4], g: f32) -> bool {
     let t = add_m128(add_m128(c[0], c[1]), add_m128(c[2], c[3]));
+    let t = add_m128(t, set_splat_m128(g));
     move_mask_m128(cmp_eq_mask_m128(sub_m128(t, t), zeroed_m128())) == 0b1111
 }
 
-/// The 3x3 inverse of an `f32` matrix given as columns, or `None` if the determinant is not
-/// usable ([`det_is_usable`]) or the quick test ([`all_finite3`]) fails; the SSE2 form of
+/// The 3x3 inverse of an `f32` matrix given as columns, or `None` if the quick test
+/// ([`all_finite3`], with the determinant's guard) fails; the SSE2 form of
 /// `mat3::scalar_inverse`, bit-identical to it when `Some`.
 ///
 /// Columns are loaded 16 bytes at a time (the fourth lane holds a neighbouring element and
@@ -291,11 +294,12 @@ pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
         move_high_low_m128(p, p),
     );
     let det = get_f32_from_m128_s(det);
-    let s = set_splat_m128(1.0 / det);
+    let inv_det = 1.0 / det;
+    let s = set_splat_m128(inv_det);
     let (r0, r1, r2) = (mul_m128(r0, s), mul_m128(r1, s), mul_m128(r2, s));
     // The test looks at the scaled rows: the same nine elements in lanes 0 to 2, and in lane
     // 3 a value made from input elements (see `all_finite3`).
-    if det_is_usable(det) && all_finite3(&[r0, r1, r2]) {
+    if all_finite3(&[r0, r1, r2], det_guard(det, inv_det)) {
         let (r0, r1, r2) = (r0.to_array(), r1.to_array(), r2.to_array());
         Some([
             [r0[0], r1[0], r2[0]],
@@ -307,13 +311,13 @@ pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
     }
 }
 
-/// The quick finiteness test of lanes 0 to 2 of three vectors, as [`all_finite`]'s on all
-/// four lanes. It may also fail because of lane 3 (in [`mat3_inverse`] a product of input
+/// The quick test of lanes 0 to 2 of three vectors and the guard `g`, as [`all_finite`]'s on
+/// all four lanes. It may also fail because of lane 3 (in [`mat3_inverse`] a product of input
 /// elements, which can overflow) or an overflowing sum: false alarms, which the caller's slow
 /// path settles with the scalar kernel's exact test. When it passes, lanes 0 to 2 are finite.
 #[inline(always)]
-fn all_finite3(c: &[m128; 3]) -> bool {
-    let t = add_m128(add_m128(c[0], c[1]), c[2]);
+fn all_finite3(c: &[m128; 3], g: f32) -> bool {
+    let t = add_m128(add_m128(add_m128(c[0], c[1]), c[2]), set_splat_m128(g));
     move_mask_m128(cmp_eq_mask_m128(sub_m128(t, t), zeroed_m128())) == 0b1111
 }
 
@@ -394,7 +398,8 @@ pub(crate) fn mat4_inverse_f64(m: [[f64; 4]; 4]) -> Option<[[f64; 4]; 4]> {
     let (ba, dc) = (pairs(b, a), pairs(d, c));
     let kk = |n: usize| unpack_low_m128d(ks[n], ks[n]);
     let ss = |n: usize| unpack_high_m128d(ks[n], ks[n]);
-    let r = set_splat_m128d(1.0 / det);
+    let inv_det = 1.0 / det;
+    let r = set_splat_m128d(inv_det);
     let r_even = bitxor_m128d(r, m128d::from_array([0.0, -0.0]));
     let r_odd = bitxor_m128d(r, m128d::from_array([-0.0, 0.0]));
     // ((e[p] m[u] - e[q] m[v]) + e[t] m[w]) * sign
@@ -420,13 +425,13 @@ pub(crate) fn mat4_inverse_f64(m: [[f64; 4]; 4]) -> Option<[[f64; 4]; 4]> {
     let v = [
         cols[0].0, cols[0].1, cols[1].0, cols[1].1, cols[2].0, cols[2].1, cols[3].0, cols[3].1,
     ];
-    // The quick test (see `all_finite`).
+    // The quick test (see `all_finite`), with the determinant's guard.
     let t = add_m128d(
         add_m128d(add_m128d(v[0], v[1]), add_m128d(v[2], v[3])),
         add_m128d(add_m128d(v[4], v[5]), add_m128d(v[6], v[7])),
     );
-    let finite = move_mask_m128d(cmp_eq_mask_m128d(sub_m128d(t, t), zeroed_m128d())) == 0b11;
-    if det_is_usable(det) && finite {
+    let t = add_m128d(t, set_splat_m128d(det_guard(det, inv_det)));
+    if move_mask_m128d(cmp_eq_mask_m128d(sub_m128d(t, t), zeroed_m128d())) == 0b11 {
         let out = |(lo, hi): Col2| {
             let (lo, hi) = (lo.to_array(), hi.to_array());
             [lo[0], lo[1], hi[0], hi[1]]
