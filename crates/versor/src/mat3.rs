@@ -261,39 +261,10 @@ impl<T: Real> Mat3<T> {
         // determinant is refused there, and a NaN or infinite element reaches some element of
         // the adjugate, so it leaves a non-finite element in the inverse. Only then is the
         // cause looked for.
+        // The hook runs the kernel and, only when its test refuses, `inverse_slow`.
         let [a, b, c] = self.cols;
-        let cols = [a.to_array(), b.to_array(), c.to_array()];
-        let inv = match T::mat3_inverse(cols) {
-            Some(inv) => inv,
-            None => Self::inverse_slow(cols)?,
-        };
+        let inv = T::mat3_inverse([a.to_array(), b.to_array(), c.to_array()])?;
         Ok(Self::from_col_arrays(inv))
-    }
-
-    /// [`inverse`](Self::inverse) when the direct kernel's quick test refused, off the fast
-    /// path: the cause for non-finite input; the direct result if the exact test accepts it;
-    /// else the equilibrated inverse in `f64` (see `equilibrate.rs`).
-    #[cold]
-    #[inline(never)]
-    fn inverse_slow(cols: [[T; 3]; 3]) -> Result<[[T; 3]; 3], Error> {
-        if !cols.iter().flatten().all(|x| x.is_finite()) {
-            return Err(Error::NonFinite);
-        }
-        // The quick test's false alarm (finite elements whose sum overflows): the direct
-        // result stands.
-        if let Some(inv) = scalar_inverse_exact(cols) {
-            return Ok(inv);
-        }
-        let wide = cols.map(|c| c.map(T::to_f64));
-        let inv = crate::equilibrate::inverse(wide, scalar_inverse_exact::<f64>)
-            .ok_or(Error::Singular)?;
-        let inv = inv.map(|c| c.map(T::from_f64));
-        // An f32 result can overflow where the f64 one did not.
-        if inv.iter().flatten().all(|x| x.is_finite()) {
-            Ok(inv)
-        } else {
-            Err(Error::Singular)
-        }
     }
 
     /// A matrix from its columns as arrays.
@@ -423,6 +394,33 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
     #[inline]
     fn index(&self, (i, j): (usize, usize)) -> &T {
         &self.cols[j][i]
+    }
+}
+
+/// [`Mat3::inverse`] when the direct kernel's quick test refused, off the fast path: the cause
+/// for non-finite input; the direct result if the exact test accepts it (a false alarm of the
+/// quick test: finite elements whose sum overflows); else the equilibrated inverse in `f64`
+/// (see `equilibrate.rs`), or [`Error::Singular`].
+#[cold]
+#[inline(never)]
+pub(crate) fn inverse_slow<T: Real>(cols: [[T; 3]; 3]) -> Result<[[T; 3]; 3], Error> {
+    if !cols.iter().flatten().all(|x| x.is_finite()) {
+        return Err(Error::NonFinite);
+    }
+    // The quick test's false alarm (finite elements whose sum overflows): the direct
+    // result stands.
+    if let Some(inv) = scalar_inverse_exact(cols) {
+        return Ok(inv);
+    }
+    let wide = cols.map(|c| c.map(T::to_f64));
+    let inv =
+        crate::equilibrate::inverse(wide, scalar_inverse_exact::<f64>).ok_or(Error::Singular)?;
+    let inv = inv.map(|c| c.map(T::from_f64));
+    // An f32 result can overflow where the f64 one did not.
+    if inv.iter().flatten().all(|x| x.is_finite()) {
+        Ok(inv)
+    } else {
+        Err(Error::Singular)
     }
 }
 

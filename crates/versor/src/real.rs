@@ -80,13 +80,17 @@ pub(crate) mod sealed {
         {
             mat4::inverse(m)
         }
-        /// The 3x3 inverse, `None` if an element of it is not finite (`Mat3::inverse`).
+        /// The 3x3 inverse (`Mat3::inverse`): the kernel, and where its quick test refuses,
+        /// the slow path `mat3::inverse_slow` (its errors, or the equilibrated inverse).
         #[inline(always)]
-        fn mat3_inverse(m: [[Self; 3]; 3]) -> Option<[[Self; 3]; 3]>
+        fn mat3_inverse(m: [[Self; 3]; 3]) -> Result<[[Self; 3]; 3], crate::Error>
         where
             Self: Real,
         {
-            crate::mat3::scalar_inverse(m)
+            match crate::mat3::scalar_inverse(m) {
+                Some(inv) => Ok(inv),
+                None => crate::mat3::inverse_slow(m),
+            }
         }
     }
 
@@ -124,7 +128,7 @@ pub(crate) mod sealed {
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
-        fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
+        fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
             crate::simd::mat3_inverse(m)
         }
     }

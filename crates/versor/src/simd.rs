@@ -265,23 +265,58 @@ fn all_finite(c: &[m128; 4], g: f32) -> bool {
     move_mask_m128(cmp_eq_mask_m128(sub_m128(t, t), zeroed_m128())) == 0b1111
 }
 
-/// The 3x3 inverse of an `f32` matrix given as columns, or `None` if the quick test
-/// ([`all_finite3`], with the determinant's guard) fails; the SSE2 form of
+/// The 3x3 kernel on a matrix given as columns (loaded by [`load3`]): [`mat3_inverse_regs`].
+#[cfg(test)]
+#[inline(always)]
+pub(crate) fn mat3_inverse_quick(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
+    let [a, b, c] = load3(m);
+    mat3_inverse_regs(a, b, c)
+}
+
+/// [`Mat3::inverse`](crate::Mat3::inverse) for `f32`: [`mat3_inverse_quick`], and where its
+/// test refuses, the slow path with the columns as loaded. They are passed as registers to a
+/// cold function, which spills them only on that path (an array argument made the fast path
+/// store the matrix on every call).
+#[inline(always)]
+pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+    let [a, b, c] = load3(m);
+    match mat3_inverse_regs(a, b, c) {
+        Some(inv) => Ok(inv),
+        None => mat3_inverse_cold(a, b, c),
+    }
+}
+
+/// The slow path of [`mat3_inverse`]: the columns back from the loaded registers (see
+/// [`load3`]), then `mat3::inverse_slow`.
+#[cold]
+#[inline(never)]
+fn mat3_inverse_cold(a: m128, b: m128, c: m128) -> Result<[[f32; 3]; 3], crate::Error> {
+    let (a, b, c) = (a.to_array(), b.to_array(), c.to_array());
+    crate::mat3::inverse_slow([[a[0], a[1], a[2]], [b[0], b[1], b[2]], [c[0], c[1], c[2]]])
+}
+
+/// The columns of a 3x3 `f32` matrix in lanes 0 to 2 of three registers, with whole 16-byte
+/// loads: the fourth lane holds a neighbouring element (`b_x`, `c_x`, `b_z`).
+#[inline(always)]
+fn load3(m: [[f32; 3]; 3]) -> [m128; 3] {
+    let a = m128::from_array([m[0][0], m[0][1], m[0][2], m[1][0]]);
+    let b = m128::from_array([m[1][0], m[1][1], m[1][2], m[2][0]]);
+    let c = m128::from_array([m[1][2], m[2][0], m[2][1], m[2][2]]);
+    [a, b, shuf!(c, c, [1, 2, 3, 0])]
+}
+
+/// The 3x3 inverse of an `f32` matrix given as its columns loaded by [`load3`], or `None` if
+/// the quick test ([`all_finite3`], with the determinant's guard) fails; the SSE2 form of
 /// `mat3::scalar_inverse`, bit-identical to it when `Some`.
 ///
-/// Columns are loaded 16 bytes at a time (the fourth lane holds a neighbouring element and
-/// is ignored: the shuffles keep it in lane 3). The adjugate's rows are cross products,
+/// The fourth lane of each column holds a neighbouring element and is ignored (the shuffles
+/// keep it in lane 3). The adjugate's rows are cross products,
 /// `u x v = u_yzx v_zxy - u_zxy v_yzx` (six shuffles for all three), `det = (a_x r0_x +
 /// a_y r0_y) + a_z r0_z` as in the scalar code, and the scaled rows are transposed into
 /// columns by five shuffles; each column's fourth lane then repeats one of its real elements,
 /// so the finiteness test ([`all_finite3`]) can look at all lanes.
 #[inline(always)]
-pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
-    // Whole 16-byte loads: the fourth lane holds a neighbouring element (b_x, c_x, b_z).
-    let a = m128::from_array([m[0][0], m[0][1], m[0][2], m[1][0]]);
-    let b = m128::from_array([m[1][0], m[1][1], m[1][2], m[2][0]]);
-    let c = m128::from_array([m[1][2], m[2][0], m[2][1], m[2][2]]);
-    let c = shuf!(c, c, [1, 2, 3, 0]);
+fn mat3_inverse_regs(a: m128, b: m128, c: m128) -> Option<[[f32; 3]; 3]> {
     let yzx = |v: m128| shuf!(v, v, [1, 2, 0, 3]);
     let zxy = |v: m128| shuf!(v, v, [2, 0, 1, 3]);
     let (a1, a2, b1, b2, c1, c2) = (yzx(a), zxy(a), yzx(b), zxy(b), yzx(c), zxy(c));
@@ -650,7 +685,7 @@ mod tests {
             // Against the exact test: false alarms of the quick tests allowed (and rare),
             // false acceptances not; the scalar kernel's quick test alike.
             let exact = crate::mat3::scalar_inverse_exact(m);
-            for quick in [super::mat3_inverse(m), crate::mat3::scalar_inverse(m)] {
+            for quick in [super::mat3_inverse_quick(m), crate::mat3::scalar_inverse(m)] {
                 match (quick, exact) {
                     (Some(v), Some(w)) => {
                         some += 1;
