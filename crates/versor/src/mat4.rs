@@ -260,38 +260,8 @@ impl<T: Real> Mat4<T> {
         // huge determinant is refused there, and a NaN or infinite element reaches some
         // element of the adjugate, so it leaves a non-finite element in the inverse. Only then
         // is the cause looked for.
-        let cols = self.to_cols();
-        let inv = match T::mat4_inverse(cols) {
-            Some(inv) => inv,
-            None => Self::inverse_slow(cols)?,
-        };
-        Ok(Self::from_cols_arrays(inv))
-    }
-
-    /// [`inverse`](Self::inverse) when the direct kernel's test refused, off the fast path:
-    /// the cause for non-finite input; the direct result if the exact test accepts it; else
-    /// the equilibrated inverse in `f64` (see `equilibrate.rs`).
-    #[cold]
-    #[inline(never)]
-    fn inverse_slow(cols: Cols4<T>) -> Result<Cols4<T>, Error> {
-        if !cols.iter().flatten().all(|x| x.is_finite()) {
-            return Err(Error::NonFinite);
-        }
-        // The quick test's false alarm (finite elements whose sum overflows): the direct
-        // result (the scalar kernel's, which the SSE2 kernels reproduce bit for bit) stands.
-        if let Some(inv) = scalar::inverse(cols) {
-            return Ok(inv);
-        }
-        let wide = cols.map(|c| c.map(T::to_f64));
-        let inv =
-            crate::equilibrate::inverse(wide, scalar::inverse::<f64>).ok_or(Error::Singular)?;
-        let inv = inv.map(|c| c.map(T::from_f64));
-        // An f32 result can overflow where the f64 one did not.
-        if inv.iter().flatten().all(|x| x.is_finite()) {
-            Ok(inv)
-        } else {
-            Err(Error::Singular)
-        }
+        // The hook runs the kernel and, only when its test refuses, `inverse_slow`.
+        Ok(Self::from_cols_arrays(T::mat4_inverse(self.to_cols())?))
     }
 
     /// Matrix times homogeneous vector `M v = c0 v_x + c1 v_y + c2 v_z + c3 v_w`, summed left
@@ -489,6 +459,31 @@ pub(crate) mod scalar {
             |c: [T; 4]| c[0].is_finite() & c[1].is_finite() & c[2].is_finite() & c[3].is_finite();
         (crate::equilibrate::det_is_usable(det) && (finite(u) & finite(v) & finite(w) & finite(x)))
             .then_some(inv)
+    }
+}
+
+/// [`Mat4::inverse`] when the direct kernel's test refused, off the fast path:
+/// the cause for non-finite input; the direct result if the exact test accepts it; else
+/// the equilibrated inverse in `f64` (see `equilibrate.rs`).
+#[cold]
+#[inline(never)]
+pub(crate) fn inverse_slow<T: Real>(cols: Cols4<T>) -> Result<Cols4<T>, Error> {
+    if !cols.iter().flatten().all(|x| x.is_finite()) {
+        return Err(Error::NonFinite);
+    }
+    // The quick test's false alarm (finite elements whose sum overflows): the direct
+    // result (the scalar kernel's, which the SSE2 kernels reproduce bit for bit) stands.
+    if let Some(inv) = scalar::inverse(cols) {
+        return Ok(inv);
+    }
+    let wide = cols.map(|c| c.map(T::to_f64));
+    let inv = crate::equilibrate::inverse(wide, scalar::inverse::<f64>).ok_or(Error::Singular)?;
+    let inv = inv.map(|c| c.map(T::from_f64));
+    // An f32 result can overflow where the f64 one did not.
+    if inv.iter().flatten().all(|x| x.is_finite()) {
+        Ok(inv)
+    } else {
+        Err(Error::Singular)
     }
 }
 

@@ -72,13 +72,17 @@ pub(crate) mod sealed {
         {
             mat4::determinant(m)
         }
-        /// The inverse, `None` if an element of it is not finite (`Mat4::inverse`).
+        /// The 4x4 inverse (`Mat4::inverse`): the kernel, and where its test refuses, the
+        /// slow path `mat4::inverse_slow` (its errors, or the equilibrated inverse).
         #[inline(always)]
-        fn mat4_inverse(m: Cols4<Self>) -> Option<Cols4<Self>>
+        fn mat4_inverse(m: Cols4<Self>) -> Result<Cols4<Self>, crate::Error>
         where
             Self: Real,
         {
-            mat4::inverse(m)
+            match mat4::inverse(m) {
+                Some(inv) => Ok(inv),
+                None => crate::mat4::inverse_slow(m),
+            }
         }
         /// The 3x3 inverse (`Mat3::inverse`): the kernel, and where its quick test refuses,
         /// the slow path `mat3::inverse_slow` (its errors, or the equilibrated inverse).
@@ -123,7 +127,7 @@ pub(crate) mod sealed {
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
-        fn mat4_inverse(m: Cols4<f32>) -> Option<Cols4<f32>> {
+        fn mat4_inverse(m: Cols4<f32>) -> Result<Cols4<f32>, crate::Error> {
             crate::simd::mat4_inverse(m)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
@@ -139,8 +143,11 @@ pub(crate) mod sealed {
     impl Sealed for f64 {
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
-        fn mat4_inverse(m: Cols4<f64>) -> Option<Cols4<f64>> {
-            crate::simd::mat4_inverse_f64(m)
+        fn mat4_inverse(m: Cols4<f64>) -> Result<Cols4<f64>, crate::Error> {
+            match crate::simd::mat4_inverse_f64(m) {
+                Some(inv) => Ok(inv),
+                None => crate::mat4::inverse_slow(m),
+            }
         }
     }
 }

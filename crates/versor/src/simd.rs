@@ -191,6 +191,32 @@ pub(crate) fn mat4_determinant(m: [[f32; 4]; 4]) -> f32 {
     get_f32_from_m128_s(det_from_minors(&minors(&load4(m))))
 }
 
+/// The 4x4 kernel on a matrix given as columns: [`mat4_inverse_regs`].
+#[cfg(test)]
+#[inline(always)]
+pub(crate) fn mat4_inverse_quick(m: [[f32; 4]; 4]) -> Option<[[f32; 4]; 4]> {
+    mat4_inverse_regs(load4(m))
+}
+
+/// [`Mat4::inverse`](crate::Mat4::inverse) for `f32`: [`mat4_inverse_quick`], and where its
+/// test refuses, the slow path, with the columns passed as the loaded registers to a cold
+/// function (as in [`mat3_inverse`]).
+#[inline(always)]
+pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    let cols = load4(m);
+    match mat4_inverse_regs(cols) {
+        Some(inv) => Ok(inv),
+        None => mat4_inverse_cold(cols[0], cols[1], cols[2], cols[3]),
+    }
+}
+
+/// The slow path of [`mat4_inverse`]: `mat4::inverse_slow` on the columns.
+#[cold]
+#[inline(never)]
+fn mat4_inverse_cold(a: m128, b: m128, c: m128, d: m128) -> Result<[[f32; 4]; 4], crate::Error> {
+    crate::mat4::inverse_slow([a.to_array(), b.to_array(), c.to_array(), d.to_array()])
+}
+
 /// The inverse `adj(M) / det(M)` of a 4x4 matrix given as columns, or `None` if the
 /// quick test ([`all_finite`], with the determinant's guard) fails;
 /// when `Some`, bit-identical to the scalar kernel.
@@ -210,8 +236,7 @@ pub(crate) fn mat4_determinant(m: [[f32; 4]; 4]) -> f32 {
 /// signs of the cofactors are carried by `-r`): bit-identical to it. The finiteness test is
 /// [`all_finite`].
 #[inline(always)]
-pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Option<[[f32; 4]; 4]> {
-    let cols = load4(m);
+fn mat4_inverse_regs(cols: [m128; 4]) -> Option<[[f32; 4]; 4]> {
     let [a, b, c, d] = cols;
     let u = minors(&cols);
     let det = get_f32_from_m128_s(det_from_minors(&u));
@@ -628,7 +653,7 @@ mod tests {
             // The scalar kernel's test is exact; the SSE2 kernel's quick test may refuse a
             // finite result (a false alarm, settled by `Mat4::inverse`'s slow path with the
             // scalar kernel), but never accepts a result the exact test refuses.
-            match (super::mat4_inverse(m), s::inverse(m)) {
+            match (super::mat4_inverse_quick(m), s::inverse(m)) {
                 (Some(v), Some(w)) => {
                     some += 1;
                     assert!(same16(v, w), "{m:?}: {v:?} != {w:?}");
