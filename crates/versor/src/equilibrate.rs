@@ -81,6 +81,36 @@ pub(crate) fn inverse<const N: usize>(
     inv.iter().flatten().all(|x| x.is_finite()).then_some(inv)
 }
 
+/// The slow path of the `N x N` inverses, taken only when the direct kernel's quick test
+/// refused: [`Error::NonFinite`](crate::Error::NonFinite) for non-finite input; the direct
+/// result if `exact` (the kernel with the exact finiteness test) accepts it, for the quick
+/// test's false alarms (finite elements whose sum overflows); else the equilibrated inverse
+/// ([`inverse`], in `f64` with `exact64`) rounded to `T`, or
+/// [`Error::Singular`](crate::Error::Singular) if that fails or overflows `T`.
+#[cold]
+#[inline(never)]
+pub(crate) fn slow_inverse<T: crate::Real, const N: usize>(
+    cols: [[T; N]; N],
+    exact: impl Fn([[T; N]; N]) -> Option<[[T; N]; N]>,
+    exact64: impl Fn([[f64; N]; N]) -> Option<[[f64; N]; N]>,
+) -> Result<[[T; N]; N], crate::Error> {
+    use crate::Error;
+    if !cols.iter().flatten().all(|x| x.is_finite()) {
+        return Err(Error::NonFinite);
+    }
+    if let Some(inv) = exact(cols) {
+        return Ok(inv);
+    }
+    let inv = inverse(cols.map(|c| c.map(T::to_f64)), exact64).ok_or(Error::Singular)?;
+    let inv = inv.map(|c| c.map(T::from_f64));
+    // An f32 result can overflow where the f64 one did not.
+    if inv.iter().flatten().all(|x| x.is_finite()) {
+        Ok(inv)
+    } else {
+        Err(Error::Singular)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -397,31 +397,11 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
     }
 }
 
-/// [`Mat3::inverse`] when the direct kernel's quick test refused, off the fast path: the cause
-/// for non-finite input; the direct result if the exact test accepts it (a false alarm of the
-/// quick test: finite elements whose sum overflows); else the equilibrated inverse in `f64`
-/// (see `equilibrate.rs`), or [`Error::Singular`].
-#[cold]
-#[inline(never)]
+/// [`Mat3::inverse`] when the direct kernel's quick test refused, off the fast path: see
+/// [`slow_inverse`](crate::equilibrate::slow_inverse) (with this size's exact kernel).
+#[inline]
 pub(crate) fn inverse_slow<T: Real>(cols: [[T; 3]; 3]) -> Result<[[T; 3]; 3], Error> {
-    if !cols.iter().flatten().all(|x| x.is_finite()) {
-        return Err(Error::NonFinite);
-    }
-    // The quick test's false alarm (finite elements whose sum overflows): the direct
-    // result stands.
-    if let Some(inv) = scalar_inverse_exact(cols) {
-        return Ok(inv);
-    }
-    let wide = cols.map(|c| c.map(T::to_f64));
-    let inv =
-        crate::equilibrate::inverse(wide, scalar_inverse_exact::<f64>).ok_or(Error::Singular)?;
-    let inv = inv.map(|c| c.map(T::from_f64));
-    // An f32 result can overflow where the f64 one did not.
-    if inv.iter().flatten().all(|x| x.is_finite()) {
-        Ok(inv)
-    } else {
-        Err(Error::Singular)
-    }
+    crate::equilibrate::slow_inverse(cols, scalar_inverse_exact, scalar_inverse_exact::<f64>)
 }
 
 /// The 3x3 inverse of a matrix given as columns: the hook's default kernel, used for `f64` and

@@ -462,29 +462,11 @@ pub(crate) mod scalar {
     }
 }
 
-/// [`Mat4::inverse`] when the direct kernel's test refused, off the fast path:
-/// the cause for non-finite input; the direct result if the exact test accepts it; else
-/// the equilibrated inverse in `f64` (see `equilibrate.rs`).
-#[cold]
-#[inline(never)]
+/// [`Mat4::inverse`] when the direct kernel's quick test refused, off the fast path: see
+/// [`slow_inverse`](crate::equilibrate::slow_inverse) (with this size's exact kernel).
+#[inline]
 pub(crate) fn inverse_slow<T: Real>(cols: Cols4<T>) -> Result<Cols4<T>, Error> {
-    if !cols.iter().flatten().all(|x| x.is_finite()) {
-        return Err(Error::NonFinite);
-    }
-    // The quick test's false alarm (finite elements whose sum overflows): the direct
-    // result (the scalar kernel's, which the SSE2 kernels reproduce bit for bit) stands.
-    if let Some(inv) = scalar::inverse(cols) {
-        return Ok(inv);
-    }
-    let wide = cols.map(|c| c.map(T::to_f64));
-    let inv = crate::equilibrate::inverse(wide, scalar::inverse::<f64>).ok_or(Error::Singular)?;
-    let inv = inv.map(|c| c.map(T::from_f64));
-    // An f32 result can overflow where the f64 one did not.
-    if inv.iter().flatten().all(|x| x.is_finite()) {
-        Ok(inv)
-    } else {
-        Err(Error::Singular)
-    }
+    crate::equilibrate::slow_inverse(cols, scalar::inverse, scalar::inverse::<f64>)
 }
 
 #[cfg(test)]
