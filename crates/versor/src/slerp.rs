@@ -33,7 +33,39 @@ impl<T: Real> Quat<T> {
     /// let mid = a.slerp(b, 0.5);
     /// assert!(mid.eq_rotation(Quat::from_rotation_z(core::f64::consts::FRAC_PI_4), 1e-15));
     /// ```
+    #[inline]
     pub fn slerp(self, other: Self, t: T) -> Self {
+        // The fast path for the usual case, 0 < t < 1 and chords whose squares neither
+        // vanish, overflow nor are NaN: every special case is decided by these two
+        // predictable tests (the first on t, which is available early), which establish the
+        // domains of the unchecked kernels. Everything else (identical or antipodal inputs,
+        // the endpoints, extrapolation, non-finite or badly scaled input) goes to the general
+        // code, out of line. Both compute the same values in the same order.
+        let (a64, b64, t64) = (wide(self), wide(other), t.to_f64());
+        let [d2, m2] = chord_squares(a64, b64);
+        let [n2, x2] = trig::sorted_pair(d2, m2);
+        let usual = t > T::ZERO && t < T::ONE && n2 >= f64::MIN_POSITIVE && x2 <= 0.5 * f64::MAX;
+        if !usual {
+            return self.slerp_general(other, t);
+        }
+        // The end chosen (b or -b), negated off the critical path.
+        let b64 = negate_if_less(b64, m2, d2);
+        let (n, x) = (n2.sqrt(), x2.sqrt());
+        // 1 / sin(phi) = 2 / (|a - b'| |a + b'|), while the atan2 runs.
+        let inv_s = 2.0 / (n * x);
+        // n2 >= MIN_POSITIVE and x2 <= MAX / 2 put sqrt(x2) within [TINY, HUGE], and n <= x.
+        let half = trig::atan2_first_octant_unchecked::<T>(n, x, n2, x2);
+        // 0 < t < 1 and half <= pi/4 (to within its rounding) put both in [0, 1.5708].
+        let [sa, sb] =
+            trig::sin2_first_quadrant_wide::<T>([(2.0 - 2.0 * t64) * half, (2.0 * t64) * half]);
+        narrow(combine::<T>(a64, b64, sa, sb, inv_s))
+    }
+
+    /// [`slerp`](Self::slerp)'s general code (every input), out of line so that the fast path
+    /// stays small enough to be inlined.
+    #[cold]
+    #[inline(never)]
+    fn slerp_general(self, other: Self, t: T) -> Self {
         self.slerp_arc(other, t, true)
     }
 
@@ -107,16 +139,8 @@ impl<T: Real> Quat<T> {
     /// (random for random inputs) off the critical path.
     #[inline]
     fn slerp_arc(self, b: Self, t: T, shortest: bool) -> Self {
-        let wide = |q: Self| Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
         let (a64, b64, t64) = (wide(self), wide(b), t.to_f64());
-        let (diff, sum) = (a64 - b64, a64 + b64);
-        let (d2, m2) = if trig::is_f32::<T>() {
-            (diff.length_squared(), sum.length_squared())
-        } else {
-            // Summed pairwise (two adds deep instead of three): measured faster in f64.
-            let sq = |q: Quat<f64>| (q.x * q.x + q.y * q.y) + (q.z * q.z + q.w * q.w);
-            (sq(diff), sq(sum))
-        };
+        let [d2, m2] = chord_squares(a64, b64);
         let flip = shortest && m2 < d2;
         // Chords from self to the chosen end (b or -b) and to its opposite: the smaller and
         // the larger square (`trig::sorted_pair`: minpd / maxpd, without the detour of the flag
@@ -132,6 +156,7 @@ impl<T: Real> Quat<T> {
             // f32 operands cannot overflow or underflow these squares in f64.
             (d2.sqrt(), m2.sqrt(), d2, m2)
         } else {
+            let (diff, sum) = (a64 - b64, a64 + b64);
             let (d, m) = if flip {
                 (sum.length(), diff.length())
             } else {
@@ -154,24 +179,103 @@ impl<T: Real> Quat<T> {
             return if flip { -b } else { b };
         }
         let (sa, sb, inv_s) = arc_weights::<T>([d, m, d2, m2], t64, shortest);
-        let r = if trig::is_f32::<T>() {
-            // f32: the weights, then the sum (scaling the quaternions first measured no
-            // faster here and costs instructions).
-            let (wa, wb) = (sa * inv_s, sb * inv_s);
-            let wb = f64::from_bits(wb.to_bits() ^ ((flip as u64) << 63));
-            a64 * wa + b64 * wb
-        } else {
-            // f64: 1 / sin(phi) (with the sign of b's weight) goes on the quaternions while
-            // the sines are evaluated, so only a multiplication and an add follow them.
-            let inv_b = f64::from_bits(inv_s.to_bits() ^ ((flip as u64) << 63));
-            (a64 * inv_s) * sa + (b64 * inv_b) * sb
+        let b64 = if flip { -b64 } else { b64 };
+        narrow(combine::<T>(a64, b64, sa, sb, inv_s))
+    }
+}
+
+/// `q` converted to `f64` (exactly).
+#[inline(always)]
+fn wide<T: Real>(q: Quat<T>) -> Quat<f64> {
+    Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64())
+}
+
+/// `q` rounded to `T` (once, for `f32`; the identity for `f64`).
+#[inline(always)]
+fn narrow<T: Real>(q: Quat<f64>) -> Quat<T> {
+    Quat::new(
+        T::from_f64(q.x),
+        T::from_f64(q.y),
+        T::from_f64(q.z),
+        T::from_f64(q.w),
+    )
+}
+
+/// The squared chords `[|a - b|^2, |a + b|^2]`, each summed pairwise as
+/// `(x^2 + y^2) + (z^2 + w^2)` (two adds deep instead of three; the order `slerp` has always
+/// used in `f64`, so its `f64` results are unchanged bit for bit).
+/// On x86_64 in SSE2 lanes, `(x, y)` and `(z, w)` of a quaternion in one register each: two
+/// `subpd`, two `addpd`, four `mulpd`, then the pairs transposed (`[dx^2, sx^2] + [dy^2,
+/// sy^2]`, the same for `z`, `w`) and added, ending with both squares in one register, as
+/// [`trig::sorted_pair`] and the square roots take them (the compiler's lane-by-lane code
+/// took about 40 instructions); elsewhere the same operations on scalars.
+#[inline(always)]
+fn chord_squares(a: Quat<f64>, b: Quat<f64>) -> [f64; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use safe_arch::{
+            add_m128d, m128d, mul_m128d, sub_m128d, unpack_high_m128d, unpack_low_m128d,
         };
-        Quat::new(
-            T::from_f64(r.x),
-            T::from_f64(r.y),
-            T::from_f64(r.z),
-            T::from_f64(r.w),
-        )
+        let lo = |q: Quat<f64>| m128d::from_array([q.x, q.y]);
+        let hi = |q: Quat<f64>| m128d::from_array([q.z, q.w]);
+        let (dl, dh) = (sub_m128d(lo(a), lo(b)), sub_m128d(hi(a), hi(b)));
+        let (sl, sh) = (add_m128d(lo(a), lo(b)), add_m128d(hi(a), hi(b)));
+        let (dl, dh, sl, sh) = (
+            mul_m128d(dl, dl),
+            mul_m128d(dh, dh),
+            mul_m128d(sl, sl),
+            mul_m128d(sh, sh),
+        );
+        // [dx^2 + dy^2, sx^2 + sy^2] and [dz^2 + dw^2, sz^2 + sw^2].
+        let l = add_m128d(unpack_low_m128d(dl, sl), unpack_high_m128d(dl, sl));
+        let h = add_m128d(unpack_low_m128d(dh, sh), unpack_high_m128d(dh, sh));
+        add_m128d(l, h).to_array()
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        let sq = |q: Quat<f64>| (q.x * q.x + q.y * q.y) + (q.z * q.z + q.w * q.w);
+        [sq(a - b), sq(a + b)]
+    }
+}
+
+/// `-b` if `m2 < d2`, else `b`: slerp's choice of the end of the shorter arc from the squared
+/// chords `d2 = |a - b|^2`, `m2 = |a + b|^2` (see `slerp_arc`). On x86_64 by a lane mask
+/// (`cmpltsd`, `andpd` with the sign bit, two `xorpd`) instead of a flag in an integer
+/// register, off the critical path: it is ready long before the weights.
+#[inline(always)]
+fn negate_if_less(b: Quat<f64>, m2: f64, d2: f64) -> Quat<f64> {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use safe_arch::{bitand_m128d, bitxor_m128d, cmp_lt_mask_m128d, m128d, set_splat_m128d};
+        let mask = bitand_m128d(
+            cmp_lt_mask_m128d(set_splat_m128d(m2), set_splat_m128d(d2)),
+            set_splat_m128d(-0.0),
+        );
+        let [x, y] = bitxor_m128d(m128d::from_array([b.x, b.y]), mask).to_array();
+        let [z, w] = bitxor_m128d(m128d::from_array([b.z, b.w]), mask).to_array();
+        Quat::new(x, y, z, w)
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        if m2 < d2 {
+            -b
+        } else {
+            b
+        }
+    }
+}
+
+/// `a sin_a / sin(phi) + b sin_b / sin(phi)` from the sines and `inv_s = 1 / sin(phi)`, in the
+/// order that measured fastest for each precision. `f32`: the weights, then the sum (scaling
+/// the quaternions first measured no faster here and costs instructions). `f64`: `1 / sin(phi)`
+/// goes on the quaternions while the sines are evaluated, so only a multiplication and an add
+/// follow them.
+#[inline(always)]
+fn combine<T: Real>(a: Quat<f64>, b: Quat<f64>, sa: f64, sb: f64, inv_s: f64) -> Quat<f64> {
+    if trig::is_f32::<T>() {
+        a * (sa * inv_s) + b * (sb * inv_s)
+    } else {
+        (a * inv_s) * sa + (b * inv_s) * sb
     }
 }
 
@@ -203,6 +307,7 @@ fn arc_weights<T: Real>(chords: [f64; 4], t: f64, d_le_m: bool) -> (f64, f64, f6
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
     use crate::Vec3;
 
@@ -291,6 +396,118 @@ mod tests {
         // eps (f32: the rounding of the result, half an f32 ulp of components below 1).
         assert!(worst64 <= 2.5, "f64 {worst64} eps");
         assert!(worst32 <= 0.3, "f32 {worst32} eps");
+    }
+
+    /// A pseudo-random generator of numbers in [-1, 1) (an LCG, as above).
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    fn bits64(q: Quat<f64>) -> [u64; 4] {
+        [q.x, q.y, q.z, q.w].map(f64::to_bits)
+    }
+
+    fn bits32(q: Quat<f32>) -> [u32; 4] {
+        [q.x, q.y, q.z, q.w].map(f32::to_bits)
+    }
+
+    /// `slerp`'s fast path (packed chords, the unchecked kernels) gives the bits of the
+    /// general code (`slerp_arc`, the checked kernels) wherever it is taken, in both
+    /// precisions: random, close, nearly antipodal and badly scaled pairs, `t` in (0, 1).
+    #[test]
+    fn fast_path_matches_general_code() {
+        let mut next = uniform(5);
+        let n = |q: Quat<f64>| Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
+        for k in 0..40000 {
+            let mut rand = || Quat::new(next(), next(), next(), next());
+            let a = rand().normalize();
+            let r = rand();
+            let e = 1e-9f64.powf(r.x.abs());
+            let b = match k % 5 {
+                0 | 1 => r.normalize(),
+                2 => (a + rand() * e).normalize(),
+                3 => (-a + rand() * e).normalize(),
+                // Far from unit: the fast path's bounds on the squares (and f64 beyond them).
+                _ => r * [1e-160, 1e-150, 1e150, 1e160][k / 5 % 4],
+            };
+            let a = if k % 5 == 4 { a * 1e-3 } else { a };
+            let t = (next() + 1.0) / 2.0;
+            assert_eq!(
+                bits64(a.slerp(b, t)),
+                bits64(a.slerp_general(b, t)),
+                "{a:?} {b:?} {t}"
+            );
+            let (a32, b32, t32) = (n(a), n(b), t as f32);
+            assert_eq!(
+                bits32(a32.slerp(b32, t32)),
+                bits32(a32.slerp_general(b32, t32)),
+                "{a32:?} {b32:?} {t32}"
+            );
+        }
+    }
+
+    /// The unchecked kernels of the fast path give the bits of the checked ones on their
+    /// domains (`0 <= y <= x`, `x` within [TINY, HUGE]; sine arguments in [0, 1.5708]).
+    #[test]
+    fn unchecked_kernels_match_the_checked_ones() {
+        let mut next = uniform(17);
+        for k in 0..100000 {
+            let x = 10f64.powf(40.0 * next());
+            let y = x * if k % 3 == 0 {
+                10f64.powf(-20.0 * next().abs())
+            } else {
+                next().abs()
+            };
+            let (y2, x2) = (y * y, x * x);
+            assert_eq!(
+                trig::atan2_first_octant_unchecked::<f64>(y, x, y2, x2).to_bits(),
+                trig::atan2_first_octant_wide::<f64>(y, x, y2, x2).to_bits()
+            );
+            assert_eq!(
+                trig::atan2_first_octant_unchecked::<f32>(y, x, y2, x2).to_bits(),
+                trig::atan2_first_octant_wide::<f32>(y, x, y2, x2).to_bits()
+            );
+            // The sines' range, 1.5708 (pi/2 rounded up a little).
+            let top = 15708.0 / 10000.0;
+            let s = [next().abs() * top, next().abs() * top];
+            let s = if k == 0 { [0.0, top] } else { s };
+            assert_eq!(
+                trig::sin2_first_quadrant_wide::<f64>(s).map(f64::to_bits),
+                trig::sin2_wide::<f64>(s).map(f64::to_bits)
+            );
+            assert_eq!(
+                trig::sin2_first_quadrant_wide::<f32>(s).map(f64::to_bits),
+                trig::sin2_wide::<f32>(s).map(f64::to_bits)
+            );
+        }
+    }
+
+    /// The SSE2 chords are the scalar pairwise sums, bit for bit; the sign choice negates
+    /// exactly when `m2 < d2` (not for a NaN).
+    #[test]
+    fn chords_and_the_sign_choice() {
+        let mut next = uniform(23);
+        let sq = |q: Quat<f64>| (q.x * q.x + q.y * q.y) + (q.z * q.z + q.w * q.w);
+        for _ in 0..10000 {
+            let a = Quat::new(next(), next(), next(), next()) * 1e3f64.powf(next());
+            let b = Quat::new(next(), next(), next(), next());
+            let [d2, m2] = chord_squares(a, b);
+            assert_eq!(d2.to_bits(), sq(a - b).to_bits());
+            assert_eq!(m2.to_bits(), sq(a + b).to_bits());
+            let want = if m2 < d2 { -b } else { b };
+            assert_eq!(bits64(negate_if_less(b, m2, d2)), bits64(want));
+        }
+        let b = Quat::new(1.0, -2.0, 0.0, -0.0);
+        assert_eq!(bits64(negate_if_less(b, 1.0, 2.0)), bits64(-b));
+        assert_eq!(bits64(negate_if_less(b, 2.0, 2.0)), bits64(b));
+        assert_eq!(bits64(negate_if_less(b, f64::NAN, 2.0)), bits64(b));
+        assert_eq!(bits64(negate_if_less(b, 1.0, f64::NAN)), bits64(b));
     }
 
     #[test]

@@ -662,6 +662,66 @@ pub(crate) fn sin2_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     }
 }
 
+/// [`atan2_first_octant_wide`] without the fallback test, for callers that have established
+/// `TINY <= x <= HUGE` and `0 <= y <= x` ([`TINY`], [`HUGE`]; slerp's chords, checked once on
+/// their squares together with slerp's other special cases): the same operations on the same
+/// values, so the same results (`atan(y / x)` in [0, pi/4], about an ulp in `f64`, relative
+/// errors near `1e-10` for `f32`; see `atan2_poly`), minus the range comparisons and the
+/// branch on the critical path. Outside that domain the result is unspecified (but no UB).
+#[inline(always)]
+pub(crate) fn atan2_first_octant_unchecked<T: Real>(y: f64, x: f64, y2: f64, x2: f64) -> f64 {
+    /// `atan2_poly`'s first-octant, squares-decided branch: `n = y`, `d = x`.
+    #[inline(always)]
+    fn kernel<const N: usize, const EXACT: bool>(
+        n: f64,
+        d: f64,
+        (n2, d2): (f64, f64),
+        q: &[f64; N],
+    ) -> f64 {
+        let i =
+            (n2 > T2[0] * d2) as usize + (n2 > T2[1] * d2) as usize + (n2 > T2[2] * d2) as usize;
+        let c = C[i];
+        let u = (n - c * d) / (d + c * n);
+        let z = u * u;
+        let p = (u * z) * poly::<f64, N>(z, q);
+        if EXACT {
+            // Dekker's fast two-sum of K_hi + u, as in `atan2_poly`.
+            let kh = K_HI[i];
+            let h = kh + u;
+            let e = (kh - h) + u;
+            h + ((e + K_LO[i]) + p)
+        } else {
+            K_HI[i] + (u + p)
+        }
+    }
+    if is_f32::<T>() {
+        kernel::<4, false>(y, x, (y2, x2), &ATAN_F32)
+    } else {
+        kernel::<8, true>(y, x, (y2, x2), &ATAN_F64)
+    }
+}
+
+/// [`sin2_wide`] for arguments the caller knows to be in `[0, 1.5708]` (`+0` included; slerp's
+/// `(1 - t) phi` and `t phi` for `0 < t < 1`, checked once on `t`): the same polynomials on the
+/// same values, so the same results (about an ulp in `f64`, relative errors near `1e-10` for
+/// `f32`), without the range test (and its branch) on the critical path and without the
+/// sign handling, which is the identity on non-negative arguments (`sin_poly`'s `copysign`
+/// only fixes `-0`). Outside that range the result is unspecified (but no UB).
+#[inline(always)]
+pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
+    if is_f32::<T>() {
+        x.map(|x| {
+            let z = x * x;
+            x + x * (z * poly::<f64, 5>(z, &SIN_F32))
+        })
+    } else {
+        x.map(|x| {
+            let (s, c, big) = sin_cos_parts::<f64, false>(x);
+            <f64 as Lanes>::select(big, c, s)
+        })
+    }
+}
+
 /// `(sin(x) / x, cos(x))` for results to be rounded to `f32` (the exponential map's factor
 /// `sin(theta/2) / theta` is half the first), without a division: for `|x| <= 1.5708` the
 /// short sine polynomial `sin(x) = x (1 + z Q(z))` ([`SIN_F32`]) gives `sin(x) / x = 1 + z
