@@ -707,18 +707,21 @@ pub(crate) fn atan2_first_octant_unchecked<T: Real>(y: f64, x: f64, y2: f64, x2:
 /// `f32`), without the range test (and its branch) on the critical path and without the
 /// sign handling, which is the identity on non-negative arguments (`sin_poly`'s `copysign`
 /// only fixes `-0`). Outside that range the result is unspecified (but no UB).
+///
+/// The two arguments are evaluated in the lanes of an [`F2`]: in slerp's fast path (which
+/// has no range test and no fallback calls around it) that measured 176 -> 155 instructions
+/// and about 10% faster in `f32`, and 228 -> 225 instructions at the same speed in `f64`
+/// (where the compiler had already packed most of the scalar code); [`sin2_wide`]'s note
+/// records the opposite result for its own, checked form.
 #[inline(always)]
 pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     if is_f32::<T>() {
-        x.map(|x| {
-            let z = x * x;
-            x + x * (z * poly::<f64, 5>(z, &SIN_F32))
-        })
+        let v = F2::new(x[0], x[1]);
+        let z = v * v;
+        (v + v * (z * poly::<F2, 5>(z, &SIN_F32))).to_array()
     } else {
-        x.map(|x| {
-            let (s, c, big) = sin_cos_parts::<f64, false>(x);
-            <f64 as Lanes>::select(big, c, s)
-        })
+        let (s, c, big) = sin_cos_parts::<F2, false>(F2::new(x[0], x[1]));
+        F2::select(big, c, s).to_array()
     }
 }
 
