@@ -184,9 +184,22 @@ impl<T: Real> Quat<T> {
     }
 }
 
-/// `q` converted to `f64` (exactly).
+/// `q` converted to `f64` (exactly). On x86_64 an `f32` quaternion is converted explicitly
+/// as one vector, two `cvtps2pd` of its halves: left to itself the compiler has also
+/// produced four `cvtss2sd` (which keep a false dependency on their destination register
+/// from one call to the next) from loads straddling the caller's store of the quaternion
+/// (a failed store forwarding), which measured 25 -> 62 ns per slerp.
 #[inline(always)]
 fn wide<T: Real>(q: Quat<T>) -> Quat<f64> {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    if trig::is_f32::<T>() {
+        use safe_arch::{convert_to_m128d_from_lower2_m128, m128, move_high_low_m128};
+        // Exact: the values are f32 already (f32 -> f64 -> f32 is the identity).
+        let v = m128::from_array([q.x, q.y, q.z, q.w].map(|c| c.to_f64() as f32));
+        let [x, y] = convert_to_m128d_from_lower2_m128(v).to_array();
+        let [z, w] = convert_to_m128d_from_lower2_m128(move_high_low_m128(v, v)).to_array();
+        return Quat::new(x, y, z, w);
+    }
     Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64())
 }
 
