@@ -473,15 +473,9 @@ impl<T: Real> Quat<T> {
     /// snapped: their angles reproduce the rotation exactly. A zero or non-finite quaternion
     /// gives NaN angles.
     pub fn to_euler(self, convention: EulerConvention) -> EulerAngles<T> {
-        let q = Quat::new(
-            self.x.to_f64(),
-            self.y.to_f64(),
-            self.z.to_f64(),
-            self.w.to_f64(),
-        );
         // Snap to lock within LOCK_SNAP_ULPS epsilons of the caller's precision.
         let snap = LOCK_SNAP_ULPS * T::EPSILON.to_f64();
-        let angles = euler_angles::<T>(q, convention, snap);
+        let angles = euler_angles::<T>(self, convention, snap);
         EulerAngles::new(convention, angles.map(T::from_f64))
     }
 }
@@ -498,13 +492,27 @@ fn wrap_sum(x: f64) -> f64 {
     x - f64::from_bits((TAU.to_bits() & up) | ((-TAU).to_bits() & down))
 }
 
+/// `(w, a, b, c) / |(w, a, b, c)|` for [`euler_angles`]'s rare quaternions whose squares could
+/// underflow or overflow (through [`Quat::normalize`], which rescales), and NaN for a zero or
+/// non-finite one; out of line.
+#[cold]
+#[inline(never)]
+fn normalized4(w: f64, a: f64, b: f64, c: f64) -> (f64, f64, f64, f64) {
+    let q = Quat::new(a, b, c, w).normalize();
+    (q.w, q.x, q.y, q.z)
+}
+
 /// The body of [`Quat::to_euler`], in `f64` for both precisions (an `f32` quaternion is
 /// converted exactly and each angle rounded once at the end): the Bernardes-Viollet angles of
-/// `q` in `convention`, snapping to lock within `snap` radians, with the `atan2` kernel
-/// for the caller's precision `T` ([`trig::atan2_wide`]).
+/// `q` in `convention`, snapping to lock within `snap` radians, with the `atan2` kernels
+/// for the caller's precision `T` ([`trig::atan2_sqrt_wide`] for the middle angle,
+/// [`trig::atan2_2_wide`] for the polar angles of `C` and `S`, both at once).
+///
+/// The quaternion's components are picked in `T` and converted after (the four components
+/// as an array with `w` last, indexed `& 3`: no bounds checks), and the lock test is one
+/// branch, to a separate function ([`locked_angles`]), since it is rarely taken.
 #[inline(always)]
-fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64) -> [f64; 3] {
-    let atan2 = trig::atan2_wide::<T>;
+fn euler_angles<T: Real>(q: Quat<T>, convention: EulerConvention, snap: f64) -> [f64; 3] {
     let extrinsic = matches!(convention.frame, Frame::Extrinsic);
     let [a0, a1, a2] = convention.axes;
     // Work in the intrinsic form (i, j, k); for extrinsic that is the reversed sequence.
@@ -515,19 +523,27 @@ fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64
     };
     let proper = i == k_given;
     let k = if proper { 3 - i - j } else { k_given };
-    // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
-    let e = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
+    // The permutation (i, j, k) is cyclic (xyz, yzx, zxy: sign e = +1) when (i, j) is (0, 1),
+    // (1, 2) or (2, 0): bits 1, 5 and 6 of 3 i + j.
+    let cyclic = (0x62u32 >> ((3 * i + j) & 15)) & 1 != 0;
+    let c4 = [q.x, q.y, q.z, q.w];
+    let (w, qi, qj, qk) = (
+        q.w.to_f64(),
+        c4[i & 3].to_f64(),
+        c4[j & 3].to_f64(),
+        c4[k & 3].to_f64(),
+    );
+    // q_k enters multiplied by e.
+    let qk = if cyclic { qk } else { -qk };
     // The angles below are polar angles (atan2 of pairs), which do not change when q is
     // scaled, so q is normalised only where its squares could overflow or underflow, and
     // to turn a zero or non-finite q into NaN.
-    let n2 = q_in.length_squared();
-    let q = if (1e-30..=1e30).contains(&n2) {
-        q_in
+    let n2 = (w * w + qi * qi) + (qj * qj + qk * qk);
+    let (w, qi, qj, qk) = if (1e-30..=1e30).contains(&n2) {
+        (w, qi, qj, qk)
     } else {
-        q_in.normalize()
+        normalized4(w, qi, qj, qk)
     };
-    let c4 = [q.x, q.y, q.z];
-    let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
     let (cx, cy, sx, sy) = if proper {
         (w, qi, qj, qk)
     } else {
@@ -540,50 +556,75 @@ fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64
     let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
     // The kernel's interval is chosen on the squares, beside the square roots.
     let mut middle = 2.0 * trig::atan2_sqrt_wide::<T>(s_len, c_len, s2, c2);
-    let h_c = atan2(cy, cx);
-    let h_s = atan2(sy, sx);
-    // Half sum and half difference of the outer angles (intrinsic order).
-    let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
+    // The polar angles of C and S, in the two lanes of one kernel.
+    let [h_c, h_s] = trig::atan2_2_wide::<T>([cy, sy], [cx, sx]);
     if !proper {
         middle -= core::f64::consts::FRAC_PI_2;
     }
     // Recognise the lock at the rounding level of the quaternion itself (an exactly
-    // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0), and snap
-    // the middle angle onto it: that moves the rotation by at most LOCK_SNAP.
+    // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0).
     let [lo, hi] = convention.lock_angles::<f64>();
-    if (middle - lo).abs() <= snap {
-        middle = lo;
-    } else if (middle - hi).abs() <= snap {
-        middle = hi;
+    if (middle - lo).abs() <= snap || (middle - hi).abs() <= snap {
+        return locked_angles(convention, middle, [h_c, h_s], [c_len, s_len], cyclic);
     }
-    let locked = middle == lo || middle == hi;
-    let (first, third) = if locked {
-        // Only one half-angle is defined: the polar angle of the longer of C and S. The
-        // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
-        // means the intrinsic third for intrinsic conventions and the intrinsic first for
-        // extrinsic ones (which were reversed).
-        let h = if c_len >= s_len { h_c } else { h_s };
-        let defined_is_sum = if proper {
-            c_len >= s_len
-        } else {
-            s_len >= c_len
-        };
-        match (extrinsic, defined_is_sum) {
-            (false, _) => (2.0 * h, 0.0),
-            (true, true) => (0.0, 2.0 * h),
-            (true, false) => (0.0, -2.0 * h),
-        }
-    } else {
-        (half_sum + half_diff, half_sum - half_diff)
-    };
+    // Half sum and half difference of the outer angles (intrinsic order).
+    let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
+    let first = wrap_sum(half_sum + half_diff);
+    let third = half_sum - half_diff;
     // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
-    let third = if locked && !extrinsic {
-        // The user's third angle at lock: exactly +0, not the -0 the sign could make.
-        0.0
-    } else if proper {
+    let third = wrap_sum(if proper || cyclic { third } else { -third });
+    if extrinsic {
+        [third, middle, first]
+    } else {
+        [first, middle, third]
+    }
+}
+
+/// The angles of [`euler_angles`] at gimbal lock: `middle` within the snap distance of a lock
+/// value is set exactly to it, the user's third angle to zero and the whole rotation about
+/// the locked axis goes to the first angle. `h = [h_c, h_s]` are the polar angles of `C` and
+/// `S`, `len = [|C|, |S|]` their lengths, `cyclic` the sign `e = +1` of the intrinsic
+/// permutation. Out of line (rarely taken), which also keeps it off the main path's registers.
+#[cold]
+#[inline(never)]
+fn locked_angles(
+    convention: EulerConvention,
+    middle: f64,
+    h: [f64; 2],
+    len: [f64; 2],
+    cyclic: bool,
+) -> [f64; 3] {
+    let extrinsic = matches!(convention.frame, Frame::Extrinsic);
+    let proper = convention.is_proper();
+    let [lo, hi] = convention.lock_angles::<f64>();
+    // Snapping moves the rotation by at most the snap distance.
+    let middle = if (middle - lo).abs() <= (middle - hi).abs() {
+        lo
+    } else {
+        hi
+    };
+    // Only one half-angle is defined: the polar angle of the longer of C and S. The
+    // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
+    // means the intrinsic third for intrinsic conventions and the intrinsic first for
+    // extrinsic ones (which were reversed).
+    let [c_len, s_len] = len;
+    let h = if c_len >= s_len { h[0] } else { h[1] };
+    let defined_is_sum = if proper {
+        c_len >= s_len
+    } else {
+        s_len >= c_len
+    };
+    let (first, third) = match (extrinsic, defined_is_sum) {
+        (false, _) => (2.0 * h, 0.0),
+        (true, true) => (0.0, 2.0 * h),
+        (true, false) => (0.0, -2.0 * h),
+    };
+    // Tait-Bryan: the third angle carries the sign e; the user's third angle at lock is
+    // exactly +0 (intrinsic), not the -0 the sign could make.
+    let third = if !extrinsic || proper || cyclic {
         third
     } else {
-        third * e
+        -third
     };
     let (first, third) = (wrap_sum(first), wrap_sum(third));
     if extrinsic {
@@ -610,7 +651,9 @@ impl<T: Real> RotationMatrix<T> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
+    use std::vec::Vec;
 
     /// A small deterministic generator for the sweep below (the property tests use proptest).
     fn lcg(state: &mut u64) -> f64 {
@@ -704,6 +747,193 @@ mod tests {
                 e.to_rotation_matrix().max_abs_diff(&r) < 1e-15,
                 "{conv} {e:?}"
             );
+        }
+    }
+
+    /// The previous body of `to_euler` (three scalar `atan2`, the lock snapped in line), kept
+    /// as the reference the restructured one must match bit for bit.
+    #[inline(never)]
+    fn reference_angles<T: Real>(
+        q_in: Quat<f64>,
+        convention: EulerConvention,
+        snap: f64,
+    ) -> [f64; 3] {
+        let atan2 = trig::atan2_wide::<T>;
+        let extrinsic = matches!(convention.frame, Frame::Extrinsic);
+        let [a0, a1, a2] = convention.axes;
+        // Work in the intrinsic form (i, j, k); for extrinsic that is the reversed sequence.
+        let (i, j, k_given) = if extrinsic {
+            (a2.index(), a1.index(), a0.index())
+        } else {
+            (a0.index(), a1.index(), a2.index())
+        };
+        let proper = i == k_given;
+        let k = if proper { 3 - i - j } else { k_given };
+        // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
+        let e = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
+        // The angles below are polar angles (atan2 of pairs), which do not change when q is
+        // scaled, so q is normalised only where its squares could overflow or underflow, and
+        // to turn a zero or non-finite q into NaN.
+        let n2 = q_in.length_squared();
+        let q = if (1e-30..=1e30).contains(&n2) {
+            q_in
+        } else {
+            q_in.normalize()
+        };
+        let c4 = [q.x, q.y, q.z];
+        let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
+        let (cx, cy, sx, sy) = if proper {
+            (w, qi, qj, qk)
+        } else {
+            (w - qj, qi - qk, w + qj, qi + qk)
+        };
+        // |C|^2 + |S|^2 is |q|^2 (proper) or 2 |q|^2 (Tait-Bryan), with |q|^2 in [1e-30, 1e30],
+        // so the plain norms cannot overflow, and where one underflows it is below 1e-150
+        // (1e-15 in f32) and only its tiny angle is affected.
+        let (c2, s2) = (cx * cx + cy * cy, sx * sx + sy * sy);
+        let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
+        // The kernel's interval is chosen on the squares, beside the square roots.
+        let mut middle = 2.0 * trig::atan2_sqrt_wide::<T>(s_len, c_len, s2, c2);
+        let h_c = atan2(cy, cx);
+        let h_s = atan2(sy, sx);
+        // Half sum and half difference of the outer angles (intrinsic order).
+        let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
+        if !proper {
+            middle -= core::f64::consts::FRAC_PI_2;
+        }
+        // Recognise the lock at the rounding level of the quaternion itself (an exactly
+        // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0), and snap
+        // the middle angle onto it: that moves the rotation by at most LOCK_SNAP.
+        let [lo, hi] = convention.lock_angles::<f64>();
+        if (middle - lo).abs() <= snap {
+            middle = lo;
+        } else if (middle - hi).abs() <= snap {
+            middle = hi;
+        }
+        let locked = middle == lo || middle == hi;
+        let (first, third) = if locked {
+            // Only one half-angle is defined: the polar angle of the longer of C and S. The
+            // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
+            // means the intrinsic third for intrinsic conventions and the intrinsic first for
+            // extrinsic ones (which were reversed).
+            let h = if c_len >= s_len { h_c } else { h_s };
+            let defined_is_sum = if proper {
+                c_len >= s_len
+            } else {
+                s_len >= c_len
+            };
+            match (extrinsic, defined_is_sum) {
+                (false, _) => (2.0 * h, 0.0),
+                (true, true) => (0.0, 2.0 * h),
+                (true, false) => (0.0, -2.0 * h),
+            }
+        } else {
+            (half_sum + half_diff, half_sum - half_diff)
+        };
+        // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
+        let third = if locked && !extrinsic {
+            // The user's third angle at lock: exactly +0, not the -0 the sign could make.
+            0.0
+        } else if proper {
+            third
+        } else {
+            third * e
+        };
+        let (first, third) = (wrap_sum(first), wrap_sum(third));
+        if extrinsic {
+            [third, middle, first]
+        } else {
+            [first, middle, third]
+        }
+    }
+
+    /// `to_euler` through [`reference_angles`].
+    fn reference_euler<T: Real>(q: Quat<T>, conv: EulerConvention) -> [T; 3] {
+        let q64 = Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
+        let snap = LOCK_SNAP_ULPS * T::EPSILON.to_f64();
+        reference_angles::<T>(q64, conv, snap).map(T::from_f64)
+    }
+
+    /// Quaternions for the comparison: random ones (unit and not), ones at and near every
+    /// lock of every convention (built from angles, also perturbed by a few ulps of the
+    /// snap), axis rotations with signed zeros, and degenerate ones.
+    fn comparison_quats(conv: EulerConvention) -> Vec<Quat<f64>> {
+        let mut s = 99u64;
+        let mut v = Vec::new();
+        for _ in 0..300 {
+            let q = Quat::new(
+                lcg(&mut s) - 0.5,
+                lcg(&mut s) - 0.5,
+                lcg(&mut s) - 0.5,
+                lcg(&mut s) - 0.5,
+            );
+            v.push(q);
+            v.push(q.normalize());
+        }
+        for lock in conv.lock_angles::<f64>() {
+            for d in [
+                0.0, 1e-16, -1e-16, 4e-16, -9e-16, 1e-15, 1e-7, -1e-7, 3.5e-7, -5e-7,
+            ] {
+                for first in [0.0, 0.7, -2.5, 3.0, core::f64::consts::PI] {
+                    for third in [0.0, 0.4, -1.3] {
+                        v.push(EulerAngles::new(conv, [first, lock + d, third]).to_quat());
+                    }
+                }
+            }
+        }
+        let z = [0.0, -0.0, 1.0, -1.0, core::f64::consts::FRAC_1_SQRT_2];
+        for x in z {
+            for y in z {
+                for w in z {
+                    v.push(Quat::new(x, y, -0.0, w));
+                    v.push(Quat::new(y, -0.0, x, w));
+                    v.push(Quat::new(-0.0, x, y, w));
+                }
+            }
+        }
+        v.extend([
+            Quat::new(0.0, 0.0, 0.0, 0.0),
+            Quat::new(f64::INFINITY, 0.0, 0.0, 1.0),
+            Quat::new(f64::NAN, 0.0, 0.0, 1.0),
+            Quat::new(0.0, 0.0, f64::NAN, 1.0),
+        ]);
+        v
+    }
+
+    #[test]
+    fn same_bits_as_the_reference() {
+        let same = |a: [f64; 3], b: [f64; 3]| {
+            (0..3).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
+        };
+        let same32 = |a: [f32; 3], b: [f32; 3]| {
+            (0..3).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
+        };
+        for conv in EulerConvention::ALL {
+            for q in comparison_quats(conv) {
+                let (got, want) = (q.to_euler(conv).angles, reference_euler(q, conv));
+                assert!(same(got, want), "{conv} {q:?} {got:?} {want:?}");
+                let q32 = Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
+                let (got, want) = (q32.to_euler(conv).angles, reference_euler(q32, conv));
+                assert!(same32(got, want), "{conv} {q32:?} {got:?} {want:?}");
+                // Rescaled out of [1e-30, 1e30] in |q|^2 (normalised first, with the sum in
+                // another order): the same rotation to rounding (near lock the split of the
+                // outer angles may move).
+                for scale in [1e-200, 1e-20, 1e20, 1e200] {
+                    let got = (q * scale).to_euler(conv);
+                    let want = EulerAngles::new(conv, reference_euler(q * scale, conv));
+                    if want.angles.iter().any(|a| a.is_nan()) {
+                        assert!(
+                            got.angles.iter().all(|a| a.is_nan()),
+                            "{conv} {q:?} {got:?}"
+                        );
+                        continue;
+                    }
+                    assert!(
+                        got.to_quat().eq_rotation(want.to_quat(), 2e-15),
+                        "{conv} {q:?} {scale} {got:?} {want:?}"
+                    );
+                }
+            }
         }
     }
 }

@@ -578,6 +578,249 @@ pub(crate) fn atan2_wide<T: Real>(y: f64, x: f64) -> f64 {
     }
 }
 
+/// `[K_HI[k], K_LO[k]]` side by side, so that the two-lane `atan2` loads both parts of a
+/// lane's constant with one 16-byte load.
+const K_PAIRS: [[f64; 2]; 16] = {
+    let mut t = [[0.0; 2]; 16];
+    let mut k = 0;
+    while k < 16 {
+        t[k] = [K_HI[k], K_LO[k]];
+        k += 1;
+    }
+    t
+};
+
+/// The lane operations of the two-lane `atan2` ([`atan2_poly2`]) beyond [`Lanes`]: SSE2's
+/// `divpd`, `minpd`, `maxpd`, comparisons, bit operations, `movmskpd` and the per-lane table
+/// index.
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+impl F2 {
+    /// `self / o`, lane by lane.
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        F2(safe_arch::div_m128d(self.0, o.0))
+    }
+    /// Per lane `if self < o { self } else { o }` (`minpd`: `o` for a NaN).
+    #[inline(always)]
+    fn min_or_second(self, o: Self) -> Self {
+        F2(safe_arch::min_m128d(self.0, o.0))
+    }
+    /// Per lane `if self > o { self } else { o }` (`maxpd`: `o` for a NaN).
+    #[inline(always)]
+    fn max_or_second(self, o: Self) -> Self {
+        F2(safe_arch::max_m128d(self.0, o.0))
+    }
+    /// Per lane: all ones where `self < o`, zero elsewhere (false for NaN).
+    #[inline(always)]
+    fn lt_mask(self, o: Self) -> Self {
+        F2(safe_arch::cmp_lt_mask_m128d(self.0, o.0))
+    }
+    /// Per lane: all ones where `self <= o`, zero elsewhere (false for NaN).
+    #[inline(always)]
+    fn le_mask(self, o: Self) -> Self {
+        F2(safe_arch::cmp_le_mask_m128d(self.0, o.0))
+    }
+    /// Bitwise and.
+    #[inline(always)]
+    fn and(self, o: Self) -> Self {
+        F2(safe_arch::bitand_m128d(self.0, o.0))
+    }
+    /// Bitwise exclusive or.
+    #[inline(always)]
+    fn xor(self, o: Self) -> Self {
+        F2(safe_arch::bitxor_m128d(self.0, o.0))
+    }
+    /// The sign bits: bit `l` set where lane `l`'s sign bit is set (`movmskpd`).
+    #[inline(always)]
+    fn sign_bits(self) -> u32 {
+        safe_arch::move_mask_m128d(self.0) as u32
+    }
+    /// `[a[0], b[0]]`: the low lanes of `a` and `b` (`unpcklpd`).
+    #[inline(always)]
+    fn low_lanes(a: Self, b: Self) -> Self {
+        F2(safe_arch::unpack_low_m128d(a.0, b.0))
+    }
+    /// `[a[1], b[1]]`: the high lanes of `a` and `b` (`unpckhpd`).
+    #[inline(always)]
+    fn high_lanes(a: Self, b: Self) -> Self {
+        F2(safe_arch::unpack_high_m128d(a.0, b.0))
+    }
+    /// The pair `p` as one 16-byte load.
+    #[inline(always)]
+    fn load(p: &[f64; 2]) -> Self {
+        F2(safe_arch::load_unaligned_m128d(p))
+    }
+    /// Per lane `i + 4 swap + 8 xneg` (the `K_HI` index of [`atan2_poly`]) from the masks
+    /// `m0, m1, m2` of the three thresholds (all ones or zero; their sum is `-i` as 64-bit
+    /// integers), the mask `swap` and the sign bit of `x`, in the integer lanes; each
+    /// index then moved to a general register (`movq`).
+    #[inline(always)]
+    fn k_index(m: [Self; 3], swap: Self, x: Self) -> [usize; 2] {
+        use safe_arch::{
+            add_i64_m128i, bitand_m128i, cast_to_m128i_from_m128d as int, get_i64_from_m128i_s,
+            set_splat_i64_m128i, shl_imm_u64_m128i, shr_imm_u64_m128i, sub_i64_m128i,
+            unpack_high_i64_m128i,
+        };
+        let four = bitand_m128i(int(swap.0), set_splat_i64_m128i(4));
+        let eight = shl_imm_u64_m128i::<3>(shr_imm_u64_m128i::<63>(int(x.0)));
+        let k = sub_i64_m128i(add_i64_m128i(four, eight), int(m[0].0));
+        let k = sub_i64_m128i(sub_i64_m128i(k, int(m[1].0)), int(m[2].0));
+        let lo = get_i64_from_m128i_s(k) as usize;
+        let hi = get_i64_from_m128i_s(unpack_high_i64_m128i(k, k)) as usize;
+        [lo & 15, hi & 15]
+    }
+}
+
+/// The portable [`F2`] operations of the two-lane `atan2`: the same values lane by lane.
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+impl F2 {
+    /// `self / o`, lane by lane.
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        self.map2(o, |a, b| a / b)
+    }
+    /// Per lane `if self < o { self } else { o }`.
+    #[inline(always)]
+    fn min_or_second(self, o: Self) -> Self {
+        self.map2(o, |a, b| if a < b { a } else { b })
+    }
+    /// Per lane `if self > o { self } else { o }`.
+    #[inline(always)]
+    fn max_or_second(self, o: Self) -> Self {
+        self.map2(o, |a, b| if a > b { a } else { b })
+    }
+    /// Per lane: all ones where `self < o`, zero elsewhere.
+    #[inline(always)]
+    fn lt_mask(self, o: Self) -> Self {
+        self.map2(o, |a, b| f64::from_bits(((a < b) as u64).wrapping_neg()))
+    }
+    /// Per lane: all ones where `self <= o`, zero elsewhere.
+    #[inline(always)]
+    fn le_mask(self, o: Self) -> Self {
+        self.map2(o, |a, b| f64::from_bits(((a <= b) as u64).wrapping_neg()))
+    }
+    /// Bitwise and.
+    #[inline(always)]
+    fn and(self, o: Self) -> Self {
+        self.map2(o, |a, b| f64::from_bits(a.to_bits() & b.to_bits()))
+    }
+    /// Bitwise exclusive or.
+    #[inline(always)]
+    fn xor(self, o: Self) -> Self {
+        self.map2(o, |a, b| f64::from_bits(a.to_bits() ^ b.to_bits()))
+    }
+    /// The sign bits: bit `l` set where lane `l`'s sign bit is set.
+    #[inline(always)]
+    fn sign_bits(self) -> u32 {
+        (self.0[0].is_sign_negative() as u32) | ((self.0[1].is_sign_negative() as u32) << 1)
+    }
+    /// `[a[0], b[0]]`.
+    #[inline(always)]
+    fn low_lanes(a: Self, b: Self) -> Self {
+        F2([a.0[0], b.0[0]])
+    }
+    /// `[a[1], b[1]]`.
+    #[inline(always)]
+    fn high_lanes(a: Self, b: Self) -> Self {
+        F2([a.0[1], b.0[1]])
+    }
+    /// The pair `p`.
+    #[inline(always)]
+    fn load(p: &[f64; 2]) -> Self {
+        F2(*p)
+    }
+    /// Per lane `i + 4 swap + 8 xneg` (see the SSE2 version).
+    #[inline(always)]
+    fn k_index(m: [Self; 3], swap: Self, x: Self) -> [usize; 2] {
+        let lane = |l: usize| {
+            let set = |v: Self| (v.0[l].to_bits() != 0) as usize;
+            set(m[0])
+                + set(m[1])
+                + set(m[2])
+                + 4 * set(swap)
+                + 8 * x.0[l].is_sign_negative() as usize
+        };
+        [lane(0), lane(1)]
+    }
+}
+
+/// [`atan2_wide`] on both lanes, out of line: [`atan2_2_wide`]'s fallback when a lane has
+/// operands the polynomial does not take.
+#[cold]
+#[inline(never)]
+fn atan2_2_scalar<T: Real>(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+    [atan2_wide::<T>(y[0], x[0]), atan2_wide::<T>(y[1], x[1])]
+}
+
+/// Two independent four-quadrant `atan2(y[l], x[l])` at once, in the two lanes of an [`F2`]:
+/// bit for bit the values of [`atan2_poly`] (general operands: no `NONNEG`, `OCTANT`, `SQ`)
+/// on each lane, for about the price of one (one `divpd`, one polynomial evaluation).
+///
+/// The same method written with lane operations, each the scalar kernel's IEEE operation:
+/// `n`, `d` by `minpd` / `maxpd` (which also give the scalar `n = |y|`, `d = |x|` for a
+/// NaN); the operand test of both lanes merged into one `movmskpd` and one branch (if either
+/// lane fails, both go to [`atan2_wide`] out of line, whose fallback is the library function,
+/// so special operands give exactly the values they gave before); the reduction constant
+/// `c = C[i]` as `0.25 m0 + 0.25 m1 + 0.5 m2` from the three threshold masks (nested, since
+/// rounding is monotone: `m2` implies `m1` implies `m0`); the sign flip from the masks' sign
+/// bits; and the quadrant constant of each lane from its index `i + 4 swap + 8 xneg`
+/// ([`F2::k_index`]) as one 16-byte load of [`K_PAIRS`]. Precision: that of the scalar
+/// kernel (about an ulp with [`ATAN_F64`] and `EXACT`, relative `1e-10` with [`ATAN_F32`]).
+#[inline(always)]
+fn atan2_poly2<T: Real, const N: usize, const EXACT: bool>(
+    y: [f64; 2],
+    x: [f64; 2],
+    q: &[f64; N],
+) -> [f64; 2] {
+    let (yv, xv) = (F2::new(y[0], y[1]), F2::new(x[0], x[1]));
+    let (ax, ay) = (xv.abs(), yv.abs());
+    let swap = ax.lt_mask(ay);
+    let n = ax.min_or_second(ay);
+    let d = ay.max_or_second(ax);
+    // TINY <= d <= HUGE and n <= d in both lanes (all false for NaN operands).
+    let ok = F2::splat(TINY)
+        .le_mask(d)
+        .and(d.le_mask(F2::splat(HUGE)))
+        .and(n.le_mask(d));
+    if ok.sign_bits() != 3 {
+        return atan2_2_scalar::<T>(y, x);
+    }
+    let m = [
+        (F2::splat(T[0]) * d).lt_mask(n),
+        (F2::splat(T[1]) * d).lt_mask(n),
+        (F2::splat(T[2]) * d).lt_mask(n),
+    ];
+    let c = (m[0].and(F2::splat(C[1])) + m[1].and(F2::splat(C[1]))) + m[2].and(F2::splat(C[2]));
+    let u = (n.sub(c * d)).div(d + c * n);
+    let z = u * u;
+    // Negated where exactly one of swap and xneg holds: the sign bit of swap xor x.
+    let flip = swap.xor(xv).and(F2::splat(-0.0));
+    let su = u.xor(flip);
+    let p = ((u * z) * poly::<F2, N>(z, q)).xor(flip);
+    let [k0, k1] = F2::k_index(m, swap, xv);
+    let (pair0, pair1) = (F2::load(&K_PAIRS[k0]), F2::load(&K_PAIRS[k1]));
+    let kh = F2::low_lanes(pair0, pair1);
+    let r = if EXACT {
+        let h = kh + su;
+        let e = (kh.sub(h)) + su;
+        h + ((e + F2::high_lanes(pair0, pair1)) + p)
+    } else {
+        kh + (su + p)
+    };
+    r.copysign(yv).to_array()
+}
+
+/// `[atan2(y[0], x[0]), atan2(y[1], x[1])]` to the precision `T` needs: the values of
+/// [`atan2_wide`] on each lane, bit for bit, both evaluated at once ([`atan2_poly2`]).
+#[inline(always)]
+pub(crate) fn atan2_2_wide<T: Real>(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+    if is_f32::<T>() {
+        atan2_poly2::<T, 4, false>(y, x, &ATAN_F32)
+    } else {
+        atan2_poly2::<T, 8, true>(y, x, &ATAN_F64)
+    }
+}
+
 /// `sin(x)` for `|x| <= 1.5708` as `x + x z Q(z)`, on the signed `x`: every operation is odd
 /// in `x` (round to nearest is symmetric), so `sin(-x) = -sin(x)` bit for bit; only the sign
 /// of `sin(-0)` needs the final `copysign` (`-0 + (+0)` is `+0`).
@@ -1226,6 +1469,61 @@ mod tests {
         assert_eq!(sin_f64(3.0), 3.0f64.sin());
         assert_eq!(sin_f32(3.0), 3.0f32.sin());
         assert_eq!(sin_f64(-0.0).to_bits(), (-0.0f64).to_bits());
+    }
+
+    #[test]
+    fn two_lane_atan2_gives_the_scalar_bits() {
+        // atan2_2_wide against atan2_wide lane by lane, bit for bit, in both strengths: the
+        // accuracy operands (every sign, each threshold, tiny to huge), each pair with its
+        // neighbour in the other lane, and every pair of special operands in either lane
+        // with an ordinary or a special partner (the fallback taken for one lane only).
+        let check = |y: [f64; 2], x: [f64; 2]| {
+            let two = atan2_2_wide::<f64>(y, x);
+            let one = [atan2_wide::<f64>(y[0], x[0]), atan2_wide::<f64>(y[1], x[1])];
+            assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{y:?} {x:?}");
+            let two = atan2_2_wide::<f32>(y, x);
+            let one = [atan2_wide::<f32>(y[0], x[0]), atan2_wide::<f32>(y[1], x[1])];
+            assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{y:?} {x:?}");
+        };
+        let ops = atan2_operands(samples());
+        for p in ops.windows(2) {
+            check([p[0].0, p[1].0], [p[0].1, p[1].1]);
+        }
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.3,
+            -2.5,
+            5e-324,
+            -5e-324,
+            1e-310,
+            TINY,
+            TINY * 0.5,
+            HUGE,
+            HUGE * 2.0,
+            1e-300,
+            1e300,
+            f64::MAX,
+            -f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for &y in &specials {
+            for &x in &specials {
+                for &(y1, x1) in &[(0.5, -0.25), (y, x), (x, y), (-1e-20, 3.0)] {
+                    check([y, y1], [x, x1]);
+                    check([y1, y], [x1, x]);
+                }
+            }
+        }
+        // And the values themselves: the quadrants and axes.
+        let r = atan2_2_wide::<f64>([1.0, -0.0], [-1.0, -1.0]);
+        assert_eq!(r[0], 3.0 * core::f64::consts::FRAC_PI_4);
+        assert_eq!(r[1].to_bits(), (-core::f64::consts::PI).to_bits());
     }
 
     #[test]
