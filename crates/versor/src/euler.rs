@@ -460,6 +460,10 @@ impl<T: Real> Quat<T> {
     /// function for zero by zero and non-finite operands. `q` is not normalised first (the
     /// angles are polar angles of pairs of its components, which scaling does not change)
     /// unless `|q|^2` is outside [1e-30, 1e30], where the squares could underflow or overflow.
+    /// The common case (`|q|^2` in that range, away from lock) takes a fast path with the
+    /// same values bit for bit: the polar angles of `C` and `S` in the two lanes of one SSE2
+    /// kernel, no calls; the rest (lock, tiny, huge, zero or non-finite `q`) the general
+    /// path, out of line.
     ///
     /// Ranges: first and third angles in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or
     /// [0, pi] (proper).
@@ -473,10 +477,10 @@ impl<T: Real> Quat<T> {
     /// snapped: their angles reproduce the rotation exactly. A zero or non-finite quaternion
     /// gives NaN angles.
     pub fn to_euler(self, convention: EulerConvention) -> EulerAngles<T> {
-        // Snap to lock within LOCK_SNAP_ULPS epsilons of the caller's precision.
-        let snap = LOCK_SNAP_ULPS * T::EPSILON.to_f64();
-        let angles = euler_angles::<T>(self, convention, snap);
-        EulerAngles::new(convention, angles.map(T::from_f64))
+        match euler_angles_fast::<T>(self, convention) {
+            Some(angles) => EulerAngles::new(convention, angles.map(T::from_f64)),
+            None => euler_slow(self, convention),
+        }
     }
 }
 
@@ -492,27 +496,32 @@ fn wrap_sum(x: f64) -> f64 {
     x - f64::from_bits((TAU.to_bits() & up) | ((-TAU).to_bits() & down))
 }
 
-/// `(w, a, b, c) / |(w, a, b, c)|` for [`euler_angles`]'s rare quaternions whose squares could
-/// underflow or overflow (through [`Quat::normalize`], which rescales), and NaN for a zero or
-/// non-finite one; out of line.
+/// [`Quat::to_euler`] by the general path, out of line: the quaternion converted to `f64`
+/// and [`euler_angles`]. Taken where the fast path ([`euler_angles_fast`]) declines: near
+/// gimbal lock, for a zero, tiny, huge or non-finite quaternion.
 #[cold]
 #[inline(never)]
-fn normalized4(w: f64, a: f64, b: f64, c: f64) -> (f64, f64, f64, f64) {
-    let q = Quat::new(a, b, c, w).normalize();
-    (q.w, q.x, q.y, q.z)
+fn euler_slow<T: Real>(q: Quat<T>, convention: EulerConvention) -> EulerAngles<T> {
+    let q = Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
+    let angles = euler_angles::<T>(q, convention, snap_distance::<T>());
+    EulerAngles::new(convention, angles.map(T::from_f64))
 }
 
-/// The body of [`Quat::to_euler`], in `f64` for both precisions (an `f32` quaternion is
-/// converted exactly and each angle rounded once at the end): the Bernardes-Viollet angles of
-/// `q` in `convention`, snapping to lock within `snap` radians, with the `atan2` kernels
-/// for the caller's precision `T` ([`trig::atan2_sqrt_wide`] for the middle angle,
-/// [`trig::atan2_2_wide`] for the polar angles of `C` and `S`, both at once).
-///
-/// The quaternion's components are picked in `T` and converted after (the four components
-/// as an array with `w` last, indexed `& 3`: no bounds checks), and the lock test is one
-/// branch, to a separate function ([`locked_angles`]), since it is rarely taken.
+/// Where [`Quat::to_euler`] snaps to lock: [`LOCK_SNAP_ULPS`] epsilons of the caller's
+/// precision `T`, radians.
 #[inline(always)]
-fn euler_angles<T: Real>(q: Quat<T>, convention: EulerConvention, snap: f64) -> [f64; 3] {
+fn snap_distance<T: Real>() -> f64 {
+    LOCK_SNAP_ULPS * T::EPSILON.to_f64()
+}
+
+/// The general body of [`Quat::to_euler`], in `f64` for both precisions (an `f32` quaternion
+/// is converted exactly and each angle rounded once at the end): the Bernardes-Viollet angles
+/// of `q` in `convention`, snapping to lock within `snap` radians, with the scalar `atan2`
+/// kernel for the caller's precision `T` ([`trig::atan2_wide`], the library function for
+/// special operands), normalising `q` first where its squares could underflow or overflow.
+/// [`euler_angles_fast`] gives the same values where it accepts the quaternion.
+fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64) -> [f64; 3] {
+    let atan2 = trig::atan2_wide::<T>;
     let extrinsic = matches!(convention.frame, Frame::Extrinsic);
     let [a0, a1, a2] = convention.axes;
     // Work in the intrinsic form (i, j, k); for extrinsic that is the reversed sequence.
@@ -523,27 +532,19 @@ fn euler_angles<T: Real>(q: Quat<T>, convention: EulerConvention, snap: f64) -> 
     };
     let proper = i == k_given;
     let k = if proper { 3 - i - j } else { k_given };
-    // The permutation (i, j, k) is cyclic (xyz, yzx, zxy: sign e = +1) when (i, j) is (0, 1),
-    // (1, 2) or (2, 0): bits 1, 5 and 6 of 3 i + j.
-    let cyclic = (0x62u32 >> ((3 * i + j) & 15)) & 1 != 0;
-    let c4 = [q.x, q.y, q.z, q.w];
-    let (w, qi, qj, qk) = (
-        q.w.to_f64(),
-        c4[i & 3].to_f64(),
-        c4[j & 3].to_f64(),
-        c4[k & 3].to_f64(),
-    );
-    // q_k enters multiplied by e.
-    let qk = if cyclic { qk } else { -qk };
+    // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
+    let e = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
     // The angles below are polar angles (atan2 of pairs), which do not change when q is
     // scaled, so q is normalised only where its squares could overflow or underflow, and
     // to turn a zero or non-finite q into NaN.
-    let n2 = (w * w + qi * qi) + (qj * qj + qk * qk);
-    let (w, qi, qj, qk) = if (1e-30..=1e30).contains(&n2) {
-        (w, qi, qj, qk)
+    let n2 = q_in.length_squared();
+    let q = if (1e-30..=1e30).contains(&n2) {
+        q_in
     } else {
-        normalized4(w, qi, qj, qk)
+        q_in.normalize()
     };
+    let c4 = [q.x, q.y, q.z];
+    let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
     let (cx, cy, sx, sy) = if proper {
         (w, qi, qj, qk)
     } else {
@@ -556,23 +557,52 @@ fn euler_angles<T: Real>(q: Quat<T>, convention: EulerConvention, snap: f64) -> 
     let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
     // The kernel's interval is chosen on the squares, beside the square roots.
     let mut middle = 2.0 * trig::atan2_sqrt_wide::<T>(s_len, c_len, s2, c2);
-    // The polar angles of C and S, in the two lanes of one kernel.
-    let [h_c, h_s] = trig::atan2_2_wide::<T>([cy, sy], [cx, sx]);
+    let h_c = atan2(cy, cx);
+    let h_s = atan2(sy, sx);
+    // Half sum and half difference of the outer angles (intrinsic order).
+    let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
     if !proper {
         middle -= core::f64::consts::FRAC_PI_2;
     }
     // Recognise the lock at the rounding level of the quaternion itself (an exactly
-    // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0).
+    // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0), and snap
+    // the middle angle onto it: that moves the rotation by at most LOCK_SNAP.
     let [lo, hi] = convention.lock_angles::<f64>();
-    if (middle - lo).abs() <= snap || (middle - hi).abs() <= snap {
-        return locked_angles(convention, middle, [h_c, h_s], [c_len, s_len], cyclic);
+    if (middle - lo).abs() <= snap {
+        middle = lo;
+    } else if (middle - hi).abs() <= snap {
+        middle = hi;
     }
-    // Half sum and half difference of the outer angles (intrinsic order).
-    let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
-    let first = wrap_sum(half_sum + half_diff);
-    let third = half_sum - half_diff;
+    let locked = middle == lo || middle == hi;
+    let (first, third) = if locked {
+        // Only one half-angle is defined: the polar angle of the longer of C and S. The
+        // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
+        // means the intrinsic third for intrinsic conventions and the intrinsic first for
+        // extrinsic ones (which were reversed).
+        let h = if c_len >= s_len { h_c } else { h_s };
+        let defined_is_sum = if proper {
+            c_len >= s_len
+        } else {
+            s_len >= c_len
+        };
+        match (extrinsic, defined_is_sum) {
+            (false, _) => (2.0 * h, 0.0),
+            (true, true) => (0.0, 2.0 * h),
+            (true, false) => (0.0, -2.0 * h),
+        }
+    } else {
+        (half_sum + half_diff, half_sum - half_diff)
+    };
     // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
-    let third = wrap_sum(if proper || cyclic { third } else { -third });
+    let third = if locked && !extrinsic {
+        // The user's third angle at lock: exactly +0, not the -0 the sign could make.
+        0.0
+    } else if proper {
+        third
+    } else {
+        third * e
+    };
+    let (first, third) = (wrap_sum(first), wrap_sum(third));
     if extrinsic {
         [third, middle, first]
     } else {
@@ -580,57 +610,168 @@ fn euler_angles<T: Real>(q: Quat<T>, convention: EulerConvention, snap: f64) -> 
     }
 }
 
-/// The angles of [`euler_angles`] at gimbal lock: `middle` within the snap distance of a lock
-/// value is set exactly to it, the user's third angle to zero and the whole rotation about
-/// the locked axis goes to the first angle. `h = [h_c, h_s]` are the polar angles of `C` and
-/// `S`, `len = [|C|, |S|]` their lengths, `cyclic` the sign `e = +1` of the intrinsic
-/// permutation. Out of line (rarely taken), which also keeps it off the main path's registers.
-#[cold]
-#[inline(never)]
-fn locked_angles(
-    convention: EulerConvention,
-    middle: f64,
-    h: [f64; 2],
-    len: [f64; 2],
-    cyclic: bool,
-) -> [f64; 3] {
-    let extrinsic = matches!(convention.frame, Frame::Extrinsic);
-    let proper = convention.is_proper();
-    let [lo, hi] = convention.lock_angles::<f64>();
-    // Snapping moves the rotation by at most the snap distance.
-    let middle = if (middle - lo).abs() <= (middle - hi).abs() {
-        lo
+/// What [`euler_angles`] needs to know of a convention, precomputed for all of them
+/// ([`PLANS`]) so that the dispatch on the convention is one table load: the intrinsic axes
+/// `(i, j, k)` (for an extrinsic sequence those of its reversed, intrinsic dual; for a proper
+/// one `k` is the third axis, not `i`), the lock values, and the signs as bit masks.
+#[derive(Clone, Copy)]
+struct Plan {
+    /// [`EulerConvention::lock_angles`].
+    locks: [f64; 2],
+    /// What is subtracted from `2 atan2(|S|, |C|)`: `pi/2` (Tait-Bryan) or `+0` (proper,
+    /// where `x - 0 = x` for every `x`).
+    offset: f64,
+    /// The sign bit (`-0.0`) where the third angle's `hs - hd` is negated (Tait-Bryan with
+    /// `e = -1`), else `+0.0`.
+    third_sign: f64,
+    /// `i`, `j`, `k`, each `& 3`.
+    axes: [u8; 3],
+    /// [`PROPER`], [`CYCLIC`], [`EXTRINSIC`].
+    flags: u8,
+}
+
+/// [`Plan`] flag: first and third axes equal.
+const PROPER: u8 = 1;
+/// [`Plan`] flag: `(i, j, k)` is a cyclic permutation of `(x, y, z)` (sign `e = +1`).
+const CYCLIC: u8 = 2;
+/// [`Plan`] flag: an extrinsic convention.
+const EXTRINSIC: u8 = 4;
+
+/// The [`Plan`] of each convention at index `9 a + 3 b + c + 27 extrinsic` (`a, b, c` the
+/// axes as written); entries with two equal consecutive axes, and those beyond 53, are
+/// unused (64 entries, so that the index is taken `& 63` without a bounds check).
+const PLANS: [Plan; 64] = {
+    let mut t = [Plan {
+        locks: [0.0; 2],
+        offset: 0.0,
+        third_sign: 0.0,
+        axes: [0; 3],
+        flags: 0,
+    }; 64];
+    let mut n = 0;
+    while n < 54 {
+        let (a, b, c, ext) = (n % 27 / 9, n % 9 / 3, n % 3, n >= 27);
+        let (i, j, k_given) = if ext { (c, b, a) } else { (a, b, c) };
+        let proper = i == k_given;
+        let k = if proper { (3 + 3 - i - j) % 3 } else { k_given };
+        let cyclic = (j + 3 - i) % 3 == 1;
+        let (locks, offset) = if proper {
+            ([0.0, core::f64::consts::PI], 0.0)
+        } else {
+            (
+                [-core::f64::consts::FRAC_PI_2, core::f64::consts::FRAC_PI_2],
+                core::f64::consts::FRAC_PI_2,
+            )
+        };
+        t[n] = Plan {
+            locks,
+            offset,
+            third_sign: if proper || cyclic { 0.0 } else { -0.0 },
+            axes: [i as u8, j as u8, k as u8],
+            flags: (proper as u8) * PROPER + (cyclic as u8) * CYCLIC + (ext as u8) * EXTRINSIC,
+        };
+        n += 1;
+    }
+    t
+};
+
+/// The [`Plan`] of `convention`.
+#[inline(always)]
+fn plan(convention: EulerConvention) -> &'static Plan {
+    let [a, b, c] = convention.axes.map(Axis::index);
+    let ext = matches!(convention.frame, Frame::Extrinsic) as usize;
+    &PLANS[(9 * a + 3 * b + c + 27 * ext) & 63]
+}
+
+/// The fast path of [`Quat::to_euler`]: [`euler_angles`]'s values (bit for bit) where the
+/// quaternion is away from gimbal lock and `|q|^2` is in `[1e-30, 1e30]` (so neither
+/// normalisation nor special operands arise), else `None` (the caller then takes the general
+/// path, [`euler_slow`], out of line). Without calls, this path needs no stack frame for
+/// saved registers.
+///
+/// The same operations as [`euler_angles`], arranged differently: the convention's axes, lock
+/// values and signs come from one table entry ([`plan`]); the quaternion's components are
+/// picked in `T` and converted after (the four components as an array with `w` last, indexed
+/// `& 3`: no bounds checks); the middle angle by [`trig::atan2_sqrt_trusted_wide`] (its
+/// operands are lengths of vectors whose squares sum to `|q|^2` or `2 |q|^2`, within its
+/// range) and the polar angles of `C` and `S` by one two-lane kernel
+/// ([`trig::atan2_2_checked_wide`]), which declines only for a zero or tiny `C` or `S`, that
+/// is at lock; the outer angles and their wrapping in two lanes ([`outer_angles`]).
+#[inline(always)]
+fn euler_angles_fast<T: Real>(q: Quat<T>, convention: EulerConvention) -> Option<[f64; 3]> {
+    let plan = plan(convention);
+    let [i, j, k] = plan.axes.map(|a| a as usize & 3);
+    let proper = plan.flags & PROPER != 0;
+    // |q|^2 as euler_angles forms it, so that both take the same decision.
+    let q64 = Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
+    if !(1e-30..=1e30).contains(&q64.length_squared()) {
+        return None;
+    }
+    let c4 = [q.x, q.y, q.z, q.w];
+    let (w, qi, qj, qk) = (q64.w, c4[i].to_f64(), c4[j].to_f64(), c4[k].to_f64());
+    // q_k enters multiplied by e.
+    let qk = if plan.flags & CYCLIC != 0 { qk } else { -qk };
+    // C = (w - q_j, q_i - e q_k), S = (w + q_j, q_i + e q_k) (the differences as sums with
+    // a negated operand, the same values), or C = (w, q_i), S = (q_j, e q_k).
+    let (cx, cy, sx, sy) = if proper {
+        (w, qi, qj, qk)
     } else {
-        hi
+        (w + -qj, qi + -qk, w + qj, qi + qk)
     };
-    // Only one half-angle is defined: the polar angle of the longer of C and S. The
-    // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
-    // means the intrinsic third for intrinsic conventions and the intrinsic first for
-    // extrinsic ones (which were reversed).
-    let [c_len, s_len] = len;
-    let h = if c_len >= s_len { h[0] } else { h[1] };
-    let defined_is_sum = if proper {
-        c_len >= s_len
-    } else {
-        s_len >= c_len
-    };
-    let (first, third) = match (extrinsic, defined_is_sum) {
-        (false, _) => (2.0 * h, 0.0),
-        (true, true) => (0.0, 2.0 * h),
-        (true, false) => (0.0, -2.0 * h),
-    };
-    // Tait-Bryan: the third angle carries the sign e; the user's third angle at lock is
-    // exactly +0 (intrinsic), not the -0 the sign could make.
-    let third = if !extrinsic || proper || cyclic {
-        third
-    } else {
-        -third
-    };
-    let (first, third) = (wrap_sum(first), wrap_sum(third));
-    if extrinsic {
+    let (c2, s2) = (cx * cx + cy * cy, sx * sx + sy * sy);
+    let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
+    let middle = 2.0 * trig::atan2_sqrt_trusted_wide::<T>(s_len, c_len, s2, c2) - plan.offset;
+    let [h_c, h_s] = trig::atan2_2_checked_wide::<T>([cy, sy], [cx, sx])?;
+    // The lock test of euler_angles: the distance to the nearer lock value (a NaN middle
+    // angle is no lock; it cannot arise here).
+    let (d_lo, d_hi) = (
+        (middle - plan.locks[0]).abs(),
+        (middle - plan.locks[1]).abs(),
+    );
+    if (if d_lo < d_hi { d_lo } else { d_hi }) <= snap_distance::<T>() {
+        return None;
+    }
+    // Half sum and half difference of the outer angles (intrinsic order); Tait-Bryan: q_k
+    // entered multiplied by e, so the third angle carries the sign e.
+    let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
+    let [first, third] = outer_angles(half_sum, half_diff, plan.third_sign);
+    Some(if plan.flags & EXTRINSIC != 0 {
         [third, middle, first]
     } else {
         [first, middle, third]
+    })
+}
+
+/// `[wrap(hs + hd), wrap(s (hs - hd))]`, [`wrap_sum`] on each, with `s` the sign bit of
+/// `sign` (`+0.0` or `-0.0`): the outer angles from the half sum and half difference, in the
+/// two lanes of one SSE2 register on x86_64 (the same IEEE operations, so the same values as
+/// the scalar code of other targets: `hs - hd` as `hs + (-hd)`, the sign applied as a flip
+/// of the sign bit, as negation is).
+#[inline(always)]
+fn outer_angles(hs: f64, hd: f64, sign: f64) -> [f64; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use core::f64::consts::{PI, TAU};
+        use safe_arch::{
+            add_m128d, bitand_m128d, bitor_m128d, bitxor_m128d, cmp_gt_mask_m128d,
+            cmp_lt_mask_m128d, set_m128d, set_splat_m128d, sub_m128d,
+        };
+        // Lane 0 (low): hs + hd; lane 1: hs - hd with the sign bit of `sign` flipped in.
+        let sum = add_m128d(set_splat_m128d(hs), set_m128d(-hd, hd));
+        let v = bitxor_m128d(sum, set_m128d(sign, 0.0));
+        let up = cmp_gt_mask_m128d(v, set_splat_m128d(PI));
+        let down = cmp_lt_mask_m128d(v, set_splat_m128d(-PI));
+        let shift = bitor_m128d(
+            bitand_m128d(up, set_splat_m128d(TAU)),
+            bitand_m128d(down, set_splat_m128d(-TAU)),
+        );
+        sub_m128d(v, shift).to_array()
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        let third = hs - hd;
+        let third = f64::from_bits(third.to_bits() ^ sign.to_bits());
+        [wrap_sum(hs + hd), wrap_sum(third)]
     }
 }
 
@@ -750,108 +891,9 @@ mod tests {
         }
     }
 
-    /// The previous body of `to_euler` (three scalar `atan2`, the lock snapped in line), kept
-    /// as the reference the restructured one must match bit for bit.
-    #[inline(never)]
-    fn reference_angles<T: Real>(
-        q_in: Quat<f64>,
-        convention: EulerConvention,
-        snap: f64,
-    ) -> [f64; 3] {
-        let atan2 = trig::atan2_wide::<T>;
-        let extrinsic = matches!(convention.frame, Frame::Extrinsic);
-        let [a0, a1, a2] = convention.axes;
-        // Work in the intrinsic form (i, j, k); for extrinsic that is the reversed sequence.
-        let (i, j, k_given) = if extrinsic {
-            (a2.index(), a1.index(), a0.index())
-        } else {
-            (a0.index(), a1.index(), a2.index())
-        };
-        let proper = i == k_given;
-        let k = if proper { 3 - i - j } else { k_given };
-        // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
-        let e = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
-        // The angles below are polar angles (atan2 of pairs), which do not change when q is
-        // scaled, so q is normalised only where its squares could overflow or underflow, and
-        // to turn a zero or non-finite q into NaN.
-        let n2 = q_in.length_squared();
-        let q = if (1e-30..=1e30).contains(&n2) {
-            q_in
-        } else {
-            q_in.normalize()
-        };
-        let c4 = [q.x, q.y, q.z];
-        let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
-        let (cx, cy, sx, sy) = if proper {
-            (w, qi, qj, qk)
-        } else {
-            (w - qj, qi - qk, w + qj, qi + qk)
-        };
-        // |C|^2 + |S|^2 is |q|^2 (proper) or 2 |q|^2 (Tait-Bryan), with |q|^2 in [1e-30, 1e30],
-        // so the plain norms cannot overflow, and where one underflows it is below 1e-150
-        // (1e-15 in f32) and only its tiny angle is affected.
-        let (c2, s2) = (cx * cx + cy * cy, sx * sx + sy * sy);
-        let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
-        // The kernel's interval is chosen on the squares, beside the square roots.
-        let mut middle = 2.0 * trig::atan2_sqrt_wide::<T>(s_len, c_len, s2, c2);
-        let h_c = atan2(cy, cx);
-        let h_s = atan2(sy, sx);
-        // Half sum and half difference of the outer angles (intrinsic order).
-        let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
-        if !proper {
-            middle -= core::f64::consts::FRAC_PI_2;
-        }
-        // Recognise the lock at the rounding level of the quaternion itself (an exactly
-        // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0), and snap
-        // the middle angle onto it: that moves the rotation by at most LOCK_SNAP.
-        let [lo, hi] = convention.lock_angles::<f64>();
-        if (middle - lo).abs() <= snap {
-            middle = lo;
-        } else if (middle - hi).abs() <= snap {
-            middle = hi;
-        }
-        let locked = middle == lo || middle == hi;
-        let (first, third) = if locked {
-            // Only one half-angle is defined: the polar angle of the longer of C and S. The
-            // intrinsic angles are (hs + hd, hs - hd); setting the user's third angle to zero
-            // means the intrinsic third for intrinsic conventions and the intrinsic first for
-            // extrinsic ones (which were reversed).
-            let h = if c_len >= s_len { h_c } else { h_s };
-            let defined_is_sum = if proper {
-                c_len >= s_len
-            } else {
-                s_len >= c_len
-            };
-            match (extrinsic, defined_is_sum) {
-                (false, _) => (2.0 * h, 0.0),
-                (true, true) => (0.0, 2.0 * h),
-                (true, false) => (0.0, -2.0 * h),
-            }
-        } else {
-            (half_sum + half_diff, half_sum - half_diff)
-        };
-        // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
-        let third = if locked && !extrinsic {
-            // The user's third angle at lock: exactly +0, not the -0 the sign could make.
-            0.0
-        } else if proper {
-            third
-        } else {
-            third * e
-        };
-        let (first, third) = (wrap_sum(first), wrap_sum(third));
-        if extrinsic {
-            [third, middle, first]
-        } else {
-            [first, middle, third]
-        }
-    }
-
-    /// `to_euler` through [`reference_angles`].
+    /// `to_euler` by the general path alone.
     fn reference_euler<T: Real>(q: Quat<T>, conv: EulerConvention) -> [T; 3] {
-        let q64 = Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
-        let snap = LOCK_SNAP_ULPS * T::EPSILON.to_f64();
-        reference_angles::<T>(q64, conv, snap).map(T::from_f64)
+        euler_slow(q, conv).angles
     }
 
     /// Quaternions for the comparison: random ones (unit and not), ones at and near every
@@ -902,38 +944,32 @@ mod tests {
 
     #[test]
     fn same_bits_as_the_reference() {
+        // The fast path against the general one (euler_slow), bit for bit, in both
+        // precisions, at every scale (those with |q|^2 outside [1e-30, 1e30], and near its
+        // ends, take the general path, the others should not change a bit either).
         let same = |a: [f64; 3], b: [f64; 3]| {
             (0..3).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
         };
         let same32 = |a: [f32; 3], b: [f32; 3]| {
             (0..3).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
         };
+        let mut fast = 0usize;
         for conv in EulerConvention::ALL {
             for q in comparison_quats(conv) {
-                let (got, want) = (q.to_euler(conv).angles, reference_euler(q, conv));
-                assert!(same(got, want), "{conv} {q:?} {got:?} {want:?}");
-                let q32 = Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
-                let (got, want) = (q32.to_euler(conv).angles, reference_euler(q32, conv));
-                assert!(same32(got, want), "{conv} {q32:?} {got:?} {want:?}");
-                // Rescaled out of [1e-30, 1e30] in |q|^2 (normalised first, with the sum in
-                // another order): the same rotation to rounding (near lock the split of the
-                // outer angles may move).
-                for scale in [1e-200, 1e-20, 1e20, 1e200] {
-                    let got = (q * scale).to_euler(conv);
-                    let want = EulerAngles::new(conv, reference_euler(q * scale, conv));
-                    if want.angles.iter().any(|a| a.is_nan()) {
-                        assert!(
-                            got.angles.iter().all(|a| a.is_nan()),
-                            "{conv} {q:?} {got:?}"
-                        );
-                        continue;
-                    }
-                    assert!(
-                        got.to_quat().eq_rotation(want.to_quat(), 2e-15),
-                        "{conv} {q:?} {scale} {got:?} {want:?}"
-                    );
+                for scale in [
+                    1.0, 1e-200, 1e-20, 0.9e-15, 1.1e-15, 0.9e15, 1.1e15, 1e20, 1e200,
+                ] {
+                    let q = q * scale;
+                    fast += euler_angles_fast::<f64>(q, conv).is_some() as usize;
+                    let (got, want) = (q.to_euler(conv).angles, reference_euler(q, conv));
+                    assert!(same(got, want), "{conv} {q:?} {got:?} {want:?}");
+                    let q32 = Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
+                    let (got, want) = (q32.to_euler(conv).angles, reference_euler(q32, conv));
+                    assert!(same32(got, want), "{conv} {q32:?} {got:?} {want:?}");
                 }
             }
         }
+        // Most of the cases take the fast path.
+        assert!(fast > 24 * 600, "{fast}");
     }
 }

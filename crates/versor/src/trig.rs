@@ -744,34 +744,26 @@ impl F2 {
     }
 }
 
-/// [`atan2_wide`] on both lanes, out of line: [`atan2_2_wide`]'s fallback when a lane has
-/// operands the polynomial does not take.
-#[cold]
-#[inline(never)]
-fn atan2_2_scalar<T: Real>(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
-    [atan2_wide::<T>(y[0], x[0]), atan2_wide::<T>(y[1], x[1])]
-}
-
 /// Two independent four-quadrant `atan2(y[l], x[l])` at once, in the two lanes of an [`F2`]:
 /// bit for bit the values of [`atan2_poly`] (general operands: no `NONNEG`, `OCTANT`, `SQ`)
-/// on each lane, for about the price of one (one `divpd`, one polynomial evaluation).
+/// on each lane, for about the price of one (one `divpd`, one polynomial evaluation), or
+/// `None` where [`atan2_poly`] would take the library function for either lane.
 ///
 /// The same method written with lane operations, each the scalar kernel's IEEE operation:
 /// `n`, `d` by `minpd` / `maxpd` (which also give the scalar `n = |y|`, `d = |x|` for a
 /// NaN); the operand test of both lanes merged into one `movmskpd` and one branch (if either
-/// lane fails, both go to [`atan2_wide`] out of line, whose fallback is the library function,
-/// so special operands give exactly the values they gave before); the reduction constant
+/// lane fails, `None`); the reduction constant
 /// `c = C[i]` as `0.25 m0 + 0.25 m1 + 0.5 m2` from the three threshold masks (nested, since
 /// rounding is monotone: `m2` implies `m1` implies `m0`); the sign flip from the masks' sign
 /// bits; and the quadrant constant of each lane from its index `i + 4 swap + 8 xneg`
 /// ([`F2::k_index`]) as one 16-byte load of [`K_PAIRS`]. Precision: that of the scalar
 /// kernel (about an ulp with [`ATAN_F64`] and `EXACT`, relative `1e-10` with [`ATAN_F32`]).
 #[inline(always)]
-fn atan2_poly2<T: Real, const N: usize, const EXACT: bool>(
+fn atan2_poly2<const N: usize, const EXACT: bool>(
     y: [f64; 2],
     x: [f64; 2],
     q: &[f64; N],
-) -> [f64; 2] {
+) -> Option<[f64; 2]> {
     let (yv, xv) = (F2::new(y[0], y[1]), F2::new(x[0], x[1]));
     let (ax, ay) = (xv.abs(), yv.abs());
     let swap = ax.lt_mask(ay);
@@ -783,7 +775,7 @@ fn atan2_poly2<T: Real, const N: usize, const EXACT: bool>(
         .and(d.le_mask(F2::splat(HUGE)))
         .and(n.le_mask(d));
     if ok.sign_bits() != 3 {
-        return atan2_2_scalar::<T>(y, x);
+        return None;
     }
     let m = [
         (F2::splat(T[0]) * d).lt_mask(n),
@@ -807,17 +799,66 @@ fn atan2_poly2<T: Real, const N: usize, const EXACT: bool>(
     } else {
         kh + (su + p)
     };
-    r.copysign(yv).to_array()
+    Some(r.copysign(yv).to_array())
 }
 
-/// `[atan2(y[0], x[0]), atan2(y[1], x[1])]` to the precision `T` needs: the values of
-/// [`atan2_wide`] on each lane, bit for bit, both evaluated at once ([`atan2_poly2`]).
+/// `[atan2(y[0], x[0]), atan2(y[1], x[1])]` to the precision `T` needs, both evaluated at
+/// once ([`atan2_poly2`]): the values of [`atan2_wide`] on each lane, bit for bit, or `None`
+/// where either lane has operands the polynomial does not take (the larger of `|y|`, `|x|`
+/// zero or outside `[2^-1000, 2^1000]`, infinities, NaN), for callers with a slow path of
+/// their own (there is no fallback to the library function here).
 #[inline(always)]
-pub(crate) fn atan2_2_wide<T: Real>(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+pub(crate) fn atan2_2_checked_wide<T: Real>(y: [f64; 2], x: [f64; 2]) -> Option<[f64; 2]> {
     if is_f32::<T>() {
-        atan2_poly2::<T, 4, false>(y, x, &ATAN_F32)
+        atan2_poly2::<4, false>(y, x, &ATAN_F32)
     } else {
-        atan2_poly2::<T, 8, true>(y, x, &ATAN_F64)
+        atan2_poly2::<8, true>(y, x, &ATAN_F64)
+    }
+}
+
+/// [`atan2_sqrt_wide`] for operands the polynomial is known to take, without the operand
+/// test and the library fallback: `y`, `x` finite and non-negative with `max(y, x)` in
+/// `[2^-1000, 2^1000]` (such as the lengths of two vectors whose squared lengths sum to
+/// between `1e-30` and `1e30`), and `y2`, `x2` their squares as computed (so that the swap
+/// decided on the squares agrees with `y <= x`: `sqrt` is monotone). The same values as
+/// [`atan2_sqrt_wide`] there (the same operations); outside, unspecified (not unsafe).
+#[inline(always)]
+pub(crate) fn atan2_sqrt_trusted_wide<T: Real>(y: f64, x: f64, y2: f64, x2: f64) -> f64 {
+    if is_f32::<T>() {
+        atan2_sqrt_trusted::<4, false>(y, x, (y2, x2), &ATAN_F32)
+    } else {
+        atan2_sqrt_trusted::<8, true>(y, x, (y2, x2), &ATAN_F64)
+    }
+}
+
+/// The body of [`atan2_poly`] with `NONNEG`, `SQ` and without `OCTANT`, minus the operand
+/// test: the kernel of [`atan2_sqrt_trusted_wide`], operation for operation the same.
+#[inline(always)]
+fn atan2_sqrt_trusted<const N: usize, const EXACT: bool>(
+    y: f64,
+    x: f64,
+    sq: (f64, f64),
+    q: &[f64; N],
+) -> f64 {
+    let swap = sq.1 < sq.0;
+    let n = if swap { x } else { y };
+    let d = if swap { y } else { x };
+    let (n2, d2) = if swap { (sq.1, sq.0) } else { sq };
+    let i = (n2 > T2[0] * d2) as usize + (n2 > T2[1] * d2) as usize + (n2 > T2[2] * d2) as usize;
+    let c = C[i];
+    let u = (n - c * d) / (d + c * n);
+    let z = u * u;
+    let k = i + 4 * swap as usize;
+    let flip = (swap as u64) << 63;
+    let su = f64::from_bits(u.to_bits() ^ flip);
+    let p = f64::from_bits(((u * z) * poly::<f64, N>(z, q)).to_bits() ^ flip);
+    if EXACT {
+        let kh = K_HI[k];
+        let h = kh + su;
+        let e = (kh - h) + su;
+        h + ((e + K_LO[k]) + p)
+    } else {
+        K_HI[k] + (su + p)
     }
 }
 
@@ -1473,17 +1514,36 @@ mod tests {
 
     #[test]
     fn two_lane_atan2_gives_the_scalar_bits() {
-        // atan2_2_wide against atan2_wide lane by lane, bit for bit, in both strengths: the
-        // accuracy operands (every sign, each threshold, tiny to huge), each pair with its
-        // neighbour in the other lane, and every pair of special operands in either lane
-        // with an ordinary or a special partner (the fallback taken for one lane only).
-        let check = |y: [f64; 2], x: [f64; 2]| {
-            let two = atan2_2_wide::<f64>(y, x);
+        // atan2_2_checked_wide against atan2_wide lane by lane, bit for bit, in both
+        // strengths: the accuracy operands (every sign, each threshold, tiny to huge), each
+        // pair with its neighbour in the other lane, and every pair of special operands in
+        // either lane with an ordinary or a special partner. It declines (None) exactly
+        // where a lane's larger operand is outside [TINY, HUGE] or NaN.
+        let takes = |y: f64, x: f64| {
+            !y.is_nan() && !x.is_nan() && (TINY..=HUGE).contains(&y.abs().max(x.abs()))
+        };
+        let mut declined = 0usize;
+        let mut check = |y: [f64; 2], x: [f64; 2]| {
+            let both = takes(y[0], x[0]) && takes(y[1], x[1]);
             let one = [atan2_wide::<f64>(y[0], x[0]), atan2_wide::<f64>(y[1], x[1])];
-            assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{y:?} {x:?}");
-            let two = atan2_2_wide::<f32>(y, x);
+            match atan2_2_checked_wide::<f64>(y, x) {
+                Some(two) => {
+                    assert!(both, "{y:?} {x:?}");
+                    assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{y:?} {x:?}");
+                }
+                None => {
+                    assert!(!both, "{y:?} {x:?}");
+                    declined += 1;
+                }
+            }
             let one = [atan2_wide::<f32>(y[0], x[0]), atan2_wide::<f32>(y[1], x[1])];
-            assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{y:?} {x:?}");
+            match atan2_2_checked_wide::<f32>(y, x) {
+                Some(two) => {
+                    assert!(both, "{y:?} {x:?}");
+                    assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{y:?} {x:?}");
+                }
+                None => assert!(!both, "{y:?} {x:?}"),
+            }
         };
         let ops = atan2_operands(samples());
         for p in ops.windows(2) {
@@ -1520,10 +1580,52 @@ mod tests {
                 }
             }
         }
+        assert!(declined > 1000, "{declined}");
         // And the values themselves: the quadrants and axes.
-        let r = atan2_2_wide::<f64>([1.0, -0.0], [-1.0, -1.0]);
+        let r = atan2_2_checked_wide::<f64>([1.0, -0.0], [-1.0, -1.0]).unwrap();
         assert_eq!(r[0], 3.0 * core::f64::consts::FRAC_PI_4);
         assert_eq!(r[1].to_bits(), (-core::f64::consts::PI).to_bits());
+        let r = atan2_2_checked_wide::<f64>([1.0, 2.0], [0.0, -0.0]).unwrap();
+        assert_eq!(r, [core::f64::consts::FRAC_PI_2; 2]);
+    }
+
+    #[test]
+    fn trusted_sqrt_atan2_gives_the_checked_bits() {
+        // atan2_sqrt_trusted_wide against atan2_sqrt_wide on the operands it is for: the
+        // lengths of two vectors (random, near each threshold of the ratio, one tiny, at
+        // the ends of |q|^2 in [1e-30, 1e30]) and their squares.
+        let mut g = Lcg(0x7357);
+        let mut pairs = Vec::new();
+        for k in 0..samples() {
+            let scale = [1.0, 1e-15, 1e15, 1e-7, 3.0][k % 5];
+            let (a, b, c, d) = (
+                g.unit() - 0.5,
+                g.unit() - 0.5,
+                g.unit() - 0.5,
+                g.unit() - 0.5,
+            );
+            let (a, b) = match k % 7 {
+                0 => (a * 1e-12, b * 1e-9),
+                1 => (a * T[k / 7 % 3] * (1.0 + (g.unit() - 0.5) * 1e-9), b),
+                _ => (a, b),
+            };
+            pairs.push([a * scale, b * scale, c * scale, d * scale]);
+        }
+        pairs.extend([
+            [0.0, 0.0, 1.0, 0.0],
+            [1e-15, 0.0, 0.0, 0.0],
+            [0.0, -0.0, 0.0, 7e-16],
+        ]);
+        for [a, b, c, d] in pairs {
+            let (x2, y2) = (a * a + b * b, c * c + d * d);
+            let (x, y) = (x2.sqrt(), y2.sqrt());
+            for (y, x, y2, x2) in [(y, x, y2, x2), (x, y, x2, y2)] {
+                let want = atan2_sqrt_wide::<f64>(y, x, y2, x2).to_bits();
+                assert_eq!(atan2_sqrt_trusted_wide::<f64>(y, x, y2, x2).to_bits(), want);
+                let want = atan2_sqrt_wide::<f32>(y, x, y2, x2).to_bits();
+                assert_eq!(atan2_sqrt_trusted_wide::<f32>(y, x, y2, x2).to_bits(), want);
+            }
+        }
     }
 
     #[test]
