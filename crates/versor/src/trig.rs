@@ -615,10 +615,16 @@ impl F2 {
     fn lt_mask(self, o: Self) -> Self {
         F2(safe_arch::cmp_lt_mask_m128d(self.0, o.0))
     }
-    /// Per lane: all ones where `self <= o`, zero elsewhere (false for NaN).
+    /// Per lane: all ones where `self <= o` fails (`self > o` or either is NaN), zero
+    /// elsewhere.
     #[inline(always)]
-    fn le_mask(self, o: Self) -> Self {
-        F2(safe_arch::cmp_le_mask_m128d(self.0, o.0))
+    fn nle_mask(self, o: Self) -> Self {
+        F2(safe_arch::cmp_nle_mask_m128d(self.0, o.0))
+    }
+    /// Bitwise or.
+    #[inline(always)]
+    fn or(self, o: Self) -> Self {
+        F2(safe_arch::bitor_m128d(self.0, o.0))
     }
     /// Bitwise and.
     #[inline(always)]
@@ -694,10 +700,16 @@ impl F2 {
     fn lt_mask(self, o: Self) -> Self {
         self.map2(o, |a, b| f64::from_bits(((a < b) as u64).wrapping_neg()))
     }
-    /// Per lane: all ones where `self <= o`, zero elsewhere.
+    /// Per lane: all ones where `self <= o` fails (`self > o` or either is NaN), zero
+    /// elsewhere.
     #[inline(always)]
-    fn le_mask(self, o: Self) -> Self {
-        self.map2(o, |a, b| f64::from_bits(((a <= b) as u64).wrapping_neg()))
+    fn nle_mask(self, o: Self) -> Self {
+        self.map2(o, |a, b| f64::from_bits((!(a <= b) as u64).wrapping_neg()))
+    }
+    /// Bitwise or.
+    #[inline(always)]
+    fn or(self, o: Self) -> Self {
+        self.map2(o, |a, b| f64::from_bits(a.to_bits() | b.to_bits()))
     }
     /// Bitwise and.
     #[inline(always)]
@@ -769,12 +781,13 @@ fn atan2_poly2<const N: usize, const EXACT: bool>(
     let swap = ax.lt_mask(ay);
     let n = ax.min_or_second(ay);
     let d = ay.max_or_second(ax);
-    // TINY <= d <= HUGE and n <= d in both lanes (all false for NaN operands).
-    let ok = F2::splat(TINY)
-        .le_mask(d)
-        .and(d.le_mask(F2::splat(HUGE)))
-        .and(n.le_mask(d));
-    if ok.sign_bits() != 3 {
+    // TINY <= d <= HUGE and n <= d in both lanes (all false for NaN operands): the lanes
+    // where one of them fails, as one mask.
+    let fail = F2::splat(TINY)
+        .nle_mask(d)
+        .or(d.nle_mask(F2::splat(HUGE)))
+        .or(n.nle_mask(d));
+    if fail.sign_bits() != 0 {
         return None;
     }
     let m = [
@@ -832,7 +845,17 @@ pub(crate) fn atan2_sqrt_trusted_wide<T: Real>(y: f64, x: f64, y2: f64, x2: f64)
 }
 
 /// The body of [`atan2_poly`] with `NONNEG`, `SQ` and without `OCTANT`, minus the operand
-/// test: the kernel of [`atan2_sqrt_trusted_wide`], operation for operation the same.
+/// test: the kernel of [`atan2_sqrt_trusted_wide`], with the same floating-point operations
+/// (so the same values), arranged to keep the selection in the SSE registers:
+///
+/// - `n = min(x, y)`, `d = max(x, y)`, `n2`, `d2` likewise (`minsd` / `maxsd`): with `swap =
+///   x2 < y2` these are the kernel's `n = swap ? x : y`, ..., since `sqrt` is monotone (where
+///   `x = y` although `x2 < y2`, either choice is the same value);
+/// - `c = C[i]` as `0.25 m0 + 0.25 m1 + 0.5 m2` from the threshold masks (`cmpsd`, `andpd`;
+///   the masks are nested, as rounding is monotone);
+/// - the interval `i` from the exponent of `c`: `0, 0.25, 0.5, 1` have biased exponents `0,
+///   1021, 1022, 1023`, which are `0, 1, 2, 3` modulo 4 (one `movq`, a shift and a mask
+///   instead of three comparisons into integer registers).
 #[inline(always)]
 fn atan2_sqrt_trusted<const N: usize, const EXACT: bool>(
     y: f64,
@@ -841,11 +864,14 @@ fn atan2_sqrt_trusted<const N: usize, const EXACT: bool>(
     q: &[f64; N],
 ) -> f64 {
     let swap = sq.1 < sq.0;
-    let n = if swap { x } else { y };
-    let d = if swap { y } else { x };
-    let (n2, d2) = if swap { (sq.1, sq.0) } else { sq };
-    let i = (n2 > T2[0] * d2) as usize + (n2 > T2[1] * d2) as usize + (n2 > T2[2] * d2) as usize;
-    let c = C[i];
+    let (n, d) = (if x < y { x } else { y }, if y > x { y } else { x });
+    let (n2, d2) = (
+        if sq.1 < sq.0 { sq.1 } else { sq.0 },
+        if sq.0 > sq.1 { sq.0 } else { sq.1 },
+    );
+    let part = |t: f64, c: f64| if n2 > t * d2 { c } else { 0.0 };
+    let c = (part(T2[0], C[1]) + part(T2[1], C[1])) + part(T2[2], C[2]);
+    let i = ((c.to_bits() >> 52) & 3) as usize;
     let u = (n - c * d) / (d + c * n);
     let z = u * u;
     let k = i + 4 * swap as usize;
