@@ -686,8 +686,9 @@ fn plan(convention: EulerConvention) -> &'static Plan {
 /// The fast path of [`Quat::to_euler`]: [`euler_angles`]'s values (bit for bit) where the
 /// quaternion is away from gimbal lock and `|q|^2` is in `[1e-30, 1e30]` (so neither
 /// normalisation nor special operands arise), else `None` (the caller then takes the general
-/// path, [`euler_slow`], out of line). Without calls, this path needs no stack frame for
-/// saved registers.
+/// path, [`euler_slow`], out of line). There is no call on this path, so the compiler need
+/// not keep values in callee-saved registers across one (measured: 45 -> 35 ns per `f32`
+/// call against the same work with the fallbacks called in line).
 ///
 /// The same operations as [`euler_angles`], arranged differently: the convention's axes, lock
 /// values and signs come from one table entry ([`plan`]); the quaternion's components are
