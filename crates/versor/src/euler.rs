@@ -687,8 +687,10 @@ fn plan(convention: EulerConvention) -> &'static Plan {
 /// quaternion is away from gimbal lock and `|q|^2` is in `[1e-30, 1e30]` (so neither
 /// normalisation nor special operands arise), else `None` (the caller then takes the general
 /// path, [`euler_slow`], out of line). There is no call on this path, so the compiler need
-/// not keep values in callee-saved registers across one (measured: 45 -> 35 ns per `f32`
-/// call against the same work with the fallbacks called in line).
+/// not keep values in callee-saved registers across one (the change that introduced this
+/// path, together with the table dispatch and the two-lane outer angles, took the `f32`
+/// benchmark from about 46 to 35 ns per call, where the in-line fallbacks had left it
+/// barely faster than the three scalar `atan2` despite 104 fewer instructions).
 ///
 /// The same operations as [`euler_angles`], arranged differently: the convention's axes, lock
 /// values and signs come from one table entry ([`plan`]); the quaternion's components are
