@@ -460,6 +460,10 @@ impl<T: Real> Quat<T> {
     /// function for zero by zero and non-finite operands. `q` is not normalised first (the
     /// angles are polar angles of pairs of its components, which scaling does not change)
     /// unless `|q|^2` is outside [1e-30, 1e30], where the squares could underflow or overflow.
+    /// The common case (`|q|^2` in that range, away from lock) takes a fast path with the
+    /// same values bit for bit: the polar angles of `C` and `S` in the two lanes of one SSE2
+    /// kernel, no calls; the rest (lock, tiny, huge, zero or non-finite `q`) the general
+    /// path, out of line.
     ///
     /// Ranges: first and third angles in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or
     /// [0, pi] (proper).
@@ -473,16 +477,10 @@ impl<T: Real> Quat<T> {
     /// snapped: their angles reproduce the rotation exactly. A zero or non-finite quaternion
     /// gives NaN angles.
     pub fn to_euler(self, convention: EulerConvention) -> EulerAngles<T> {
-        let q = Quat::new(
-            self.x.to_f64(),
-            self.y.to_f64(),
-            self.z.to_f64(),
-            self.w.to_f64(),
-        );
-        // Snap to lock within LOCK_SNAP_ULPS epsilons of the caller's precision.
-        let snap = LOCK_SNAP_ULPS * T::EPSILON.to_f64();
-        let angles = euler_angles::<T>(q, convention, snap);
-        EulerAngles::new(convention, angles.map(T::from_f64))
+        match euler_angles_fast::<T>(self, convention) {
+            Some(angles) => EulerAngles::new(convention, angles.map(T::from_f64)),
+            None => euler_slow(self, convention),
+        }
     }
 }
 
@@ -498,11 +496,30 @@ fn wrap_sum(x: f64) -> f64 {
     x - f64::from_bits((TAU.to_bits() & up) | ((-TAU).to_bits() & down))
 }
 
-/// The body of [`Quat::to_euler`], in `f64` for both precisions (an `f32` quaternion is
-/// converted exactly and each angle rounded once at the end): the Bernardes-Viollet angles of
-/// `q` in `convention`, snapping to lock within `snap` radians, with the `atan2` kernel
-/// for the caller's precision `T` ([`trig::atan2_wide`]).
+/// [`Quat::to_euler`] by the general path, out of line: the quaternion converted to `f64`
+/// and [`euler_angles`]. Taken where the fast path ([`euler_angles_fast`]) declines: near
+/// gimbal lock, for a zero, tiny, huge or non-finite quaternion.
+#[cold]
+#[inline(never)]
+fn euler_slow<T: Real>(q: Quat<T>, convention: EulerConvention) -> EulerAngles<T> {
+    let q = Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
+    let angles = euler_angles::<T>(q, convention, snap_distance::<T>());
+    EulerAngles::new(convention, angles.map(T::from_f64))
+}
+
+/// Where [`Quat::to_euler`] snaps to lock: [`LOCK_SNAP_ULPS`] epsilons of the caller's
+/// precision `T`, radians.
 #[inline(always)]
+fn snap_distance<T: Real>() -> f64 {
+    LOCK_SNAP_ULPS * T::EPSILON.to_f64()
+}
+
+/// The general body of [`Quat::to_euler`], in `f64` for both precisions (an `f32` quaternion
+/// is converted exactly and each angle rounded once at the end): the Bernardes-Viollet angles
+/// of `q` in `convention`, snapping to lock within `snap` radians, with the scalar `atan2`
+/// kernel for the caller's precision `T` ([`trig::atan2_wide`], the library function for
+/// special operands), normalising `q` first where its squares could underflow or overflow.
+/// [`euler_angles_fast`] gives the same values where it accepts the quaternion.
 fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64) -> [f64; 3] {
     let atan2 = trig::atan2_wide::<T>;
     let extrinsic = matches!(convention.frame, Frame::Extrinsic);
@@ -593,6 +610,174 @@ fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64
     }
 }
 
+/// What [`euler_angles`] needs to know of a convention, precomputed for all of them
+/// ([`PLANS`]) so that the dispatch on the convention is one table load: the intrinsic axes
+/// `(i, j, k)` (for an extrinsic sequence those of its reversed, intrinsic dual; for a proper
+/// one `k` is the third axis, not `i`), the lock values, and the signs as bit masks.
+#[derive(Clone, Copy)]
+struct Plan {
+    /// [`EulerConvention::lock_angles`].
+    locks: [f64; 2],
+    /// What is subtracted from `2 atan2(|S|, |C|)`: `pi/2` (Tait-Bryan) or `+0` (proper,
+    /// where `x - 0 = x` for every `x`).
+    offset: f64,
+    /// The sign bit (`-0.0`) where the third angle's `hs - hd` is negated (Tait-Bryan with
+    /// `e = -1`), else `+0.0`.
+    third_sign: f64,
+    /// `i`, `j`, `k`, each `& 3`.
+    axes: [u8; 3],
+    /// [`PROPER`], [`CYCLIC`], [`EXTRINSIC`].
+    flags: u8,
+}
+
+/// [`Plan`] flag: first and third axes equal.
+const PROPER: u8 = 1;
+/// [`Plan`] flag: `(i, j, k)` is a cyclic permutation of `(x, y, z)` (sign `e = +1`).
+const CYCLIC: u8 = 2;
+/// [`Plan`] flag: an extrinsic convention.
+const EXTRINSIC: u8 = 4;
+
+/// The [`Plan`] of each convention at index `9 a + 3 b + c + 27 extrinsic` (`a, b, c` the
+/// axes as written); entries with two equal consecutive axes, and those beyond 53, are
+/// unused (64 entries, so that the index is taken `& 63` without a bounds check).
+const PLANS: [Plan; 64] = {
+    let mut t = [Plan {
+        locks: [0.0; 2],
+        offset: 0.0,
+        third_sign: 0.0,
+        axes: [0; 3],
+        flags: 0,
+    }; 64];
+    let mut n = 0;
+    while n < 54 {
+        let (a, b, c, ext) = (n % 27 / 9, n % 9 / 3, n % 3, n >= 27);
+        let (i, j, k_given) = if ext { (c, b, a) } else { (a, b, c) };
+        let proper = i == k_given;
+        let k = if proper { (3 + 3 - i - j) % 3 } else { k_given };
+        let cyclic = (j + 3 - i) % 3 == 1;
+        let (locks, offset) = if proper {
+            ([0.0, core::f64::consts::PI], 0.0)
+        } else {
+            (
+                [-core::f64::consts::FRAC_PI_2, core::f64::consts::FRAC_PI_2],
+                core::f64::consts::FRAC_PI_2,
+            )
+        };
+        t[n] = Plan {
+            locks,
+            offset,
+            third_sign: if proper || cyclic { 0.0 } else { -0.0 },
+            axes: [i as u8, j as u8, k as u8],
+            flags: (proper as u8) * PROPER + (cyclic as u8) * CYCLIC + (ext as u8) * EXTRINSIC,
+        };
+        n += 1;
+    }
+    t
+};
+
+/// The [`Plan`] of `convention`.
+#[inline(always)]
+fn plan(convention: EulerConvention) -> &'static Plan {
+    let [a, b, c] = convention.axes.map(Axis::index);
+    let ext = matches!(convention.frame, Frame::Extrinsic) as usize;
+    &PLANS[(9 * a + 3 * b + c + 27 * ext) & 63]
+}
+
+/// The fast path of [`Quat::to_euler`]: [`euler_angles`]'s values (bit for bit) where the
+/// quaternion is away from gimbal lock and `|q|^2` is in `[1e-30, 1e30]` (so neither
+/// normalisation nor special operands arise), else `None` (the caller then takes the general
+/// path, [`euler_slow`], out of line). There is no call on this path, so the compiler need
+/// not keep values in callee-saved registers across one (the change that introduced this
+/// path, together with the table dispatch and the two-lane outer angles, took the `f32`
+/// benchmark from about 46 to 35 ns per call, where the in-line fallbacks had left it
+/// barely faster than the three scalar `atan2` despite 104 fewer instructions).
+///
+/// The same operations as [`euler_angles`], arranged differently: the convention's axes, lock
+/// values and signs come from one table entry ([`plan`]); the quaternion's components are
+/// picked in `T` and converted after (the four components as an array with `w` last, indexed
+/// `& 3`: no bounds checks); the middle angle by [`trig::atan2_sqrt_trusted_wide`] (its
+/// operands are lengths of vectors whose squares sum to `|q|^2` or `2 |q|^2`, within its
+/// range) and the polar angles of `C` and `S` by one two-lane kernel
+/// ([`trig::atan2_2_checked_wide`]), which declines only for a zero or tiny `C` or `S`, that
+/// is at lock; the outer angles and their wrapping in two lanes ([`outer_angles`]).
+#[inline(always)]
+fn euler_angles_fast<T: Real>(q: Quat<T>, convention: EulerConvention) -> Option<[f64; 3]> {
+    let plan = plan(convention);
+    let [i, j, k] = plan.axes.map(|a| a as usize & 3);
+    let proper = plan.flags & PROPER != 0;
+    // |q|^2 as euler_angles forms it, so that both take the same decision.
+    let q64 = Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
+    if !(1e-30..=1e30).contains(&q64.length_squared()) {
+        return None;
+    }
+    let c4 = [q.x, q.y, q.z, q.w];
+    let (w, qi, qj, qk) = (q64.w, c4[i].to_f64(), c4[j].to_f64(), c4[k].to_f64());
+    // q_k enters multiplied by e.
+    let qk = if plan.flags & CYCLIC != 0 { qk } else { -qk };
+    // C = (w - q_j, q_i - e q_k), S = (w + q_j, q_i + e q_k) (the differences as sums with
+    // a negated operand, the same values), or C = (w, q_i), S = (q_j, e q_k).
+    let (cx, cy, sx, sy) = if proper {
+        (w, qi, qj, qk)
+    } else {
+        (w + -qj, qi + -qk, w + qj, qi + qk)
+    };
+    let (c2, s2) = (cx * cx + cy * cy, sx * sx + sy * sy);
+    let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
+    let middle = 2.0 * trig::atan2_sqrt_trusted_wide::<T>(s_len, c_len, s2, c2) - plan.offset;
+    let [h_c, h_s] = trig::atan2_2_checked_wide::<T>([cy, sy], [cx, sx])?;
+    // The lock test of euler_angles: the distance to the nearer lock value (a NaN middle
+    // angle is no lock; it cannot arise here).
+    let (d_lo, d_hi) = (
+        (middle - plan.locks[0]).abs(),
+        (middle - plan.locks[1]).abs(),
+    );
+    if (if d_lo < d_hi { d_lo } else { d_hi }) <= snap_distance::<T>() {
+        return None;
+    }
+    // Half sum and half difference of the outer angles (intrinsic order); Tait-Bryan: q_k
+    // entered multiplied by e, so the third angle carries the sign e.
+    let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
+    let [first, third] = outer_angles(half_sum, half_diff, plan.third_sign);
+    Some(if plan.flags & EXTRINSIC != 0 {
+        [third, middle, first]
+    } else {
+        [first, middle, third]
+    })
+}
+
+/// `[wrap(hs + hd), wrap(s (hs - hd))]`, [`wrap_sum`] on each, with `s` the sign bit of
+/// `sign` (`+0.0` or `-0.0`): the outer angles from the half sum and half difference, in the
+/// two lanes of one SSE2 register on x86_64 (the same IEEE operations, so the same values as
+/// the scalar code of other targets: `hs - hd` as `hs + (-hd)`, the sign applied as a flip
+/// of the sign bit, as negation is).
+#[inline(always)]
+fn outer_angles(hs: f64, hd: f64, sign: f64) -> [f64; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use core::f64::consts::{PI, TAU};
+        use safe_arch::{
+            add_m128d, bitand_m128d, bitor_m128d, bitxor_m128d, cmp_gt_mask_m128d,
+            cmp_lt_mask_m128d, set_m128d, set_splat_m128d, sub_m128d,
+        };
+        // Lane 0 (low): hs + hd; lane 1: hs - hd with the sign bit of `sign` flipped in.
+        let sum = add_m128d(set_splat_m128d(hs), set_m128d(-hd, hd));
+        let v = bitxor_m128d(sum, set_m128d(sign, 0.0));
+        let up = cmp_gt_mask_m128d(v, set_splat_m128d(PI));
+        let down = cmp_lt_mask_m128d(v, set_splat_m128d(-PI));
+        let shift = bitor_m128d(
+            bitand_m128d(up, set_splat_m128d(TAU)),
+            bitand_m128d(down, set_splat_m128d(-TAU)),
+        );
+        sub_m128d(v, shift).to_array()
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        let third = hs - hd;
+        let third = f64::from_bits(third.to_bits() ^ sign.to_bits());
+        [wrap_sum(hs + hd), wrap_sum(third)]
+    }
+}
+
 impl<T: Real> RotationMatrix<T> {
     /// The Euler angles of this rotation (through Shepperd's quaternion and
     /// [`Quat::to_euler`]).
@@ -610,7 +795,9 @@ impl<T: Real> RotationMatrix<T> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
+    use std::vec::Vec;
 
     /// A small deterministic generator for the sweep below (the property tests use proptest).
     fn lcg(state: &mut u64) -> f64 {
@@ -705,5 +892,87 @@ mod tests {
                 "{conv} {e:?}"
             );
         }
+    }
+
+    /// `to_euler` by the general path alone.
+    fn reference_euler<T: Real>(q: Quat<T>, conv: EulerConvention) -> [T; 3] {
+        euler_slow(q, conv).angles
+    }
+
+    /// Quaternions for the comparison: random ones (unit and not), ones at and near every
+    /// lock of every convention (built from angles, also perturbed by a few ulps of the
+    /// snap), axis rotations with signed zeros, and degenerate ones.
+    fn comparison_quats(conv: EulerConvention) -> Vec<Quat<f64>> {
+        let mut s = 99u64;
+        let mut v = Vec::new();
+        for _ in 0..300 {
+            let q = Quat::new(
+                lcg(&mut s) - 0.5,
+                lcg(&mut s) - 0.5,
+                lcg(&mut s) - 0.5,
+                lcg(&mut s) - 0.5,
+            );
+            v.push(q);
+            v.push(q.normalize());
+        }
+        for lock in conv.lock_angles::<f64>() {
+            for d in [
+                0.0, 1e-16, -1e-16, 4e-16, -9e-16, 1e-15, 1e-7, -1e-7, 3.5e-7, -5e-7,
+            ] {
+                for first in [0.0, 0.7, -2.5, 3.0, core::f64::consts::PI] {
+                    for third in [0.0, 0.4, -1.3] {
+                        v.push(EulerAngles::new(conv, [first, lock + d, third]).to_quat());
+                    }
+                }
+            }
+        }
+        let z = [0.0, -0.0, 1.0, -1.0, core::f64::consts::FRAC_1_SQRT_2];
+        for x in z {
+            for y in z {
+                for w in z {
+                    v.push(Quat::new(x, y, -0.0, w));
+                    v.push(Quat::new(y, -0.0, x, w));
+                    v.push(Quat::new(-0.0, x, y, w));
+                }
+            }
+        }
+        v.extend([
+            Quat::new(0.0, 0.0, 0.0, 0.0),
+            Quat::new(f64::INFINITY, 0.0, 0.0, 1.0),
+            Quat::new(f64::NAN, 0.0, 0.0, 1.0),
+            Quat::new(0.0, 0.0, f64::NAN, 1.0),
+        ]);
+        v
+    }
+
+    #[test]
+    fn same_bits_as_the_reference() {
+        // The fast path against the general one (euler_slow), bit for bit, in both
+        // precisions, at every scale (those with |q|^2 outside [1e-30, 1e30], and near its
+        // ends, take the general path, the others should not change a bit either).
+        let same = |a: [f64; 3], b: [f64; 3]| {
+            (0..3).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
+        };
+        let same32 = |a: [f32; 3], b: [f32; 3]| {
+            (0..3).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
+        };
+        let mut fast = 0usize;
+        for conv in EulerConvention::ALL {
+            for q in comparison_quats(conv) {
+                for scale in [
+                    1.0, 1e-200, 1e-20, 0.9e-15, 1.1e-15, 0.9e15, 1.1e15, 1e20, 1e200,
+                ] {
+                    let q = q * scale;
+                    fast += euler_angles_fast::<f64>(q, conv).is_some() as usize;
+                    let (got, want) = (q.to_euler(conv).angles, reference_euler(q, conv));
+                    assert!(same(got, want), "{conv} {q:?} {got:?} {want:?}");
+                    let q32 = Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
+                    let (got, want) = (q32.to_euler(conv).angles, reference_euler(q32, conv));
+                    assert!(same32(got, want), "{conv} {q32:?} {got:?} {want:?}");
+                }
+            }
+        }
+        // Most of the cases take the fast path.
+        assert!(fast > 24 * 600, "{fast}");
     }
 }
