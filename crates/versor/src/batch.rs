@@ -72,12 +72,13 @@ const BLOCK: usize = 64;
 const AHEAD: usize = 1024;
 
 /// Asks the CPU to bring the cache line holding `x` closer, for reading (`prefetcht0`); a
-/// hint, with no effect on results. Only on x86-64 (elsewhere it does nothing).
+/// hint, with no effect on results. Only on x86-64 with SSE (elsewhere, e.g. soft-float
+/// kernel targets, it does nothing).
 #[inline(always)]
 fn prefetch_read<T>(x: &T) {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse"))]
     safe_arch::prefetch_t0(x);
-    #[cfg(not(target_arch = "x86_64"))]
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse")))]
     let _ = x;
 }
 
@@ -85,9 +86,9 @@ fn prefetch_read<T>(x: &T) {
 /// follows does not wait for it).
 #[inline(always)]
 fn prefetch_write<T>(x: &T) {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse"))]
     safe_arch::prefetch_et0(x);
-    #[cfg(not(target_arch = "x86_64"))]
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse")))]
     let _ = x;
 }
 
