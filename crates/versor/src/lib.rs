@@ -42,7 +42,11 @@
 //! kernels that do the scalar code's operations in the same order (the same bits on every
 //! platform). [`Vec4`] and [`Mat4`] are aligned to 16 bytes for them. The transcendental
 //! functions of slerp, Euler extraction and the exponential map are versor's own polynomial
-//! kernels (about an ulp in `f64`; `f32` evaluated in `f64` and rounded once). With `std`, the
+//! kernels (about an ulp in `f64`; `f32` evaluated in `f64` and rounded once), two lanes at a
+//! time where two values are needed. The common case of the longer functions takes a short,
+//! call-free path ([`Quat::slerp`] for `0 < t < 1`, [`Quat::to_euler`] away from gimbal lock,
+//! [`Mat3::inverse`] and [`Mat4::inverse`] with a usable determinant), and the rest goes to
+//! out-of-line general code with the same results. With `std`, the
 //! batch loops ([`Quat::rotate_slice`], [`Quat::rotate_each`], [`Quat::compose_slices`], ...)
 //! also come compiled for AVX2 and AVX-512 and pick one at run time, again with the same
 //! bits. `BENCHMARKS.md` in the repository times all of it beside glam, nalgebra, cgmath and
