@@ -208,8 +208,14 @@ impl<T: Real> RotationMatrix<T> {
     /// division) is accurate to a few ulps everywhere, including half turns. Dividing by `|p|`
     /// rather than by `4w` also normalises, so a matrix accepted within a tolerance gives the
     /// quaternion of a nearby exact rotation. The four candidates are permutations of the same
-    /// ten sums and differences, chosen by selects rather than branches (random matrices would
-    /// mispredict them). The sign is then chosen so that `w >= 0` ([`Quat::canonical`]).
+    /// ten sums and differences. The sign is chosen so that `w >= 0` ([`Quat::canonical`]),
+    /// folded into the scale: `q = p (+-1 / |p|)`, the sign that of `p.w` (in the `w` case
+    /// `p.w > 1`, nothing to choose); only a tie `p.w == 0` (a half turn) takes `canonical`'s
+    /// rule, out of line. The case is chosen by branches, as glam and nalgebra do: LLVM made
+    /// branches of selects anyway, and with one path per case each computes only its own
+    /// candidate and sign (65 -> 58 instructions per call in f32, 67 -> 63 in f64, and about
+    /// 1.6 -> 1.2 times glam's time on random matrices).
+    #[inline]
     pub fn to_quat(&self) -> Quat<T> {
         let m = &self.m;
         let [c0, c1, c2] = m.cols;
@@ -220,35 +226,47 @@ impl<T: Real> RotationMatrix<T> {
         let (s01, s02, s12) = (c1.x + c0.y, c2.x + c0.z, c2.y + c1.z);
         let (omm22, opm22) = (one - m22, one + m22);
         let (dif10, sum10) = (m11 - m00, m11 + m00);
-        let xy_large = m22 <= T::ZERO;
-        let x_large = dif10 <= T::ZERO;
-        let z_large = sum10 <= T::ZERO;
-        let pick = |x: T, y: T, z: T, w: T| {
-            if xy_large {
-                if x_large {
-                    x
-                } else {
-                    y
-                }
-            } else if z_large {
-                z
+        // The case: DirectXMath's sign tests, as branches (each case needs only its own
+        // candidate and sign handling).
+        let (p, num) = if m22 <= T::ZERO {
+            let p = if dif10 <= T::ZERO {
+                Quat::new(omm22 - dif10, s01, s02, d21)
             } else {
-                w
-            }
-        };
-        let p = Quat::new(
-            pick(omm22 - dif10, s01, s02, d21),
-            pick(s01, omm22 + dif10, s12, d02),
-            pick(s02, s12, opm22 - sum10, d10),
-            pick(d21, d02, d10, opm22 + sum10),
-        );
-        // |p| >= 1: no overflow, underflow or zero division. The sign makes w >= 0; when w is
-        // exactly zero, `canonical` applies its tie rule.
-        let k = one / p.length_squared().sqrt();
-        if p.w == T::ZERO {
-            (p * k).canonical()
+                Quat::new(s01, omm22 + dif10, s12, d02)
+            };
+            (p, Self::sign_for(p))
+        } else if sum10 <= T::ZERO {
+            let p = Quat::new(s02, s12, opm22 - sum10, d10);
+            (p, Self::sign_for(p))
         } else {
-            p * k.copysign(p.w)
+            // p.w = (1 + m22) + (m11 + m00) > 1: no sign to choose.
+            (Quat::new(d21, d02, d10, opm22 + sum10), one)
+        };
+        // |p| >= 1: no overflow, underflow or zero division. `num` carries the sign that
+        // makes w >= 0: (+-1) / |p| is exactly +-(1 / |p|).
+        p * (num / p.length_squared().sqrt())
+    }
+
+    /// The sign (`+-1`) of the result of [`to_quat`](Self::to_quat) for the candidate `p`:
+    /// that of `p.w`, or, when `p.w == 0` (a half turn), `canonical`'s tie rule.
+    #[inline(always)]
+    fn sign_for(p: Quat<T>) -> T {
+        if p.w == T::ZERO {
+            Self::tie_sign(p)
+        } else {
+            T::ONE.copysign(p.w)
+        }
+    }
+
+    /// `canonical`'s tie rule for `p / |p|` with `p.w == 0`, as a sign `+-1`; out of line.
+    #[cold]
+    #[inline(never)]
+    fn tie_sign(p: Quat<T>) -> T {
+        let q = p * (T::ONE / p.length_squared().sqrt());
+        if q.canonical() == q {
+            T::ONE
+        } else {
+            -T::ONE
         }
     }
 
@@ -319,7 +337,9 @@ impl<T: Real> TryFrom<Mat3<T>> for RotationMatrix<T> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
+    use std::vec::Vec;
 
     #[test]
     fn checked_construction_errors() {
@@ -367,6 +387,168 @@ mod tests {
         assert!(r.as_mat3().max_abs_diff(&Mat3::rotation_z(1.0)) < 1e-15);
         let r = RotationMatrix::from_mat3_nearest(rank2).unwrap();
         assert!(r.as_mat3().max_abs_diff(&Mat3::IDENTITY) < 1e-15, "{r:?}");
+    }
+
+    /// `to_quat` as it was before the fast path (selects, `copysign`, `canonical` on ties):
+    /// the reference for bit-identity.
+    fn to_quat_reference<T: Real>(r: &RotationMatrix<T>) -> Quat<T> {
+        let [c0, c1, c2] = r.m.cols;
+        let (m00, m11, m22) = (c0.x, c1.y, c2.z);
+        let one = T::ONE;
+        let (d21, d02, d10) = (c1.z - c2.y, c2.x - c0.z, c0.y - c1.x);
+        let (s01, s02, s12) = (c1.x + c0.y, c2.x + c0.z, c2.y + c1.z);
+        let (omm22, opm22) = (one - m22, one + m22);
+        let (dif10, sum10) = (m11 - m00, m11 + m00);
+        let xy_large = m22 <= T::ZERO;
+        let x_large = dif10 <= T::ZERO;
+        let z_large = sum10 <= T::ZERO;
+        let pick = |x: T, y: T, z: T, w: T| {
+            if xy_large {
+                if x_large {
+                    x
+                } else {
+                    y
+                }
+            } else if z_large {
+                z
+            } else {
+                w
+            }
+        };
+        let p = Quat::new(
+            pick(omm22 - dif10, s01, s02, d21),
+            pick(s01, omm22 + dif10, s12, d02),
+            pick(s02, s12, opm22 - sum10, d10),
+            pick(d21, d02, d10, opm22 + sum10),
+        );
+        let k = one / p.length_squared().sqrt();
+        if p.w == T::ZERO {
+            (p * k).canonical()
+        } else {
+            p * k.copysign(p.w)
+        }
+    }
+
+    fn lcg(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    fn bits<T: Real>(q: Quat<T>) -> [u64; 4] {
+        [q.x, q.y, q.z, q.w].map(|c| c.to_f64().to_bits())
+    }
+
+    /// Test matrices in f64: random rotations, the same perturbed by up to the `from_mat3`
+    /// tolerance (f64's and f32's), the 24 rotations that permute the axes with signs (every
+    /// case boundary met exactly: `m22`, `m11 - m00`, `m11 + m00` zero, `p.w == 0` ties), the
+    /// same with zeros of either sign, and half turns about random and diagonal axes (ties
+    /// and near-ties).
+    fn test_matrices() -> Vec<Mat3<f64>> {
+        let mut next = lcg(11);
+        let mut out = Vec::new();
+        for _ in 0..20000 {
+            let q = Quat::new(next(), next(), next(), next());
+            if let Ok(q) = q.try_normalize() {
+                out.push(*q.to_rotation_matrix().as_mat3());
+            }
+        }
+        for k in 0..20000 {
+            let mut m = out[k];
+            let tol = if k % 2 == 0 { 1e-6 } else { 1.2e-5 };
+            for c in &mut m.cols {
+                for e in [&mut c.x, &mut c.y, &mut c.z] {
+                    *e += tol * 0.3 * next();
+                }
+            }
+            out.push(m);
+        }
+        let axes = [Vec3::X, Vec3::Y, Vec3::Z];
+        for (i, j, k) in [
+            (0, 1, 2),
+            (1, 2, 0),
+            (2, 0, 1),
+            (0, 2, 1),
+            (2, 1, 0),
+            (1, 0, 2),
+        ] {
+            for signs in 0..8u32 {
+                let s = |b: u32| if signs & (1 << b) != 0 { -1.0 } else { 1.0 };
+                let m = Mat3::from_cols(axes[i] * s(0), axes[j] * s(1), axes[k] * s(2));
+                if m.determinant() > 0.0 {
+                    out.push(m);
+                    for flip in 1..512u32 {
+                        // Zeros of either sign.
+                        let mut z = m;
+                        let mut bit = 0;
+                        for c in &mut z.cols {
+                            for e in [&mut c.x, &mut c.y, &mut c.z] {
+                                if *e == 0.0 && flip & (1 << bit) != 0 {
+                                    *e = -0.0;
+                                }
+                                bit += 1;
+                            }
+                        }
+                        out.push(z);
+                    }
+                }
+            }
+        }
+        let diag = [
+            Vec3::new(1.0, 1.0, 0.0),
+            Vec3::new(1.0, 0.0, 1.0),
+            Vec3::new(0.0, 1.0, 1.0),
+            Vec3::new(1.0, -1.0, 0.0),
+            Vec3::new(1.0, 1.0, 1.0),
+            Vec3::new(-1.0, 1.0, 1.0),
+            Vec3::new(1.0, 2.0, -2.0),
+        ];
+        for k in 0..2000 {
+            let n = if k < diag.len() {
+                diag[k]
+            } else {
+                Vec3::new(next(), next(), next())
+            };
+            let Ok(n) = n.try_normalize() else { continue };
+            // R = 2 n n^T - I: symmetric, so the differences vanish exactly (p.w == 0).
+            out.push(Mat3::outer(n, n) * 2.0 - Mat3::IDENTITY);
+            out.push(
+                *Quat::from_axis_angle(n, core::f64::consts::PI)
+                    .unwrap()
+                    .to_rotation_matrix()
+                    .as_mat3(),
+            );
+        }
+        out
+    }
+
+    /// The fast path (branches, the sign folded into the scale, ties out of line) gives the
+    /// bits of the previous formula in both precisions, at random, near the tolerance, at
+    /// every case boundary and at half turns.
+    #[test]
+    fn to_quat_matches_reference_bits() {
+        let mut ties = 0;
+        for m in test_matrices() {
+            let r = RotationMatrix::from_orthonormal_unchecked(m);
+            let q = r.to_quat();
+            assert_eq!(bits(q), bits(to_quat_reference(&r)), "{m:?}");
+            assert!(q.w >= 0.0, "{m:?}");
+            ties += usize::from(q.w == 0.0);
+            let m32 = Mat3::from_cols(
+                Vec3::new(m.cols[0].x as f32, m.cols[0].y as f32, m.cols[0].z as f32),
+                Vec3::new(m.cols[1].x as f32, m.cols[1].y as f32, m.cols[1].z as f32),
+                Vec3::new(m.cols[2].x as f32, m.cols[2].y as f32, m.cols[2].z as f32),
+            );
+            let r32 = RotationMatrix::from_orthonormal_unchecked(m32);
+            let q32 = r32.to_quat();
+            assert_eq!(bits(q32), bits(to_quat_reference(&r32)), "{m32:?}");
+            assert!(q32.w >= 0.0, "{m32:?}");
+        }
+        assert!(ties > 1000, "{ties}");
     }
 
     #[test]
