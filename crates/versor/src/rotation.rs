@@ -214,7 +214,7 @@ impl<T: Real> RotationMatrix<T> {
     /// rule, out of line. The case is chosen by branches, as glam and nalgebra do: LLVM made
     /// branches of selects anyway, and with one path per case each computes only its own
     /// candidate and sign (65 -> 58 instructions per call in f32, 67 -> 63 in f64, and about
-    /// 1.6 -> 1.2 times glam's time on random matrices).
+    /// 1.6 -> 1.3 times glam's time in f32 and 1.6 -> 1.2 in f64, on random matrices).
     #[inline]
     pub fn to_quat(&self) -> Quat<T> {
         let m = &self.m;
