@@ -18,30 +18,46 @@ use versor_bench::speed::harness::{self, Settings};
 use versor_bench::speed::markdown::{self, Context};
 use versor_bench::speed::{batch, single};
 
+/// Command-line options (`--help` prints them).
+#[derive(clap::Parser)]
+#[command(about = "Times versor beside glam, nalgebra, cgmath and ultraviolet; writes BENCHMARKS.md")]
+struct Args {
+    /// Quick mode (the default): a second or two per operation, for checking.
+    #[arg(long, conflicts_with = "full")]
+    quick: bool,
+    /// Full mode: the report (about a quarter of an hour).
+    #[arg(long)]
+    full: bool,
+    /// Only the cases whose id (`single/slerp/f32`) contains this text; prints a summary
+    /// instead of writing BENCHMARKS.md.
+    #[arg(long)]
+    filter: Option<String>,
+    /// Only this library's kernels (`versor`, `glam`, ...); prints instead of writing.
+    #[arg(long)]
+    library: Option<String>,
+    /// Rounds (overrides the mode's).
+    #[arg(long)]
+    rounds: Option<usize>,
+    /// Sample length in milliseconds (overrides the mode's).
+    #[arg(long)]
+    sample_ms: Option<u64>,
+}
+
 fn main() -> std::io::Result<()> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let full = args.iter().any(|a| a == "--full");
-    let filter = args
-        .iter()
-        .position(|a| a == "--filter")
-        .and_then(|i| args.get(i + 1).cloned());
-    let value = |name: &str| {
-        args.iter()
-            .position(|a| a == name)
-            .and_then(|i| args.get(i + 1).cloned())
-    };
+    let args = <Args as clap::Parser>::parse();
+    let (full, filter) = (args.full, args.filter);
     let mut settings = if full {
         Settings::FULL
     } else {
         Settings::QUICK
     };
-    if let Some(r) = value("--rounds").and_then(|v| v.parse().ok()) {
+    if let Some(r) = args.rounds {
         settings.rounds = r;
     }
-    if let Some(ms) = value("--sample-ms").and_then(|v| v.parse().ok()) {
+    if let Some(ms) = args.sample_ms {
         settings.sample = std::time::Duration::from_millis(ms);
     }
-    let library = value("--library");
+    let library = args.library;
     let mut cases = single::cases();
     if !filter.as_deref().is_some_and(|f| f.starts_with("single")) {
         cases.extend(batch::cases());
