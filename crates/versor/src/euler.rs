@@ -799,24 +799,18 @@ mod tests {
     use super::*;
     use std::vec::Vec;
 
-    /// A small deterministic generator for the sweep below (the property tests use proptest).
-    fn lcg(state: &mut u64) -> f64 {
-        *state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((*state >> 11) as f64) / ((1u64 << 53) as f64)
-    }
+    use crate::test_rng::Lcg;
 
     #[test]
     fn round_trip_every_convention() {
-        let mut s = 7u64;
+        let mut s = Lcg(7);
         for conv in EulerConvention::ALL {
             for _ in 0..200 {
                 let q = Quat::new(
-                    lcg(&mut s) - 0.5,
-                    lcg(&mut s) - 0.5,
-                    lcg(&mut s) - 0.5,
-                    lcg(&mut s) - 0.5,
+                    s.unit() - 0.5,
+                    s.unit() - 0.5,
+                    s.unit() - 0.5,
+                    s.unit() - 0.5,
                 )
                 .normalize();
                 let e = q.to_euler(conv);
@@ -903,14 +897,14 @@ mod tests {
     /// lock of every convention (built from angles, also perturbed by a few ulps of the
     /// snap), axis rotations with signed zeros, and degenerate ones.
     fn comparison_quats(conv: EulerConvention) -> Vec<Quat<f64>> {
-        let mut s = 99u64;
+        let mut s = Lcg(99);
         let mut v = Vec::new();
         for _ in 0..300 {
             let q = Quat::new(
-                lcg(&mut s) - 0.5,
-                lcg(&mut s) - 0.5,
-                lcg(&mut s) - 0.5,
-                lcg(&mut s) - 0.5,
+                s.unit() - 0.5,
+                s.unit() - 0.5,
+                s.unit() - 0.5,
+                s.unit() - 0.5,
             );
             v.push(q);
             v.push(q.normalize());

@@ -161,6 +161,8 @@ mod spline;
 #[cfg(feature = "alloc")]
 mod squad;
 mod swing_twist;
+#[cfg(test)]
+mod test_rng;
 #[cfg(feature = "alloc")]
 mod track;
 mod trig;

@@ -429,15 +429,7 @@ mod tests {
         }
     }
 
-    fn lcg(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-        }
-    }
+    use crate::test_rng::uniform;
 
     fn bits<T: Real>(q: Quat<T>) -> [u64; 4] {
         [q.x, q.y, q.z, q.w].map(|c| c.to_f64().to_bits())
@@ -449,7 +441,7 @@ mod tests {
     /// same with zeros of either sign, and half turns about random and diagonal axes (ties
     /// and near-ties).
     fn test_matrices() -> Vec<Mat3<f64>> {
-        let mut next = lcg(11);
+        let mut next = uniform(11);
         let mut out = Vec::new();
         for _ in 0..20000 {
             let q = Quat::new(next(), next(), next(), next());

@@ -382,29 +382,23 @@ mod tests {
         ))));
     }
 
-    /// A small deterministic generator in [-1, 1).
-    fn lcg(state: &mut u64) -> f64 {
-        *state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((*state >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-    }
+    use crate::test_rng::Lcg;
 
     #[test]
     fn kernels_match_the_library_formulas() {
         // exp and log against the textbook formulas with the library functions (f64), for
         // angles across the pi-ball and beyond it (the library fallback), and w of both signs.
-        let mut g = 5u64;
+        let mut g = Lcg(5);
         let (mut e64, mut l64, mut e32, mut l32) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
         for k in 0..20000 {
             let scale = if k % 4 == 0 { 6.0 } else { 1.8 };
-            let r = Vec3::new(lcg(&mut g), lcg(&mut g), lcg(&mut g)) * scale;
+            let r = Vec3::new(g.signed(), g.signed(), g.signed()) * scale;
             let theta = r.length();
             let (s, c) = (theta / 2.0).sin_cos();
             let want = Quat::from_parts(r * (s / theta), c);
             let got = RotationVector::new(r).to_quat();
             e64 = e64.max(got.max_abs_diff(want) / f64::EPSILON);
-            let q = Quat::new(lcg(&mut g), lcg(&mut g), lcg(&mut g), lcg(&mut g));
+            let q = Quat::new(g.signed(), g.signed(), g.signed(), g.signed());
             let qc = q.canonical();
             let v = qc.vector();
             let want = v * (2.0 * v.length().atan2(qc.w) / v.length());

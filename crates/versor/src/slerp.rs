@@ -376,13 +376,7 @@ mod tests {
 
     #[test]
     fn kernels_match_the_library_formula() {
-        let mut state = 99u64;
-        let mut next = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut next = uniform(99);
         let (mut worst64, mut worst32) = (0.0f64, 0.0f64);
         for k in 0..20000 {
             let a = Quat::new(next(), next(), next(), next()).normalize();
@@ -411,16 +405,7 @@ mod tests {
         assert!(worst32 <= 0.3, "f32 {worst32} eps");
     }
 
-    /// A pseudo-random generator of numbers in [-1, 1) (an LCG, as above).
-    fn uniform(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-        }
-    }
+    use crate::test_rng::uniform;
 
     fn bits64(q: Quat<f64>) -> [u64; 4] {
         [q.x, q.y, q.z, q.w].map(f64::to_bits)

@@ -1230,17 +1230,7 @@ mod tests {
         (diff.0 + diff.1).abs() / ulp
     }
 
-    /// A small deterministic generator (64-bit LCG, top 53 bits).
-    struct Lcg(u64);
-    impl Lcg {
-        fn unit(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
-        }
-    }
+    use crate::test_rng::Lcg;
 
     /// Samples per test: `VERSOR_TRIG_SAMPLES` or 200 000 (the measurements quoted in the doc
     /// comments used 20 million, in release mode).

@@ -20,7 +20,9 @@ use versor_bench::speed::{batch, single};
 
 /// Command-line options (`--help` prints them).
 #[derive(clap::Parser)]
-#[command(about = "Times versor beside glam, nalgebra, cgmath and ultraviolet; writes BENCHMARKS.md")]
+#[command(
+    about = "Times versor beside glam, nalgebra, cgmath and ultraviolet; writes BENCHMARKS.md"
+)]
 struct Args {
     /// Quick mode (the default): a second or two per operation, for checking.
     #[arg(long, conflicts_with = "full")]
