@@ -44,6 +44,13 @@ impl<T: Real> Quat<T> {
         let (a64, b64, t64) = (wide(self), wide(other), t.to_f64());
         let [d2, m2] = chord_squares(a64, b64);
         let [n2, x2] = trig::sorted_pair(d2, m2);
+        if trig::is_f32::<T>() {
+            if !(t > T::ZERO && t < T::ONE && f32_kernel_domain(n2, x2)) {
+                return self.slerp_general(other, t);
+            }
+            let b64 = negate_if_less(b64, m2, d2);
+            return narrow(combine_f32(a64, b64, n2, x2, t64));
+        }
         let usual = t > T::ZERO && t < T::ONE && n2 >= f64::MIN_POSITIVE && x2 <= 0.5 * f64::MAX;
         if !usual {
             return self.slerp_general(other, t);
@@ -178,8 +185,13 @@ impl<T: Real> Quat<T> {
         if t == T::ONE {
             return if flip { -b } else { b };
         }
-        let (sa, sb, inv_s) = arc_weights::<T>([d, m, d2, m2], t64, shortest);
         let b64 = if flip { -b64 } else { b64 };
+        if trig::is_f32::<T>() && shortest && t > T::ZERO && t < T::ONE && f32_kernel_domain(d2, m2)
+        {
+            // slerp's own fast path, for the same values.
+            return narrow(combine_f32(a64, b64, d2, m2, t64));
+        }
+        let (sa, sb, inv_s) = arc_weights::<T>([d, m, d2, m2], t64, shortest);
         narrow(combine::<T>(a64, b64, sa, sb, inv_s))
     }
 }
@@ -290,6 +302,26 @@ fn combine<T: Real>(a: Quat<f64>, b: Quat<f64>, sa: f64, sb: f64, inv_s: f64) ->
     } else {
         (a * inv_s) * sa + (b * inv_s) * sb
     }
+}
+
+/// Whether [`trig::slerp_weights_for_f32`] takes the squared chords `n2 <= x2` (when `f32`
+/// slerp uses it): `n2` positive and normal (not identical inputs), `x2` within
+/// [`trig::SLERP_F32_X2_RANGE`]; false for NaN.
+#[inline(always)]
+fn f32_kernel_domain(n2: f64, x2: f64) -> bool {
+    let (lo, hi) = trig::SLERP_F32_X2_RANGE;
+    n2 >= f64::MIN_POSITIVE && x2 >= lo && x2 <= hi
+}
+
+/// The `f32` slerp of the shorter arc from `a` to `b` (already the chosen end) with the
+/// squared chords `n2 = |a - b|^2 <= x2 = |a + b|^2` in the domain of
+/// [`trig::slerp_weights_for_f32`] and `0 < t < 1`: `(a k_a) s_a + (b k_b) s_b`, the factors
+/// `k` (ready early) applied to the quaternions while the sine polynomials `s` run, so that
+/// one multiplication and one addition follow them.
+#[inline(always)]
+fn combine_f32(a: Quat<f64>, b: Quat<f64>, n2: f64, x2: f64, t: f64) -> Quat<f64> {
+    let ([ka, kb], [sa, sb]) = trig::slerp_weights_for_f32(n2, x2, t);
+    (a * ka) * sa + (b * kb) * sb
 }
 
 /// The slerp weights `(sin((1 - t) phi) / sin(phi), sin(t phi) / sin(phi))` for the arc with

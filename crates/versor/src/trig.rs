@@ -81,6 +81,24 @@ const SIN_F32: [f64; 5] = [
     -2.3886090363621902e-08,
 ];
 
+/// `[P_k, Q_k]`, low degree first, of the rational `atan(r) = r P(r^2) / Q(r^2)` for
+/// `0 <= r <= 1`, for `f32` results (slerp's half angle, [`slerp_weights_for_f32`]): relative
+/// error 1.66e-12 in exact arithmetic (`trig_coefficients.py`, degree 4 over degree 4). Every
+/// coefficient is positive, so the evaluation on non-negative operands has no cancellation.
+const ATAN_PQ_F32: [[f64; 2]; 5] = [
+    [0.9999999999983434, 1.0],
+    [1.5887609288783155, 1.9220942618319323],
+    [0.7417959516389557, 1.1824940530128314],
+    [0.10099506590195739, 0.25359783771031263],
+    [0.0018577724458248403, 0.01336687477263099],
+];
+
+/// `sin(x) / x = 1 + z Q(z)` (`z = x^2`, `|x| <= 1.5708`) with [`SIN_F32`]'s `Q`: the same
+/// polynomial as `sin(x) = x + x z Q(z)`, so the same relative error, 2.46e-11.
+const SINC_F32: [f64; 6] = [
+    1.0, SIN_F32[0], SIN_F32[1], SIN_F32[2], SIN_F32[3], SIN_F32[4],
+];
+
 /// The range of the `sin` polynomials: `pi/2` rounded up a little (slerp's angles are at most
 /// `pi/2`).
 const SIN_RANGE: f64 = 1.5708;
@@ -1034,6 +1052,52 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
         F2::select(big, c, s).to_array()
     }
 }
+
+/// The `f32` slerp weights from the squared chords alone: `n2 = |a - b'|^2 <= x2 = |a + b'|^2`
+/// (the end `b'` of the shorter arc), for `0 < t < 1`. Returns `([k_a, k_b], [s_a, s_b])`
+/// with the weights `sin((1 - t) phi) / sin(phi) = k_a s_a` and `sin(t phi) / sin(phi) =
+/// k_b s_b`, `phi` the angle between the quaternions, `1 / sin(phi)` taken as `2 / (n x)`
+/// (`n = sqrt(n2)`, `x = sqrt(x2)`) as in the general code.
+///
+/// Method. The half angle is `h = phi / 2 = atan(r)`, `r = n / x` in `[0, 1]`; with the
+/// rational [`ATAN_PQ_F32`], `h = r P(r^2) / Q(r^2)`. Written with the homogeneous forms
+/// `P~(n2, x2) = x2^4 P(n2 / x2)` and `Q~` (degree 4 in the squares), and with the sine's
+/// argument `w = alpha h` (`alpha = 2 - 2t`, `2t`) and `sin(w) = w S(w^2)` ([`SINC_F32`]):
+///
+/// `w^2 = alpha^2 n2 P~^2 / (x2 Q~^2)` and `w / sin(phi) = w 2 / (n x) = 2 alpha P~ / (x2 Q~)`,
+///
+/// so no square root, no `atan` reduction (no table, no comparisons) and no separate
+/// `1 / sin(phi)` are needed: two divisions (one for each of the formulas above, both
+/// lanes at once), then the sine polynomial on `w^2`. This shortens the dependency chain of
+/// the old kernels (square roots, reduction, division, `atan` polynomial, sine polynomial,
+/// then the scaling) by about 40%. Every quantity is non-negative and every coefficient
+/// positive, so each operation adds a relative error of at most 2^-53; with the two
+/// approximations (1.66e-12 for `h`, 2.46e-11 for `S`) the weights carry relative errors
+/// near `3e-11` before the rounding to `f32` (measured in the tests).
+///
+/// Domain: `f64::MIN_POSITIVE <= n2 <= x2` and `2^-100 <= x2 <= 2^100` (so that `x2 Q~^2`,
+/// of degree 9 in the squares, neither overflows nor underflows; [`SLERP_F32_X2_RANGE`]),
+/// and `0 < t < 1`; elsewhere the result is unspecified (but no UB).
+#[inline(always)]
+pub(crate) fn slerp_weights_for_f32(n2: f64, x2: f64, t: f64) -> ([f64; 2], [f64; 2]) {
+    let (u, v) = (F2::splat(n2), F2::splat(x2));
+    let (uu, uv, vv) = (u * u, u * v, v * v);
+    let c = |k: usize| F2::load(&ATAN_PQ_F32[k]);
+    // [P~, Q~] in the two lanes.
+    let pq = (c(0) * vv + c(1) * uv) * vv + ((c(2) * vv + c(3) * uv) + c(4) * uu) * uu;
+    let pq2 = pq * pq;
+    let [p, q] = pq.to_array();
+    let [p2, q2] = pq2.to_array();
+    let alpha = F2::new(2.0 - 2.0 * t, 2.0 * t);
+    let k = (alpha * F2::splat(2.0 * p)).div(F2::splat(x2 * q));
+    let z = (((alpha * alpha) * u) * F2::splat(p2)).div(F2::splat(x2 * q2));
+    let s = poly::<F2, 6>(z, &SINC_F32);
+    (k.to_array(), s.to_array())
+}
+
+/// The range of `x2` (the larger squared chord) where [`slerp_weights_for_f32`] is valid:
+/// `[2^-100, 2^100]`.
+pub(crate) const SLERP_F32_X2_RANGE: (f64, f64) = (7.888609052210118e-31, 1.2676506002282294e30);
 
 /// `(sin(x) / x, cos(x))` for results to be rounded to `f32` (the exponential map's factor
 /// `sin(theta/2) / theta` is half the first), without a division: for `|x| <= 1.5708` the
