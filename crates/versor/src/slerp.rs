@@ -439,6 +439,90 @@ mod tests {
 
     use crate::test_rng::uniform;
 
+    /// The f32 slerp (the fast path of `slerp`, and the kernels it replaced, for comparison)
+    /// against the f64 library formula of the same f32 inputs (about 1e-16 from exact, far
+    /// below an f32 ulp): random pairs, close pairs (angles down to 1e-7 rad), nearly
+    /// antipodal ones (the shorter arc is then as short), pairs near a quarter turn apart on
+    /// the sphere (`a . b` near 0, the longest shorter arcs), and `t` near 0, near 1 and
+    /// between. Returns the worst error in units of `f32::EPSILON` (the spacing at 1) and in
+    /// ulps of the components of size at least 1/8 (smaller ones come from cancellation
+    /// between the two terms, whose relative errors of about 3e-11, the sine polynomial's in
+    /// either kernel, are then up to a few of their ulps).
+    fn worst_f32(old_kernels: bool) -> (f64, f64) {
+        let mut next = uniform(77);
+        let n = |q: Quat<f64>| Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
+        let wide = |q: Quat<f32>| Quat::new(q.x as f64, q.y as f64, q.z as f64, q.w as f64);
+        let (mut abs, mut ulps) = (0.0f64, 0.0f64);
+        for k in 0..200000 {
+            let a = Quat::new(next(), next(), next(), next()).normalize();
+            let r = Quat::new(next(), next(), next(), next());
+            let e = 1e-7f64.powf(next().abs());
+            let b = match k % 4 {
+                0 => r.normalize(),
+                1 => (a + r * e).normalize(),
+                2 => (-a + r * e).normalize(),
+                // Orthogonal to a, then tilted a little.
+                _ => ((r - a * a.dot(r)).normalize() + a * (e * next())).normalize(),
+            };
+            let t = match k % 3 {
+                0 => (next() + 1.0) / 2.0,
+                1 => 2f64.powf(-30.0 * next().abs()),
+                _ => 1.0 - 2f64.powf(-24.0 * next().abs()),
+            } as f32;
+            let (a32, b32) = (n(a), n(b));
+            if !(t > 0.0 && t < 1.0) || a32.slerp(b32, 0.5) == a32 {
+                continue;
+            }
+            let want = slerp_library(wide(a32), wide(b32), t as f64);
+            let got = wide(if old_kernels {
+                old_fast_path(a32, b32, t)
+            } else {
+                a32.slerp(b32, t)
+            });
+            abs = abs.max(got.max_abs_diff(want) / f32::EPSILON as f64);
+            for (g, w) in [
+                (got.x, want.x),
+                (got.y, want.y),
+                (got.z, want.z),
+                (got.w, want.w),
+            ] {
+                if w.abs() >= 0.125 {
+                    let ulp = f32::EPSILON as f64 * 2f64.powi(w.abs().log2().floor() as i32);
+                    ulps = ulps.max((g - w).abs() / ulp);
+                }
+            }
+        }
+        (abs, ulps)
+    }
+
+    /// The f32 fast path before the rational kernel (`atan2` with reduction, two sine
+    /// polynomials, `1 / sin(phi)` by division), for the comparison in `f32_accuracy`.
+    fn old_fast_path(a: Quat<f32>, b: Quat<f32>, t: f32) -> Quat<f32> {
+        let (a64, b64, t64) = (wide(a), wide(b), t as f64);
+        let [d2, m2] = chord_squares(a64, b64);
+        let [n2, x2] = trig::sorted_pair(d2, m2);
+        let b64 = negate_if_less(b64, m2, d2);
+        let (n, x) = (n2.sqrt(), x2.sqrt());
+        let inv_s = 2.0 / (n * x);
+        let half = trig::atan2_first_octant_unchecked::<f32>(n, x, n2, x2);
+        let [sa, sb] =
+            trig::sin2_first_quadrant_wide::<f32>([(2.0 - 2.0 * t64) * half, (2.0 * t64) * half]);
+        narrow(combine::<f32>(a64, b64, sa, sb, inv_s))
+    }
+
+    #[test]
+    fn f32_accuracy() {
+        // Measured (200 000 cases): 0.25015 eps and 0.50034 ulp (old kernels: 0.25023 eps,
+        // 0.50058 ulp): the f32 results are the correctly rounded values of the f64 formula
+        // except within about 3e-11 (relative) of a tie.
+        let (abs, ulps) = worst_f32(false);
+        let (abs_old, ulps_old) = worst_f32(true);
+        std::println!(
+            "f32 slerp: {abs} eps, {ulps} ulp (old kernels {abs_old} eps, {ulps_old} ulp)"
+        );
+        assert!(abs <= 0.2505 && ulps <= 0.5005, "{abs} eps, {ulps} ulp");
+    }
+
     fn bits64(q: Quat<f64>) -> [u64; 4] {
         [q.x, q.y, q.z, q.w].map(f64::to_bits)
     }

@@ -1555,6 +1555,89 @@ mod tests {
         }
     }
 
+    /// `sqrt(a)` in double-double (one Newton step on the `f64` root).
+    fn sqrt_dd(a: Dd) -> Dd {
+        let s = a.0.sqrt();
+        let r = add(a, neg(mul((s, 0.0), (s, 0.0))));
+        quick(s, r.0 / (2.0 * s))
+    }
+
+    /// `sin(x)` for a double-double `|x| <= 1.6`: 24 Taylor terms.
+    fn sin_dd(x: Dd) -> Dd {
+        let x2 = mul(x, x);
+        let (mut term, mut sum) = (x, x);
+        for j in 1..24 {
+            let f = ((2 * j) * (2 * j + 1)) as f64;
+            term = neg(div(mul(term, x2), (f, 0.0)));
+            sum = add(sum, term);
+        }
+        sum
+    }
+
+    /// The worst relative error of the weights `k s` of [`slerp_weights_for_f32`] against
+    /// `sin(alpha h) 2 / (n x)` (`h = atan(n / x)`, `n = sqrt(n2)`, `x = sqrt(x2)`) in
+    /// double-double, over half angles from 0 to pi/4 (tiny ones, ones near pi/4), scales
+    /// over the whole domain and `t` near 0, near 1 and between, as `f32` values.
+    fn worst_slerp_weights_f32() -> f64 {
+        let mut g = Lcg(0x51e4);
+        let mut worst = 0.0f64;
+        let quarter = core::f64::consts::FRAC_PI_4;
+        for k in 0..samples() {
+            let h = match k % 4 {
+                0 => g.unit() * quarter,
+                1 => quarter * (1.0 - (2.0f64).powf(-50.0 * g.unit())),
+                2 => (2.0f64).powf(-60.0 * g.unit()),
+                _ => (2.0f64).powf(-3.0 * g.unit()) * quarter,
+            };
+            // |a| = |b| = rho: n2 = 4 rho^2 sin^2 h, x2 = 4 rho^2 cos^2 h (rounded; the
+            // reference takes the rounded squares as they are).
+            let rho2 = (2.0f64).powf(196.0 * g.unit() - 98.0);
+            let (n2, x2) = (4.0 * rho2 * h.sin().powi(2), 4.0 * rho2 * h.cos().powi(2));
+            let (lo, hi) = SLERP_F32_X2_RANGE;
+            if !(n2 >= f64::MIN_POSITIVE && n2 <= x2 && x2 >= lo && x2 <= hi) {
+                continue;
+            }
+            let t = match k % 3 {
+                0 => g.unit(),
+                1 => (2.0f64).powf(-40.0 * g.unit()),
+                _ => 1.0 - (2.0f64).powf(-24.0 * g.unit()),
+            } as f32 as f64;
+            if !(t > 0.0 && t < 1.0) {
+                continue;
+            }
+            let (ks, ss) = slerp_weights_for_f32(n2, x2, t);
+            let (n, x) = (sqrt_dd((n2, 0.0)), sqrt_dd((x2, 0.0)));
+            let half = atan2_ref(n.0, x.0);
+            // atan2_ref takes doubles: add the low parts' first-order term,
+            // (n_lo x - x_lo n) / (n^2 + x^2).
+            let half = add(half, ((n.1 * x.0 - x.1 * n.0) / (n2 + x2), 0.0));
+            let inv_s = div((2.0, 0.0), mul(n, x));
+            for (l, alpha) in [two_sum(2.0, -2.0 * t), (2.0 * t, 0.0)]
+                .into_iter()
+                .enumerate()
+            {
+                let want = mul(sin_dd(mul(alpha, half)), inv_s);
+                let got = ks[l] * ss[l];
+                let d = add((got, 0.0), neg(want));
+                let e = ((d.0 + d.1) / want.0).abs();
+                if e > worst {
+                    println!("n2 {n2:e} x2 {x2:e} t {t:e} lane {l}: {got:e} rel {e:e}");
+                }
+                worst = worst.max(e);
+            }
+        }
+        worst
+    }
+
+    #[test]
+    fn slerp_weights_for_f32_within_1e_10() {
+        // Measured: 2.62e-11 (the sine polynomial's 2.46e-11 and the rational atan's 1.66e-12
+        // of the half angle, near the largest angles), well below the f32 half ulp of 3e-8.
+        let w = worst_slerp_weights_f32();
+        println!("worst relative error {w:e}");
+        assert!(w <= 1e-10, "{w:e}");
+    }
+
     #[test]
     fn sorted_pair_as_the_comparisons() {
         let vals = [0.0, -0.0, 1.0, 2.0, -1.0, 1e-300, f64::INFINITY, f64::NAN];
