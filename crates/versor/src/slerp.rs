@@ -22,9 +22,17 @@ impl<T: Real> Quat<T> {
     /// `atan2` and the two sines are versor's own polynomial kernels (`trig.rs`: about an ulp
     /// in `f64`, worst measured 1.34 ulp for `atan2` and 0.79 for `sin`; library calls only for
     /// sines beyond `pi/2`, i.e. extrapolation). In `f32` the whole formula is evaluated in
-    /// `f64` with shorter polynomials (relative errors near `1e-10`) and each coefficient is
-    /// rounded once, which is both faster and more accurate than `f32` arithmetic. Non-finite
-    /// input or `t` gives NaN; see [`try_slerp`](Self::try_slerp).
+    /// `f64` and each coefficient is rounded once, which is both faster and more accurate
+    /// than `f32` arithmetic; for `0 < t < 1` and well-scaled inputs (squared chords up to
+    /// `2^100`) the weights come from the squared chords alone, by a rational `atan` of
+    /// degree 4 over 4 without reduction and the sine polynomial as `sin(x) / x`
+    /// (`trig::slerp_weights_for_f32`: no square root, no table, two divisions; relative
+    /// error of the weights at most 2.6e-11 measured against double-double), elsewhere with
+    /// the shorter `f32` polynomials of the kernels above (relative errors near `1e-10`).
+    /// Either way the `f32` results are the correctly rounded values of the formula except
+    /// within about `1e-10` of a tie (measured: at most 0.2502 `f32::EPSILON` from the `f64`
+    /// formula, against 0.25 for exact rounding). Non-finite input or `t` gives NaN; see
+    /// [`try_slerp`](Self::try_slerp).
     ///
     /// ```
     /// use versor::{Quat, Vec3};
@@ -44,6 +52,9 @@ impl<T: Real> Quat<T> {
         let (a64, b64, t64) = (wide(self), wide(other), t.to_f64());
         let [d2, m2] = chord_squares(a64, b64);
         let [n2, x2] = trig::sorted_pair(d2, m2);
+        // f32: the weights from the squares (`combine_f32`), without square roots; measured
+        // 1.20x -> about 1.0x glam's time (callgrind: 156 -> 155 instructions, but a
+        // dependency chain about 30% shorter).
         if trig::is_f32::<T>() {
             if !(t > T::ZERO && t < T::ONE && f32_kernel_domain(n2, x2)) {
                 return self.slerp_general(other, t);

@@ -21,6 +21,10 @@
 //! `f32` (an `f32` ulp is `6e-8` relative, so the `f32` results are the correctly rounded
 //! values except within `1e-10` of a tie). The measured worst errors are asserted by the
 //! tests at the end of this file against a double-double reference.
+//!
+//! The `f32` slerp has a kernel of its own, [`slerp_weights_for_f32`]: a rational `atan`
+//! without reduction, in homogeneous form on the squared chords, and the sine polynomial as
+//! `sin(x) / x`, which needs neither square roots nor a reduction table.
 
 // The tables are generated (`trig_coefficients.py`) and hold values such as pi/4 on purpose.
 #![allow(clippy::approx_constant)]
@@ -1070,7 +1074,8 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 /// `1 / sin(phi)` are needed: two divisions (one for each of the formulas above, both
 /// lanes at once), then the sine polynomial on `w^2`. This shortens the dependency chain of
 /// the old kernels (square roots, reduction, division, `atan` polynomial, sine polynomial,
-/// then the scaling) by about 40%. Every quantity is non-negative and every coefficient
+/// then the scaling) by about 30% (`llvm-mca -mcpu=alderlake`, one call in the benchmark
+/// loop: 209 -> 149 cycles). Every quantity is non-negative and every coefficient
 /// positive, so each operation adds a relative error of at most 2^-53; with the two
 /// approximations (1.66e-12 for `h`, 2.46e-11 for `S`) the weights carry relative errors
 /// near `3e-11` before the rounding to `f32` (measured in the tests).

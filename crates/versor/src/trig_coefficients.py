@@ -23,6 +23,11 @@ factor of the best approximation: Trefethen, "Approximation Theory and Approxima
 Practice", 2013, ch. 16); the errors printed are the ones that count. The `atan2` reduction
 constants are printed as `hi + lo` pairs: `hi` the double nearest the constant, `lo` the
 double nearest the rest.
+
+The f32 slerp's half angle uses a rational `atan(r) = r P(r^2) / Q(r^2)` on all of [0, 1]
+(no reduction), fitted by `rational_atan` (iterated linearised least squares, Sanathanan and
+Koerner, IEEE Trans. Automatic Control 8, 1963, with Lawson's reweighting; Muller ch. 3 on
+rational approximation).
 """
 import mpmath
 from mpmath import mp, mpf
@@ -84,6 +89,52 @@ def cosine(ymax, degree):
                ymax * ymax, degree)
 
 
+def rational_atan(p, q, iters=60):
+    """[P_k, Q_k] (f64, Q_0 = 1) of atan(r) = r P(r^2) / Q(r^2) for 0 <= r <= 1, near minimax
+    in the relative error: linearised least squares (P - f Q) / (f Q_prev) on Chebyshev nodes
+    of z = r^2 in [0, 1], iterated on the previous denominator (Sanathanan and Koerner 1963),
+    with Lawson's reweighting towards the minimax solution after the first iterations; the
+    iterate with the smallest error on a dense grid is kept, then rounded to f64 (the error
+    printed is that of the rounded coefficients)."""
+    def f(z):
+        return mpf(1) if z == 0 else mpmath.atan(mpmath.sqrt(z)) / mpmath.sqrt(z)
+
+    def ev(c, z):
+        return sum(ci * z ** i for i, ci in enumerate(c))
+
+    m = 6 * (p + q + 2)
+    nodes = [(1 - mpmath.cos(mp.pi * (j + mpf(0.5)) / m)) / 2 for j in range(m)]
+    fs = [f(z) for z in nodes]
+    grid = [mpf(k) / 1000 for k in range(1001)]
+    qprev, lw, best = [mpf(1)] * m, [mpf(1)] * m, None
+    for it in range(iters):
+        rows, rhs = [], []
+        for z, fz, qp, w in zip(nodes, fs, qprev, lw):
+            sc = mpmath.sqrt(w) / (fz * qp)
+            rows.append([sc * z ** k for k in range(p + 1)] +
+                        [-sc * fz * z ** k for k in range(1, q + 1)])
+            rhs.append(sc * fz)
+        x = mpmath.qr_solve(mpmath.matrix(rows), mpmath.matrix(rhs))[0]
+        pc = [x[k] for k in range(p + 1)]
+        qc = [mpf(1)] + [x[p + 1 + k] for k in range(q)]
+        errs = [ev(pc, z) / ev(qc, z) / fz - 1 for z, fz in zip(nodes, fs)]
+        qprev = [ev(qc, z) for z in nodes]
+        if it > 8:
+            mx = max(abs(e) for e in errs)
+            lw = [w * abs(e) / mx for w, e in zip(lw, errs)]
+            lw = [w * m / sum(lw) for w in lw]
+        worst = max(abs(ev(pc, z) / ev(qc, z) / f(z) - 1) for z in grid)
+        if best is None or worst < best[0]:
+            best = (worst, pc, qc)
+    pc = [float(c) for c in best[1]]
+    qc = [float(c) for c in best[2]] + [0.0] * (p - q)
+    pc = pc + [0.0] * (q - p)
+    dense = [mpf(k) / 20000 for k in range(20001)]
+    worst = max(abs(ev([mpf(c) for c in pc], z) / ev([mpf(c) for c in qc], z) / f(z) - 1)
+                for z in dense)
+    return [[a, b] for a, b in zip(pc, qc)], worst
+
+
 def show(name, fitted, doc):
     c64, worst = fitted
     print(f"/// {doc}")
@@ -106,6 +157,15 @@ if __name__ == "__main__":
     show("SIN_F64", odd(mpmath.sin, QUARTER, 6), "sin, |x| <= 0.7854")
     show("COS_F64", cosine(QUARTER, 5), "cos, |y| <= 0.7854")
     show("SIN_F32", odd(mpmath.sin, SIN_MAX, 4), "sin, |x| <= 1.5708")
+    # slerp's f32 half angle: the rational atan on [0, 1] without reduction (trig.rs,
+    # slerp_weights_for_f32).
+    pq, worst = rational_atan(4, 4)
+    print("/// [P_k, Q_k] of atan(r) = r P(r^2) / Q(r^2), 0 <= r <= 1.")
+    print(f"/// Relative error (exact arithmetic): {mpmath.nstr(worst, 3)}.")
+    print(f"const ATAN_PQ_F32: [[f64; 2]; {len(pq)}] = [")
+    for a, b in pq:
+        print(f"    [{a!r}, {b!r}],")
+    print("];")
     # K = base angle atan(C[i]), then pi/2 - it (|y| > |x|), then pi minus those (x < 0).
     base = [mpmath.atan(c) for c in C]
     ks = []
