@@ -57,7 +57,7 @@ impl<T: Real> Quat<T> {
         // dependency chain about 30% shorter).
         if trig::is_f32::<T>() {
             if !(t > T::ZERO && t < T::ONE && f32_kernel_domain(n2, x2)) {
-                return self.slerp_general(other, t);
+                return self.slerp_general_c(other, t);
             }
             let b64 = negate_if_less(b64, m2, d2);
             return narrow(combine_f32(a64, b64, n2, x2, t64));
@@ -84,6 +84,17 @@ impl<T: Real> Quat<T> {
     #[cold]
     #[inline(never)]
     fn slerp_general(self, other: Self, t: T) -> Self {
+        self.slerp_arc(other, t, true)
+    }
+
+    /// [`slerp_general`](Self::slerp_general) with the C calling convention, for `f32`: a
+    /// `#[repr(C)]` quaternion of four `f32` goes in (and comes back in) two SSE registers on
+    /// x86_64 instead of through memory, so the fast path keeps its operands in registers
+    /// (with the Rust convention they were stored to the stack for this call and the fast
+    /// path read them back from there, a store forwarding at the head of its chain).
+    #[cold]
+    #[inline(never)]
+    extern "C" fn slerp_general_c(self, other: Self, t: T) -> Self {
         self.slerp_arc(other, t, true)
     }
 
