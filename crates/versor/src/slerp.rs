@@ -337,13 +337,15 @@ fn f32_kernel_domain(n2: f64, x2: f64) -> bool {
 
 /// The `f32` slerp of the shorter arc from `a` to `b` (already the chosen end) with the
 /// squared chords `n2 = |a - b|^2 <= x2 = |a + b|^2` in the domain of
-/// [`trig::slerp_weights_for_f32`] and `0 < t < 1`: `(a k_a) s_a + (b k_b) s_b`, the factors
-/// `k` (ready early) applied to the quaternions while the sine polynomials `s` run, so that
-/// one multiplication and one addition follow them.
+/// [`trig::slerp_weights_for_f32`] and `0 < t < 1`: `a (k_a s_a) + b (k_b s_b)`, the two
+/// weights in one multiplication of the lanes. Applying the factors `k` (ready early) to
+/// the quaternions first, `(a k_a) s_a + (b k_b) s_b`, takes one multiplication off the
+/// chain after the sines but costs 16 instructions (154 against 138 per slerp in callgrind)
+/// and measured slower: 22.6 against 20.3 ns (medians of 30 runs, back to back).
 #[inline(always)]
 fn combine_f32(a: Quat<f64>, b: Quat<f64>, n2: f64, x2: f64, t: f64) -> Quat<f64> {
     let ([ka, kb], [sa, sb]) = trig::slerp_weights_for_f32(n2, x2, t);
-    (a * ka) * sa + (b * kb) * sb
+    a * (ka * sa) + b * (kb * sb)
 }
 
 /// The slerp weights `(sin((1 - t) phi) / sin(phi), sin(t phi) / sin(phi))` for the arc with
