@@ -52,15 +52,16 @@ impl<T: Real> Quat<T> {
         let (a64, b64, t64) = (wide(self), wide(other), t.to_f64());
         let [d2, m2] = chord_squares(a64, b64);
         let [n2, x2] = trig::sorted_pair(d2, m2);
-        // f32: the weights from the squares (`combine_f32`), without square roots; measured
+        // f32: the weights from the squares (`trig::slerp_weights_for_f32`), without square roots; measured
         // 1.20x -> about 1.0x glam's time (callgrind: 156 -> 155 instructions, but a
         // dependency chain about 30% shorter).
         if trig::is_f32::<T>() {
             if !(t > T::ZERO && t < T::ONE && f32_kernel_domain(n2, x2)) {
                 return self.slerp_general_c(other, t);
             }
-            let b64 = negate_if_less(b64, m2, d2);
-            return narrow(combine_f32(a64, b64, n2, x2, t64));
+            // The end of the shorter arc as the sign of b's weight.
+            let [wa, wb] = trig::slerp_weights_for_f32(d2, m2, n2, x2, t64);
+            return narrow(a64 * wa + b64 * wb);
         }
         let usual = t > T::ZERO && t < T::ONE && n2 >= f64::MIN_POSITIVE && x2 <= 0.5 * f64::MAX;
         if !usual {
@@ -211,7 +212,9 @@ impl<T: Real> Quat<T> {
         if trig::is_f32::<T>() && shortest && t > T::ZERO && t < T::ONE && f32_kernel_domain(d2, m2)
         {
             // slerp's own fast path, for the same values.
-            return narrow(combine_f32(a64, b64, d2, m2, t64));
+            // (d2 <= m2 here, so no sign on the weight: b64 is already the chosen end.)
+            let [wa, wb] = trig::slerp_weights_for_f32(d2, m2, d2, m2, t64);
+            return narrow(a64 * wa + b64 * wb);
         }
         let (sa, sb, inv_s) = arc_weights::<T>([d, m, d2, m2], t64, shortest);
         narrow(combine::<T>(a64, b64, sa, sb, inv_s))
@@ -333,19 +336,6 @@ fn combine<T: Real>(a: Quat<f64>, b: Quat<f64>, sa: f64, sb: f64, inv_s: f64) ->
 fn f32_kernel_domain(n2: f64, x2: f64) -> bool {
     let (lo, hi) = trig::SLERP_F32_X2_RANGE;
     n2 >= f64::MIN_POSITIVE && x2 >= lo && x2 <= hi
-}
-
-/// The `f32` slerp of the shorter arc from `a` to `b` (already the chosen end) with the
-/// squared chords `n2 = |a - b|^2 <= x2 = |a + b|^2` in the domain of
-/// [`trig::slerp_weights_for_f32`] and `0 < t < 1`: `a (k_a s_a) + b (k_b s_b)`, the two
-/// weights in one multiplication of the lanes. Applying the factors `k` (ready early) to
-/// the quaternions first, `(a k_a) s_a + (b k_b) s_b`, takes one multiplication off the
-/// chain after the sines but costs 16 instructions (154 against 138 per slerp in callgrind)
-/// and measured slower: 22.6 against 20.3 ns (medians of 30 runs, back to back).
-#[inline(always)]
-fn combine_f32(a: Quat<f64>, b: Quat<f64>, n2: f64, x2: f64, t: f64) -> Quat<f64> {
-    let ([ka, kb], [sa, sb]) = trig::slerp_weights_for_f32(n2, x2, t);
-    a * (ka * sa) + b * (kb * sb)
 }
 
 /// The slerp weights `(sin((1 - t) phi) / sin(phi), sin(t phi) / sin(phi))` for the arc with

@@ -1057,11 +1057,15 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     }
 }
 
-/// The `f32` slerp weights from the squared chords alone: `n2 = |a - b'|^2 <= x2 = |a + b'|^2`
-/// (the end `b'` of the shorter arc), for `0 < t < 1`. Returns `([k_a, k_b], [s_a, s_b])`
-/// with the weights `sin((1 - t) phi) / sin(phi) = k_a s_a` and `sin(t phi) / sin(phi) =
-/// k_b s_b`, `phi` the angle between the quaternions, `1 / sin(phi)` taken as `2 / (n x)`
-/// (`n = sqrt(n2)`, `x = sqrt(x2)`) as in the general code.
+/// The `f32` slerp weights from the squared chords alone, for `0 < t < 1`:
+/// `[sin((1 - t) phi) / sin(phi), +-sin(t phi) / sin(phi)]`, `phi` the angle of the shorter
+/// arc, with `1 / sin(phi)` taken as `2 / (n x)` (`n = sqrt(n2)`, `x = sqrt(x2)`) as in the
+/// general code. `d2 = |a - b|^2` and `m2 = |a + b|^2` are the squared chords to `b` and to
+/// `-b`, `n2 <= x2` the same two sorted. The second weight is negated when `m2 < d2`, i.e.
+/// when `-b` is the end of the shorter arc: slerp's choice as a sign on a weight that is
+/// ready early (`cmpltpd`, `andpd`, `xorpd`) rather than on the four coefficients of `b`
+/// (three instructions fewer per slerp); negation is exact, so the values are those of the
+/// weights applied to `-b`.
 ///
 /// Method. The half angle is `h = phi / 2 = atan(r)`, `r = n / x` in `[0, 1]`; with the
 /// rational [`ATAN_PQ_F32`], `h = r P(r^2) / Q(r^2)`. Written with the homogeneous forms
@@ -1072,7 +1076,8 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 ///
 /// so no square root, no `atan` reduction (no table, no comparisons) and no separate
 /// `1 / sin(phi)` are needed: two divisions (one for each of the formulas above, both
-/// lanes at once), then the sine polynomial on `w^2`. This shortens the dependency chain of
+/// lanes at once), then the sine polynomial on `w^2`, and the weight is `k s` with the
+/// factor `k = w / sin(phi)` (ready early) and `s = S(w^2)`. This shortens the dependency chain of
 /// the old kernels (square roots, reduction, division, `atan` polynomial, sine polynomial,
 /// then the scaling) by about 30% (`llvm-mca -mcpu=alderlake`, one call in the benchmark
 /// loop: 209 -> 149 cycles). Every quantity is non-negative and every coefficient
@@ -1084,7 +1089,18 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 /// of degree 9 in the squares, neither overflows nor underflows; [`SLERP_F32_X2_RANGE`]),
 /// and `0 < t < 1`; elsewhere the result is unspecified (but no UB).
 #[inline(always)]
-pub(crate) fn slerp_weights_for_f32(n2: f64, x2: f64, t: f64) -> ([f64; 2], [f64; 2]) {
+pub(crate) fn slerp_weights_for_f32(d2: f64, m2: f64, n2: f64, x2: f64, t: f64) -> [f64; 2] {
+    let (k, s) = slerp_weight_factors_f32(n2, x2, t);
+    // Lane 1: m2 < d2 (lane 0, d2 < m2, is masked off).
+    let flip = F2::new(d2, m2)
+        .lt_mask(F2::new(m2, d2))
+        .and(F2::new(0.0, -0.0));
+    (k.xor(flip) * s).to_array()
+}
+
+/// `(k, s)` of [`slerp_weights_for_f32`] in lanes.
+#[inline(always)]
+fn slerp_weight_factors_f32(n2: f64, x2: f64, t: f64) -> (F2, F2) {
     let (u, v) = (F2::splat(n2), F2::splat(x2));
     let (uu, uv, vv) = (u * u, u * v, v * v);
     let c = |k: usize| F2::load(&ATAN_PQ_F32[k]);
@@ -1097,7 +1113,7 @@ pub(crate) fn slerp_weights_for_f32(n2: f64, x2: f64, t: f64) -> ([f64; 2], [f64
     let k = (alpha * F2::splat(2.0 * p)).div(F2::splat(x2 * q));
     let z = (((alpha * alpha) * u) * F2::splat(p2)).div(F2::splat(x2 * q2));
     let s = poly::<F2, 6>(z, &SINC_F32);
-    (k.to_array(), s.to_array())
+    (k, s)
 }
 
 /// The range of `x2` (the larger squared chord) where [`slerp_weights_for_f32`] is valid:
@@ -1610,7 +1626,7 @@ mod tests {
             if !(t > 0.0 && t < 1.0) {
                 continue;
             }
-            let (ks, ss) = slerp_weights_for_f32(n2, x2, t);
+            let w = slerp_weights_for_f32(n2, x2, n2, x2, t);
             let (n, x) = (sqrt_dd((n2, 0.0)), sqrt_dd((x2, 0.0)));
             let half = atan2_ref(n.0, x.0);
             // atan2_ref takes doubles: add the low parts' first-order term,
@@ -1622,7 +1638,7 @@ mod tests {
                 .enumerate()
             {
                 let want = mul(sin_dd(mul(alpha, half)), inv_s);
-                let got = ks[l] * ss[l];
+                let got = w[l];
                 let d = add((got, 0.0), neg(want));
                 let e = ((d.0 + d.1) / want.0).abs();
                 if e > worst {
