@@ -1072,12 +1072,13 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 /// `P~(n2, x2) = x2^4 P(n2 / x2)` and `Q~` (degree 4 in the squares), and with the sine's
 /// argument `w = alpha h` (`alpha = 2 - 2t`, `2t`) and `sin(w) = w S(w^2)` ([`SINC_F32`]):
 ///
-/// `w^2 = alpha^2 n2 P~^2 / (x2 Q~^2)` and `w / sin(phi) = w 2 / (n x) = 2 alpha P~ / (x2 Q~)`,
+/// `k = w / sin(phi) = w 2 / (n x) = 2 alpha P~ / (x2 Q~)` and `w^2 = k^2 n2 x2 / 4`,
 ///
 /// so no square root, no `atan` reduction (no table, no comparisons) and no separate
-/// `1 / sin(phi)` are needed: two divisions (one for each of the formulas above, both
-/// lanes at once), then the sine polynomial on `w^2`, and the weight is `k s` with the
-/// factor `k = w / sin(phi)` (ready early) and `s = S(w^2)`. This shortens the dependency chain of
+/// `1 / sin(phi)` are needed: one division (both lanes at once), then the sine polynomial
+/// on `w^2`, and the weight is `k S(w^2)`. (Dividing for `w^2 = alpha^2 n2 P~^2 / (x2 Q~^2)`
+/// as well, a second `divpd` beside the first, is one multiplication shorter but two
+/// instructions longer, and measured the same.) This shortens the dependency chain of
 /// the old kernels (square roots, reduction, division, `atan` polynomial, sine polynomial,
 /// then the scaling) by about 30% (`llvm-mca -mcpu=alderlake`, one call in the benchmark
 /// loop: 209 -> 149 cycles). Every quantity is non-negative and every coefficient
@@ -1106,12 +1107,11 @@ fn slerp_weight_factors_f32(n2: f64, x2: f64, t: f64) -> (F2, F2) {
     let c = |k: usize| F2::load(&ATAN_PQ_F32[k]);
     // [P~, Q~] in the two lanes.
     let pq = (c(0) * vv + c(1) * uv) * vv + ((c(2) * vv + c(3) * uv) + c(4) * uu) * uu;
-    let pq2 = pq * pq;
     let [p, q] = pq.to_array();
-    let [p2, q2] = pq2.to_array();
     let alpha = F2::new(2.0 - 2.0 * t, 2.0 * t);
     let k = (alpha * F2::splat(2.0 * p)).div(F2::splat(x2 * q));
-    let z = (((alpha * alpha) * u) * F2::splat(p2)).div(F2::splat(x2 * q2));
+    // w^2 = k^2 n2 x2 / 4 (w = k n x / 2): no second division.
+    let z = k * (k * F2::splat(0.25 * (n2 * x2)));
     let s = poly::<F2, 6>(z, &SINC_F32);
     (k, s)
 }
