@@ -1078,10 +1078,10 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 /// `1 / sin(phi)` are needed: one division (both lanes at once), then the sine polynomial
 /// on `w^2`, and the weight is `k S(w^2)`. (Dividing for `w^2 = alpha^2 n2 P~^2 / (x2 Q~^2)`
 /// as well, a second `divpd` beside the first, is one multiplication shorter but two
-/// instructions longer, and measured the same.) This shortens the dependency chain of
-/// the old kernels (square roots, reduction, division, `atan` polynomial, sine polynomial,
-/// then the scaling) by about 30% (`llvm-mca -mcpu=alderlake`, one call in the benchmark
-/// loop: 209 -> 149 cycles). Every quantity is non-negative and every coefficient
+/// instructions longer, and measured the same.) Against the general kernels (square
+/// roots, reduction, division, `atan` polynomial, sine polynomials, then the scaling) the
+/// `f32` slerp goes from 156 to 133 instructions and, in `llvm-mca -mcpu=alderlake`'s
+/// model of the benchmark loop, from 103 to 75 cycles per call. Every quantity is non-negative and every coefficient
 /// positive, so each operation adds a relative error of at most 2^-53; with the two
 /// approximations (1.66e-12 for `h`, 2.46e-11 for `S`) the weights carry relative errors
 /// near `3e-11` before the rounding to `f32` (measured in the tests).
