@@ -23,10 +23,10 @@ impl<T: Real> Quat<T> {
     /// in `f64`, worst measured 1.34 ulp for `atan2` and 0.79 for `sin`; library calls only for
     /// sines beyond `pi/2`, i.e. extrapolation). In `f32` the whole formula is evaluated in
     /// `f64` and each coefficient is rounded once, which is both faster and more accurate
-    /// than `f32` arithmetic; for `0 < t < 1` and well-scaled inputs (squared chords up to
-    /// `2^100`) the weights come from the squared chords alone, by a rational `atan` of
+    /// than `f32` arithmetic; for `0 < t < 1` and well-scaled inputs (the larger squared
+    /// chord between `2^-100` and `2^100`) the weights come from the squared chords alone, by a rational `atan` of
     /// degree 4 over 4 without reduction and the sine polynomial as `sin(x) / x`
-    /// (`trig::slerp_weights_for_f32`: no square root, no table, two divisions; relative
+    /// (`trig::slerp_weights_for_f32`: no square root, no table, one division; relative
     /// error of the weights at most 2.6e-11 measured against double-double), elsewhere with
     /// the shorter `f32` polynomials of the kernels above (relative errors near `1e-10`).
     /// Either way the `f32` results are the correctly rounded values of the formula except
@@ -55,7 +55,7 @@ impl<T: Real> Quat<T> {
         // f32: the weights from the squares (`trig::slerp_weights_for_f32`: no square
         // roots, one division), the choice of -b as the sign of its weight, and the general
         // code behind the C calling convention (operands kept in registers). Measured 1.20x
-        // -> about 0.95x glam's time; callgrind 156 -> 133 instructions.
+        // -> about 0.9x glam's time; callgrind 156 -> 133 instructions.
         if trig::is_f32::<T>() {
             if !(t > T::ZERO && t < T::ONE && f32_kernel_domain(n2, x2)) {
                 return self.slerp_general_c(other, t);
