@@ -55,7 +55,7 @@ impl<T: Real> Quat<T> {
         // f32: the weights from the squares (`trig::slerp_weights_for_f32`: no square
         // roots, one division), the choice of -b as the sign of its weight, and the general
         // code behind the C calling convention (operands kept in registers). Measured 1.20x
-        // -> about 0.9x glam's time; callgrind 156 -> 133 instructions.
+        // -> about 0.9x glam's time; callgrind 156 -> 128 instructions.
         if trig::is_f32::<T>() {
             if !(t > T::ZERO && t < T::ONE && f32_kernel_domain(n2, x2)) {
                 return self.slerp_general_c(other, t);

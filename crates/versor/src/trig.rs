@@ -103,6 +103,20 @@ const SINC_F32: [f64; 6] = [
     1.0, SIN_F32[0], SIN_F32[1], SIN_F32[2], SIN_F32[3], SIN_F32[4],
 ];
 
+/// [`SINC_F32`] for the argument `4 z`: `c_k / 4^k` (exact scalings), so that
+/// `S4(4 z) = S(z)` with the same roundings.
+const SINC4_F32: [f64; 6] = {
+    let mut c = SINC_F32;
+    let mut k = 1;
+    let mut scale = 1.0;
+    while k < 6 {
+        scale *= 0.25;
+        c[k] *= scale;
+        k += 1;
+    }
+    c
+};
+
 /// The range of the `sin` polynomials: `pi/2` rounded up a little (slerp's angles are at most
 /// `pi/2`).
 const SIN_RANGE: f64 = 1.5708;
@@ -1076,12 +1090,14 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 ///
 /// so no square root, no `atan` reduction (no table, no comparisons) and no separate
 /// `1 / sin(phi)` are needed: one division (both lanes at once), then the sine polynomial
-/// on `w^2`, and the weight is `k S(w^2)`. (Dividing for `w^2 = alpha^2 n2 P~^2 / (x2 Q~^2)`
+/// on `w^2`, and the weight is `k S(w^2)`. (In the code the factor 2 of `k` sits in `alpha`
+/// and the polynomial takes `4 w^2 = k^2 n2 x2` with its coefficients scaled by powers of 4
+/// ([`SINC4_F32`]): exact scalings that save four instructions and change no bit.) (Dividing for `w^2 = alpha^2 n2 P~^2 / (x2 Q~^2)`
 /// as well, a second `divpd` beside the first, is one multiplication shorter but two
 /// instructions longer, and measured the same.) Against the general kernels (square
 /// roots, reduction, division, `atan` polynomial, sine polynomials, then the scaling) the
-/// `f32` slerp goes from 156 to 133 instructions and, in `llvm-mca -mcpu=alderlake`'s
-/// model of the benchmark loop, from 103 to 75 cycles per call. Every quantity is non-negative and every coefficient
+/// `f32` slerp goes from 156 to 128 instructions and, in `llvm-mca -mcpu=alderlake`'s
+/// model of the benchmark loop, from 103 to 73 cycles per call. Every quantity is non-negative and every coefficient
 /// positive, so each operation adds a relative error of at most 2^-53; with the two
 /// approximations (1.66e-12 for `h`, 2.46e-11 for `S`) the weights carry relative errors
 /// near `3e-11` before the rounding to `f32` (measured in the tests).
@@ -1108,11 +1124,14 @@ fn slerp_weight_factors_f32(n2: f64, x2: f64, t: f64) -> (F2, F2) {
     // [P~, Q~] in the two lanes.
     let pq = (c(0) * vv + c(1) * uv) * vv + ((c(2) * vv + c(3) * uv) + c(4) * uu) * uu;
     let [p, q] = pq.to_array();
-    let alpha = F2::new(2.0 - 2.0 * t, 2.0 * t);
-    let k = (alpha * F2::splat(2.0 * p)).div(F2::splat(x2 * q));
-    // w^2 = k^2 n2 x2 / 4 (w = k n x / 2): no second division.
-    let z = k * (k * F2::splat(0.25 * (n2 * x2)));
-    let s = poly::<F2, 6>(z, &SINC_F32);
+    // 2 alpha, so that k = 2 alpha P~ / (x2 Q~) is one product and one quotient.
+    let alpha2 = F2::new(4.0 - 4.0 * t, 4.0 * t);
+    let k = (alpha2 * F2::splat(p)).div(F2::splat(x2 * q));
+    // 4 w^2 = k^2 n2 x2 (w = k n x / 2, no second division) with n2 x2 from the polynomial's
+    // products, and S(w^2) as S4(4 w^2); every factor of 2 or 4 is exact, so the values are
+    // those of `k * (k * (n2 x2 / 4))` and `SINC_F32` bit for bit.
+    let z4 = k * (k * uv);
+    let s = poly::<F2, 6>(z4, &SINC4_F32);
     (k, s)
 }
 
@@ -1648,6 +1667,42 @@ mod tests {
             }
         }
         worst
+    }
+
+    /// [`slerp_weight_factors_f32`] as written in its documentation, without the exact
+    /// scalings (`2 alpha` in the constant, `4 w^2` for the sine polynomial).
+    fn slerp_weight_factors_plain(n2: f64, x2: f64, t: f64) -> [f64; 4] {
+        let (u, v) = (F2::splat(n2), F2::splat(x2));
+        let (uu, uv, vv) = (u * u, u * v, v * v);
+        let c = |k: usize| F2::load(&ATAN_PQ_F32[k]);
+        let pq = (c(0) * vv + c(1) * uv) * vv + ((c(2) * vv + c(3) * uv) + c(4) * uu) * uu;
+        let [p, q] = pq.to_array();
+        let alpha = F2::new(2.0 - 2.0 * t, 2.0 * t);
+        let k = (alpha * F2::splat(2.0 * p)).div(F2::splat(x2 * q));
+        let z = k * (k * F2::splat(0.25 * (n2 * x2)));
+        let s = poly::<F2, 6>(z, &SINC_F32);
+        let ([k0, k1], [s0, s1]) = (k.to_array(), s.to_array());
+        [k0, k1, s0, s1]
+    }
+
+    #[test]
+    fn slerp_weight_scalings_are_exact() {
+        let mut g = Lcg(0x5ca1e);
+        for k in 0..100000 {
+            let x2 = (2.0f64).powf(200.0 * g.unit() - 100.0);
+            let n2 = x2
+                * if k % 2 == 0 {
+                    g.unit()
+                } else {
+                    (2.0f64).powf(-150.0 * g.unit())
+                };
+            let t = g.unit() as f32 as f64;
+            let (kk, ss) = slerp_weight_factors_f32(n2, x2, t);
+            let ([k0, k1], [s0, s1]) = (kk.to_array(), ss.to_array());
+            let got = [k0, k1, s0, s1].map(f64::to_bits);
+            let want = slerp_weight_factors_plain(n2, x2, t).map(f64::to_bits);
+            assert_eq!(got, want, "{n2:e} {x2:e} {t}");
+        }
     }
 
     #[test]
