@@ -23,12 +23,13 @@ impl<T: Real> Quat<T> {
     /// in `f64`, worst measured 1.34 ulp for `atan2` and 0.79 for `sin`; library calls only for
     /// sines beyond `pi/2`, i.e. extrapolation). In `f32` the whole formula is evaluated in
     /// `f64` and each coefficient is rounded once, which is both faster and more accurate
-    /// than `f32` arithmetic; for `0 < t < 1` and well-scaled inputs (the larger squared
-    /// chord between `2^-100` and `2^100`) the weights come from the squared chords alone, by a rational `atan` of
-    /// degree 4 over 4 without reduction and the sine polynomial as `sin(x) / x`
-    /// (`trig::slerp_weights_for_f32`: no square root, no table, one division; relative
-    /// error of the weights at most 2.6e-11 measured against double-double), elsewhere with
-    /// the shorter `f32` polynomials of the kernels above (relative errors near `1e-10`).
+    /// than `f32` arithmetic. For `0 < t < 1` and well-scaled inputs (the larger squared
+    /// chord between `2^-100` and `2^100`) the `f32` weights come from the squared chords
+    /// alone, by a rational `atan` of degree 4 over 4 without reduction and the sine
+    /// polynomial as `sin(x) / x` (`trig::slerp_weights_for_f32`: no square root, no table,
+    /// one division; relative error of the weights at most 2.6e-11, measured against
+    /// double-double); elsewhere by the shorter `f32` polynomials of the kernels above
+    /// (relative errors near `1e-10`).
     /// Either way the `f32` results are the correctly rounded values of the formula except
     /// within about `1e-10` of a tie (measured: at most 0.2502 `f32::EPSILON` from the `f64`
     /// formula, against 0.25 for exact rounding). Non-finite input or `t` gives NaN; see

@@ -1090,21 +1090,24 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
 ///
 /// so no square root, no `atan` reduction (no table, no comparisons) and no separate
 /// `1 / sin(phi)` are needed: one division (both lanes at once), then the sine polynomial
-/// on `w^2`, and the weight is `k S(w^2)`. (In the code the factor 2 of `k` sits in `alpha`
-/// and the polynomial takes `4 w^2 = k^2 n2 x2` with its coefficients scaled by powers of 4
-/// ([`SINC4_F32`]): exact scalings that save four instructions and change no bit.) (Dividing for `w^2 = alpha^2 n2 P~^2 / (x2 Q~^2)`
-/// as well, a second `divpd` beside the first, is one multiplication shorter but two
-/// instructions longer, and measured the same.) Against the general kernels (square
-/// roots, reduction, division, `atan` polynomial, sine polynomials, then the scaling) the
-/// `f32` slerp goes from 156 to 128 instructions and, in `llvm-mca -mcpu=alderlake`'s
-/// model of the benchmark loop, from 103 to 73 cycles per call. Every quantity is non-negative and every coefficient
-/// positive, so each operation adds a relative error of at most 2^-53; with the two
-/// approximations (1.66e-12 for `h`, 2.46e-11 for `S`) the weights carry relative errors
-/// near `3e-11` before the rounding to `f32` (measured in the tests).
+/// on `w^2`, and the weight is `k S(w^2)`. In the code the factor 2 of `k` sits in `alpha`,
+/// and the polynomial takes `4 w^2 = k^2 n2 x2` with its coefficients scaled by powers of
+/// 4 ([`SINC4_F32`]): exact scalings, which save four instructions and change no bit. (A
+/// second division for `w^2 = alpha^2 n2 P~^2 / (x2 Q~^2)`, beside the first, is one
+/// multiplication shorter but takes more instructions, and measured the same.)
 ///
-/// Domain: `f64::MIN_POSITIVE <= n2 <= x2` and `2^-100 <= x2 <= 2^100` (so that `x2 Q~^2`,
-/// of degree 9 in the squares, neither overflows nor underflows; [`SLERP_F32_X2_RANGE`]),
-/// and `0 < t < 1`; elsewhere the result is unspecified (but no UB).
+/// Against the general kernels (square roots, reduction, division, `atan` polynomial, sine
+/// polynomials, then the scaling) the `f32` slerp goes from 156 to 128 instructions and, in
+/// `llvm-mca -mcpu=alderlake`'s model of the benchmark loop, from 103 to 73 cycles per
+/// call. Every quantity is non-negative and every coefficient positive, so each operation
+/// adds a relative error of at most 2^-53; with the two approximations (1.66e-12 for `h`,
+/// 2.46e-11 for `S`) the weights carry relative errors near `3e-11` before the rounding to
+/// `f32` (measured in the tests).
+///
+/// Domain: `f64::MIN_POSITIVE <= n2 <= x2` and `2^-100 <= x2 <= 2^100` (so that `x2 Q~`, of
+/// degree 5 in the squares, and the other products neither overflow nor underflow, with a
+/// wide margin; [`SLERP_F32_X2_RANGE`]), and `0 < t < 1`; elsewhere the result is
+/// unspecified (but no UB).
 #[inline(always)]
 pub(crate) fn slerp_weights_for_f32(d2: f64, m2: f64, n2: f64, x2: f64, t: f64) -> [f64; 2] {
     let (k, s) = slerp_weight_factors_f32(n2, x2, t);
