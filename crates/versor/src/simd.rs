@@ -331,15 +331,25 @@ fn load3(m: [[f32; 3]; 3]) -> [m128; 3] {
 }
 
 /// The 3x3 inverse of an `f32` matrix given as its columns loaded by [`load3`], or `None` if
-/// the quick test ([`all_finite3`], with the determinant's guard) fails; the SSE2 form of
-/// `mat3::scalar_inverse`, bit-identical to it when `Some`.
+/// the quick test fails; the SSE2 form of `mat3::scalar_inverse`, bit-identical to it when
+/// `Some`.
 ///
 /// The fourth lane of each column holds a neighbouring element and is ignored (the shuffles
 /// keep it in lane 3). The adjugate's rows are cross products,
-/// `u x v = u_yzx v_zxy - u_zxy v_yzx` (six shuffles for all three), `det = (a_x r0_x +
-/// a_y r0_y) + a_z r0_z` as in the scalar code, and the scaled rows are transposed into
-/// columns by five shuffles; each column's fourth lane then repeats one of its real elements,
-/// so the finiteness test ([`all_finite3`]) can look at all lanes.
+/// `u x v = u_yzx v_zxy - u_zxy v_yzx` (six shuffles for all three), and `det = (a_x r0_x +
+/// a_y r0_y) + a_z r0_z` as in the scalar code, computed in every lane. Everything after the
+/// division is short, because the instructions waiting for it fill the scheduler: the
+/// adjugate is rearranged before the division into the result's memory order, `k0 = [r0_x,
+/// r1_x, r2_x, r0_y]`, `k1 = [r1_y, r2_y, r0_z, r1_z]`, `k2 = [r2_z, r2_z, 4, 4]` (seven
+/// shuffles), so the division is followed only by the three products with `1 / det`, the
+/// quick test and the stores.
+///
+/// The quick test: `k0 s + k1 s + k2 s + [0, 0, 4 det, 0]` is finite in every lane (see
+/// [`all_finite_lanes`]). Each of the nine elements is in some lane, so a non-finite one
+/// makes that lane non-finite; lane 2 also holds `4 s + 4 det`, finite only when `|det|` and
+/// `1 / |det|` are below `f32::MAX / 4`, hence both normal numbers (the determinant guard, as
+/// [`det_guard`]'s `4 (det + s)`, whose finiteness it equals). An overflowing sum of finite
+/// elements is a false alarm, which the caller's slow path settles with the exact test.
 #[inline(always)]
 fn mat3_inverse_regs(a: m128, b: m128, c: m128) -> Option<[[f32; 3]; 3]> {
     let yzx = |v: m128| shuf!(v, v, [1, 2, 0, 3]);
@@ -349,36 +359,37 @@ fn mat3_inverse_regs(a: m128, b: m128, c: m128) -> Option<[[f32; 3]; 3]> {
     let r1 = sub_m128(mul_m128(c1, a2), mul_m128(c2, a1));
     let r2 = sub_m128(mul_m128(a1, b2), mul_m128(a2, b1));
     let p = mul_m128(a, r0);
-    let det = add_m128_s(
-        add_m128_s(p, shuf!(p, p, [1, 1, 1, 1])),
-        move_high_low_m128(p, p),
+    let det = add_m128(
+        add_m128(shuf!(p, p, [0, 0, 0, 0]), shuf!(p, p, [1, 1, 1, 1])),
+        shuf!(p, p, [2, 2, 2, 2]),
     );
-    let det = get_f32_from_m128_s(det);
-    let inv_det = 1.0 / det;
-    let s = set_splat_m128(inv_det);
-    let (r0, r1, r2) = (mul_m128(r0, s), mul_m128(r1, s), mul_m128(r2, s));
-    // The test looks at the scaled rows: the same nine elements in lanes 0 to 2, and in lane
-    // 3 a value made from input elements (see `all_finite3`).
-    if all_finite3(&[r0, r1, r2], det_guard(det, inv_det)) {
-        let (r0, r1, r2) = (r0.to_array(), r1.to_array(), r2.to_array());
+    // The adjugate in the result's memory order (see above).
+    let lo = unpack_low_m128(r0, r1); // [r0_x, r1_x, r0_y, r1_y]
+    let hi = unpack_high_m128(r0, r1); // [r0_z, r1_z, .., ..]
+    let k0 = shuf!(lo, shuf!(r2, lo, [0, 0, 2, 2]), [0, 1, 0, 2]);
+    let k1 = shuf!(shuf!(lo, r2, [3, 3, 1, 1]), hi, [0, 2, 0, 1]);
+    let k2 = shuf!(r2, set_splat_m128(4.0), [2, 2, 0, 0]);
+    let guard = mul_m128(det, m128::from_array([0.0, 0.0, 4.0, 0.0]));
+    let s = safe_arch::div_m128(set_splat_m128(1.0), det);
+    let (k0, k1, k2) = (mul_m128(k0, s), mul_m128(k1, s), mul_m128(k2, s));
+    if all_finite_lanes(add_m128(add_m128(add_m128(k0, k1), k2), guard)) {
+        let (k0, k1, k2) = (k0.to_array(), k1.to_array(), k2.to_array());
         Some([
-            [r0[0], r1[0], r2[0]],
-            [r0[1], r1[1], r2[1]],
-            [r0[2], r1[2], r2[2]],
+            [k0[0], k0[1], k0[2]],
+            [k0[3], k1[0], k1[1]],
+            [k1[2], k1[3], k2[0]],
         ])
     } else {
         None
     }
 }
 
-/// The quick test of lanes 0 to 2 of three vectors and the guard `g`, as [`all_finite`]'s on
-/// all four lanes. It may also fail because of lane 3 (in [`mat3_inverse`] a product of input
-/// elements, which can overflow) or an overflowing sum: false alarms, which the caller's slow
-/// path settles with the scalar kernel's exact test. When it passes, lanes 0 to 2 are finite.
+/// Whether every lane of `t` is finite: its exponent bits (`t & inf`) are not all ones. A bit
+/// mask and a comparison, so the test adds little latency after the last sum.
 #[inline(always)]
-fn all_finite3(c: &[m128; 3], g: f32) -> bool {
-    let t = add_m128(add_m128(add_m128(c[0], c[1]), c[2]), set_splat_m128(g));
-    move_mask_m128(cmp_eq_mask_m128(sub_m128(t, t), zeroed_m128())) == 0b1111
+fn all_finite_lanes(t: m128) -> bool {
+    let inf = set_splat_m128(f32::INFINITY);
+    move_mask_m128(cmp_eq_mask_m128(safe_arch::bitand_m128(t, inf), inf)) == 0
 }
 
 /// A column of `f64` as two registers: `(x, y)` and `(z, w)`.
