@@ -335,16 +335,17 @@ fn load3(m: [[f32; 3]; 3]) -> [m128; 3] {
 /// `Some`.
 ///
 /// The fourth lane of each column holds a neighbouring element and is ignored (the shuffles
-/// keep it in lane 3). The adjugate's rows are cross products,
-/// `u x v = u_yzx v_zxy - u_zxy v_yzx` (six shuffles for all three), and `det = (a_x r0_x +
-/// a_y r0_y) + a_z r0_z` as in the scalar code, computed in every lane. Everything after the
-/// division is short, because the instructions waiting for it fill the scheduler: the
-/// adjugate is rearranged before the division into the result's memory order, `k0 = [r0_x,
-/// r1_x, r2_x, r0_y]`, `k1 = [r1_y, r2_y, r0_z, r1_z]`, `k2 = [r2_z, r2_z, 4, 4]` (seven
-/// shuffles), so the division is followed only by the three products with `1 / det`, the
-/// quick test and the stores.
+/// keep it in lane 3). The adjugate's rows are cross products, each computed rotated:
+/// `e = u v_yzx - u_yzx v` is `u x v` in the order `[z, x, y]`, with the scalar code's
+/// operations in each lane (three shuffles for all three rows, the rotation being absorbed by
+/// the rearrangement below). `det = (a_x r0_x + a_y r0_y) + a_z r0_z` as in the scalar code,
+/// from `a_zxy e0`, in every lane. Little follows the division: the adjugate is rearranged
+/// before it into the result's memory order, `k0 = [r0_x, r1_x, r2_x, r0_y]`,
+/// `k1 = [r1_y, r2_y, r0_z, r1_z]`, `k2 = [r2_z, r2_z, 4, 4]` (seven shuffles, where
+/// transposing the scaled rows took ten after it), so the division is followed only by the
+/// three products with `s = 1 / det`, the quick test and the stores.
 ///
-/// The quick test: `k0 s + k1 s + k2 s + [0, 0, 4 det, 0]` is finite in every lane (see
+/// The quick test: `(k0 s + k1 s) + (k2 s + [0, 0, 4 det, 0])` is finite in every lane (see
 /// [`all_finite_lanes`]). Each of the nine elements is in some lane, so a non-finite one
 /// makes that lane non-finite; lane 2 also holds `4 s + 4 det`, finite only when `|det|` and
 /// `1 / |det|` are below `f32::MAX / 4`, hence both normal numbers (the determinant guard, as
@@ -353,26 +354,28 @@ fn load3(m: [[f32; 3]; 3]) -> [m128; 3] {
 #[inline(always)]
 fn mat3_inverse_regs(a: m128, b: m128, c: m128) -> Option<[[f32; 3]; 3]> {
     let yzx = |v: m128| shuf!(v, v, [1, 2, 0, 3]);
-    let zxy = |v: m128| shuf!(v, v, [2, 0, 1, 3]);
-    let (a1, a2, b1, b2, c1, c2) = (yzx(a), zxy(a), yzx(b), zxy(b), yzx(c), zxy(c));
-    let r0 = sub_m128(mul_m128(b1, c2), mul_m128(b2, c1));
-    let r1 = sub_m128(mul_m128(c1, a2), mul_m128(c2, a1));
-    let r2 = sub_m128(mul_m128(a1, b2), mul_m128(a2, b1));
-    let p = mul_m128(a, r0);
+    let (a1, b1, c1) = (yzx(a), yzx(b), yzx(c));
+    // `e = u v_yzx - u_yzx v` holds `u x v` rotated: `[z, x, y]`.
+    let e0 = sub_m128(mul_m128(b, c1), mul_m128(b1, c));
+    let e1 = sub_m128(mul_m128(c, a1), mul_m128(c1, a));
+    let e2 = sub_m128(mul_m128(a, b1), mul_m128(a1, b));
+    // `[a_z r0_z, a_x r0_x, a_y r0_y]`
+    let p = mul_m128(shuf!(a, a, [2, 0, 1, 3]), e0);
     let det = add_m128(
-        add_m128(shuf!(p, p, [0, 0, 0, 0]), shuf!(p, p, [1, 1, 1, 1])),
-        shuf!(p, p, [2, 2, 2, 2]),
+        add_m128(shuf!(p, p, [1, 1, 1, 1]), shuf!(p, p, [2, 2, 2, 2])),
+        shuf!(p, p, [0, 0, 0, 0]),
     );
     // The adjugate in the result's memory order (see above).
-    let lo = unpack_low_m128(r0, r1); // [r0_x, r1_x, r0_y, r1_y]
-    let hi = unpack_high_m128(r0, r1); // [r0_z, r1_z, .., ..]
-    let k0 = shuf!(lo, shuf!(r2, lo, [0, 0, 2, 2]), [0, 1, 0, 2]);
-    let k1 = shuf!(shuf!(lo, r2, [3, 3, 1, 1]), hi, [0, 2, 0, 1]);
-    let k2 = shuf!(r2, set_splat_m128(4.0), [2, 2, 0, 0]);
+    let lo = unpack_low_m128(e0, e1); // [r0_z, r1_z, r0_x, r1_x]
+    let hi = unpack_high_m128(e0, e1); // [r0_y, r1_y, .., ..]
+    let k0 = shuf!(lo, shuf!(e2, hi, [1, 1, 0, 0]), [2, 3, 0, 2]);
+    let k1 = shuf!(shuf!(hi, e2, [1, 1, 2, 2]), lo, [0, 2, 0, 1]);
+    let k2 = shuf!(e2, set_splat_m128(4.0), [0, 0, 0, 0]);
     let guard = mul_m128(det, m128::from_array([0.0, 0.0, 4.0, 0.0]));
     let s = safe_arch::div_m128(set_splat_m128(1.0), det);
     let (k0, k1, k2) = (mul_m128(k0, s), mul_m128(k1, s), mul_m128(k2, s));
-    if all_finite_lanes(add_m128(add_m128(add_m128(k0, k1), k2), guard)) {
+    // (The guard joins before the products are ready, leaving two sums after them.)
+    if all_finite_lanes(add_m128(add_m128(k0, k1), add_m128(k2, guard))) {
         let (k0, k1, k2) = (k0.to_array(), k1.to_array(), k2.to_array());
         Some([
             [k0[0], k0[1], k0[2]],
