@@ -19,8 +19,8 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, S
 /// `Sealed` is public but lives in a private module, so no other crate can implement it (and
 /// with it [`Real`]) or name its methods. Its methods are the hooks through which the generic
 /// code reaches the platform's fastest kernel for each precision: each has the portable scalar
-/// kernel as its default, and on `x86_64` `f32` overrides all of them and `f64` the 4x4
-/// inverse with the SSE2 kernels of `simd.rs` (bit-identical to the scalar ones; see there).
+/// kernel as its default, and on `x86_64` `f32` overrides all of them and `f64` the 4x4 and
+/// 3x3 inverses with the SSE2 kernels of `simd.rs` (bit-identical to the scalar ones; see there).
 /// Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix as its
 /// columns), so the hooks know nothing of the public types and cost nothing to call.
 pub(crate) mod sealed {
@@ -137,7 +137,8 @@ pub(crate) mod sealed {
         }
     }
 
-    /// `f64` takes the SSE2 kernel of the 4x4 inverse (two lanes to a register). Its other
+    /// `f64` takes the SSE2 kernels of the 4x4 and 3x3 inverses (two lanes to a register;
+    /// the 3x3 one arranges its work around the division as the `f32` one does). Its other
     /// operations stay scalar: the compiler vectorises those about as well (a hand-written
     /// two-lane determinant measured slower than the compiler's code for the scalar one).
     impl Sealed for f64 {
@@ -148,6 +149,11 @@ pub(crate) mod sealed {
                 Some(inv) => Ok(inv),
                 None => crate::mat4::inverse_slow(m),
             }
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat3_inverse(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
+            crate::simd::mat3_inverse_f64(m)
         }
     }
 }

@@ -1,5 +1,5 @@
-//! SSE2 kernels: for `f32` the quaternion product and the 4x4 matrix operations, for `f64`
-//! the 4x4 inverse (two `f64` lanes to a register).
+//! SSE2 kernels: for `f32` the quaternion product, the 4x4 matrix operations and the 3x3
+//! inverse, for `f64` the 4x4 and 3x3 inverses (two `f64` lanes to a register).
 //!
 //! Compiled only for `x86_64` with `sse2` (every x86_64 CPU has it, so this is the default
 //! target); elsewhere the scalar kernels are used. They are reached through the hidden kernel
@@ -395,6 +395,115 @@ fn all_finite_lanes(t: m128) -> bool {
     move_mask_m128(cmp_eq_mask_m128(safe_arch::bitand_m128(t, inf), inf)) == 0
 }
 
+/// [`Mat3::inverse`](crate::Mat3::inverse) for `f64`: [`mat3_inverse_f64_quick`], and where
+/// its test refuses, the slow path, with the matrix passed as four pairs and one element (as
+/// it lies in memory, the loads the kernel makes anyway) to a cold function. (An array
+/// argument made the fast path store the whole matrix on every call; nine scalar arguments
+/// kept too many registers alive.)
+#[inline(always)]
+pub(crate) fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
+    let pair = |x: f64, y: f64| m128d::from_array([x, y]);
+    let l = [
+        pair(m[0][0], m[0][1]),
+        pair(m[0][2], m[1][0]),
+        pair(m[1][1], m[1][2]),
+        pair(m[2][0], m[2][1]),
+    ];
+    match mat3_inverse_f64_quick(m) {
+        Some(inv) => Ok(inv),
+        None => mat3_inverse_f64_cold(l, m[2][2]),
+    }
+}
+
+/// The slow path of [`mat3_inverse_f64`]: the matrix back from its registers, then
+/// `mat3::inverse_slow`.
+#[cold]
+#[inline(never)]
+fn mat3_inverse_f64_cold(l: [m128d; 4], z: f64) -> Result<[[f64; 3]; 3], crate::Error> {
+    let [p, q, r, t] = [
+        l[0].to_array(),
+        l[1].to_array(),
+        l[2].to_array(),
+        l[3].to_array(),
+    ];
+    crate::mat3::inverse_slow([[p[0], p[1], q[0]], [q[1], r[0], r[1]], [t[0], t[1], z]])
+}
+
+/// The 3x3 inverse of an `f64` matrix given as columns, or `None` if the quick test fails;
+/// the SSE2 form of `mat3::scalar_inverse`, bit-identical to it when `Some`.
+///
+/// With the elements numbered as they lie in memory (`e0 = a_x`, ..., `e8 = c_z`) and
+/// `L_i = [e_i, e_(i+1)]` (one unaligned load each), three pairs of adjugate elements need no
+/// shuffle: `L3 L7 - L4 L6 = [r0_z, r0_x]`, `L6 L1 - L7 L0 = [r1_z, r1_x]` and
+/// `L0 L4 - L1 L3 = [r2_z, r2_x]` (rows `r0 = b x c`, `r1 = c x a`, `r2 = a x b`, each lane
+/// the scalar cross product's operations); the `y` elements are computed in lane 0 alone, and
+/// `det = (a_x r0_x + a_y r0_y) + a_z r0_z` too, then copied to both lanes. As in the `f32`
+/// kernel ([`mat3_inverse_regs`]) the adjugate is arranged before the division in the
+/// result's memory order, `[r0_x, r1_x]`, `[r2_x, r0_y]`, `[r1_y, r2_y]`, `[r0_z, r1_z]`,
+/// `[r2_z, 4]` (five shuffles), so that only the products with `s = 1 / det`, the quick test
+/// and the stores follow the division. The quick test: the lanewise sum of the five products
+/// and `[0, 4 det]` is finite in both lanes (each element is in one, and lane 1 holds
+/// `4 s + 4 det`, the determinant guard, finite only when `det` and `1 / det` are normal).
+#[inline(always)]
+pub(crate) fn mat3_inverse_f64_quick(m: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
+    use safe_arch::{mul_m128d_s as mul_s, shuffle_abi_f64_all_m128d as shuf_pd};
+    let e = |i: usize| m[i / 3][i % 3];
+    let l = |i: usize| m128d::from_array([e(i), e(i + 1)]);
+    let (l0, l1, l2, l3, l4, l5, l6, l7) = (l(0), l(1), l(2), l(3), l(4), l(5), l(6), l(7));
+    let e8 = m128d::from_array([e(8), 0.0]);
+    let minor =
+        |p: m128d, q: m128d, u: m128d, v: m128d| sub_m128d(mul_m128d(p, q), mul_m128d(u, v));
+    let minor_s = |p: m128d, q: m128d, u: m128d, v: m128d| sub_m128d_s(mul_s(p, q), mul_s(u, v));
+    let n0 = minor(l3, l7, l4, l6); // [r0_z, r0_x]
+    let n1 = minor(l6, l1, l7, l0); // [r1_z, r1_x]
+    let n2 = minor(l0, l4, l1, l3); // [r2_z, r2_x]
+    let y0 = minor_s(l5, l6, l3, e8); // r0_y = b_z c_x - b_x c_z
+    let y1 = minor_s(e8, l0, l6, l2); // r1_y = c_z a_x - c_x a_z
+    let y2 = minor_s(l2, l3, l0, l5); // r2_y = a_z b_x - a_x b_z
+    let det = add_m128d_s(
+        add_m128d_s(mul_s(l0, unpack_high_m128d(n0, n0)), mul_s(l1, y0)),
+        mul_s(l2, n0),
+    );
+    let det = unpack_low_m128d(det, det);
+    let k = [
+        unpack_high_m128d(n0, n1),
+        shuf_pd::<0b01>(n2, y0),
+        unpack_low_m128d(y1, y2),
+        unpack_low_m128d(n0, n1),
+        shuf_pd::<0b00>(n2, set_splat_m128d(4.0)),
+    ];
+    let guard = mul_m128d(det, m128d::from_array([0.0, 4.0]));
+    let s = safe_arch::div_m128d(set_splat_m128d(1.0), det);
+    let k = [
+        mul_m128d(k[0], s),
+        mul_m128d(k[1], s),
+        mul_m128d(k[2], s),
+        mul_m128d(k[3], s),
+        mul_m128d(k[4], s),
+    ];
+    let t = add_m128d(
+        add_m128d(add_m128d(k[0], k[1]), add_m128d(k[2], k[3])),
+        add_m128d(k[4], guard),
+    );
+    let inf = set_splat_m128d(f64::INFINITY);
+    if move_mask_m128d(cmp_eq_mask_m128d(safe_arch::bitand_m128d(t, inf), inf)) == 0 {
+        let k = [
+            k[0].to_array(),
+            k[1].to_array(),
+            k[2].to_array(),
+            k[3].to_array(),
+            k[4].to_array(),
+        ];
+        Some([
+            [k[0][0], k[0][1], k[1][0]],
+            [k[1][1], k[2][0], k[2][1]],
+            [k[3][0], k[3][1], k[4][0]],
+        ])
+    } else {
+        None
+    }
+}
+
 /// A column of `f64` as two registers: `(x, y)` and `(z, w)`.
 type Col2 = (m128d, m128d);
 
@@ -710,6 +819,38 @@ mod tests {
         }
         assert!(
             some > N / 4 && none > N / 20 && alarms < N / 50,
+            "{some} {none} {alarms}"
+        );
+    }
+
+    #[test]
+    fn mat3_f64_inverse_is_bit_identical() {
+        let same64 = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        let mut r = Rng(0x94D0_49BB_1331_11EB);
+        let (mut some, mut none, mut alarms) = (0, 0, 0);
+        for _ in 0..N {
+            let m4 = r.mat64();
+            let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
+            // Against the exact test: false alarms allowed (and rare), false acceptances not;
+            // when both accept, bit for bit the scalar kernel's result.
+            let exact = crate::mat3::scalar_inverse_exact(m);
+            match (super::mat3_inverse_f64_quick(m), exact) {
+                (Some(v), Some(w)) => {
+                    some += 1;
+                    let ok = v
+                        .iter()
+                        .flatten()
+                        .zip(w.iter().flatten())
+                        .all(|(x, y)| same64(*x, *y));
+                    assert!(ok, "{m:?}: {v:?} != {w:?}");
+                }
+                (None, None) => none += 1,
+                (None, Some(_)) => alarms += 1,
+                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
+            }
+        }
+        assert!(
+            some > N / 2 && none > N / 20 && alarms < N / 50,
             "{some} {none} {alarms}"
         );
     }
