@@ -26,6 +26,25 @@ pub(crate) fn det_is_usable<T: crate::Real>(det: T) -> bool {
     a >= T::MIN_POSITIVE && a <= T::ONE / T::MIN_POSITIVE
 }
 
+/// [`det_is_usable`] for `f64` on the bits: `MIN_POSITIVE <= |det| <= 2^1022` as one
+/// unsigned range test of the bits without the sign (zero, subnormals, huge numbers,
+/// infinities and NaNs fall outside). Integer instructions, which leave the vector units to
+/// the kernels.
+#[inline(always)]
+pub(crate) fn det_bits_usable_f64(det: f64) -> bool {
+    const LO: u64 = f64::MIN_POSITIVE.to_bits() << 1;
+    const HI: u64 = (1.0 / f64::MIN_POSITIVE).to_bits() << 1;
+    (det.to_bits() << 1).wrapping_sub(LO) <= HI - LO
+}
+
+/// [`det_bits_usable_f64`] for `f32`.
+#[inline(always)]
+pub(crate) fn det_bits_usable_f32(det: f32) -> bool {
+    const LO: u32 = f32::MIN_POSITIVE.to_bits() << 1;
+    const HI: u32 = (1.0 / f32::MIN_POSITIVE).to_bits() << 1;
+    (det.to_bits() << 1).wrapping_sub(LO) <= HI - LO
+}
+
 /// The determinant's term of the kernels' quick test, `4 (det + 1 / det)`: finite only when
 /// `|det|` and `1 / |det|` are both below `2^(emax - 1)` (`det` and `1 / det` have the same
 /// sign, so the sum is at least either), hence normal numbers, which is what
@@ -151,6 +170,51 @@ mod tests {
         while x < 1e308 {
             assert!(!g(x) || det_is_usable(x), "{x}");
             x *= 1.37;
+        }
+    }
+
+    #[test]
+    fn usable_determinant_bits() {
+        let mut x = 1e-320f64;
+        while x < 1e308 {
+            for d in [x, -x, x.next_up(), x.next_down()] {
+                assert_eq!(det_bits_usable_f64(d), det_is_usable(d), "{d}");
+                let d = d as f32;
+                assert_eq!(det_bits_usable_f32(d), det_is_usable(d), "{d}");
+            }
+            x *= 1.37;
+        }
+        for d in [
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            f64::MIN_POSITIVE.next_down(),
+            1.0 / f64::MIN_POSITIVE,
+            -1.0 / f64::MIN_POSITIVE,
+            (1.0 / f64::MIN_POSITIVE).next_up(),
+            f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ] {
+            assert_eq!(det_bits_usable_f64(d), det_is_usable(d), "{d}");
+        }
+        for d in [
+            0.0,
+            -0.0,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            f32::MIN_POSITIVE.next_down(),
+            1.0 / f32::MIN_POSITIVE,
+            (1.0 / f32::MIN_POSITIVE).next_up(),
+            -(1.0 / f32::MIN_POSITIVE).next_up(),
+            f32::MAX,
+            f32::INFINITY,
+            f32::NAN,
+        ] {
+            assert_eq!(det_bits_usable_f32(d), det_is_usable(d), "{d}");
         }
     }
 

@@ -257,7 +257,7 @@ impl<T: Real> Mat3<T> {
     /// ```
     #[inline]
     pub fn inverse(&self) -> Result<Self, Error> {
-        // One quick test covers every failure (made in the kernel): a zero, subnormal or huge
+        // The kernel's quick test covers every failure: a zero, subnormal or huge
         // determinant is refused there, and a NaN or infinite element reaches some element of
         // the adjugate, so it leaves a non-finite element in the inverse. Only then is the
         // cause looked for.

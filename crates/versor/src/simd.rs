@@ -341,16 +341,18 @@ fn load3(m: [[f32; 3]; 3]) -> [m128; 3] {
 /// the rearrangement below). `det = (a_x r0_x + a_y r0_y) + a_z r0_z` as in the scalar code,
 /// from `a_zxy e0`, in every lane. Little follows the division: the adjugate is rearranged
 /// before it into the result's memory order, `k0 = [r0_x, r1_x, r2_x, r0_y]`,
-/// `k1 = [r1_y, r2_y, r0_z, r1_z]`, `k2 = [r2_z, r2_z, 4, 4]` (seven shuffles, where
-/// transposing the scaled rows took ten after it), so the division is followed only by the
-/// three products with `s = 1 / det`, the quick test and the stores.
+/// `k1 = [r1_y, r2_y, r0_z, r1_z]`, `k2 = [r2_z; 4]` (seven shuffles, where transposing the
+/// scaled rows took ten after it), so the division is followed only by the three products
+/// with `s = 1 / det`, the finiteness test and the stores.
 ///
-/// The quick test: `(k0 s + k1 s) + (k2 s + [0, 0, 4 det, 0])` is finite in every lane (see
-/// [`all_finite_lanes`]). Each of the nine elements is in some lane, so a non-finite one
-/// makes that lane non-finite; lane 2 also holds `4 s + 4 det`, finite only when `|det|` and
-/// `1 / |det|` are below `f32::MAX / 4`, hence both normal numbers (the determinant guard, as
-/// [`det_guard`]'s `4 (det + s)`, whose finiteness it equals). An overflowing sum of finite
-/// elements is a false alarm, which the caller's slow path settles with the exact test.
+/// The quick test, in two parts. Before the division, `det` must be usable
+/// ([`det_bits_usable_f32`](crate::equilibrate::det_bits_usable_f32), exactly
+/// `det_is_usable`, with integer instructions on its bits; this replaced the guard term
+/// `4 (det + s)` in the sum, which took two vector instructions). After it,
+/// `(k0 s + k1 s) + k2 s` must be finite in every lane (see [`all_finite_lanes`]): each of
+/// the nine elements is in some lane, so a non-finite one makes that lane non-finite. An
+/// overflowing sum of finite elements is a false alarm, which the caller's slow path settles
+/// with the exact test.
 #[inline(always)]
 fn mat3_inverse_regs(a: m128, b: m128, c: m128) -> Option<[[f32; 3]; 3]> {
     let yzx = |v: m128| shuf!(v, v, [1, 2, 0, 3]);
@@ -370,12 +372,13 @@ fn mat3_inverse_regs(a: m128, b: m128, c: m128) -> Option<[[f32; 3]; 3]> {
     let hi = unpack_high_m128(e0, e1); // [r0_y, r1_y, .., ..]
     let k0 = shuf!(lo, shuf!(e2, hi, [1, 1, 0, 0]), [2, 3, 0, 2]);
     let k1 = shuf!(shuf!(hi, e2, [1, 1, 2, 2]), lo, [0, 2, 0, 1]);
-    let k2 = shuf!(e2, set_splat_m128(4.0), [0, 0, 0, 0]);
-    let guard = mul_m128(det, m128::from_array([0.0, 0.0, 4.0, 0.0]));
+    let k2 = shuf!(e2, e2, [0, 0, 0, 0]);
+    if !crate::equilibrate::det_bits_usable_f32(get_f32_from_m128_s(det)) {
+        return None;
+    }
     let s = safe_arch::div_m128(set_splat_m128(1.0), det);
     let (k0, k1, k2) = (mul_m128(k0, s), mul_m128(k1, s), mul_m128(k2, s));
-    // (The guard joins before the products are ready, leaving two sums after them.)
-    if all_finite_lanes(add_m128(add_m128(k0, k1), add_m128(k2, guard))) {
+    if all_finite_lanes(add_m128(add_m128(k0, k1), k2)) {
         let (k0, k1, k2) = (k0.to_array(), k1.to_array(), k2.to_array());
         Some([
             [k0[0], k0[1], k0[2]],
@@ -406,12 +409,12 @@ pub(crate) fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate:
     let l = [
         pair(m[0][0], m[0][1]),
         pair(m[0][2], m[1][0]),
-        pair(m[1][1], m[1][2]),
-        pair(m[2][0], m[2][1]),
+        pair(m[1][2], m[2][0]),
+        pair(m[2][1], m[2][2]),
     ];
     match mat3_inverse_f64_quick(m) {
         Some(inv) => Ok(inv),
-        None => mat3_inverse_f64_cold(l, m[2][2]),
+        None => mat3_inverse_f64_cold(l, m[1][1]),
     }
 }
 
@@ -419,14 +422,14 @@ pub(crate) fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate:
 /// `mat3::inverse_slow`.
 #[cold]
 #[inline(never)]
-fn mat3_inverse_f64_cold(l: [m128d; 4], z: f64) -> Result<[[f64; 3]; 3], crate::Error> {
+fn mat3_inverse_f64_cold(l: [m128d; 4], b_y: f64) -> Result<[[f64; 3]; 3], crate::Error> {
     let [p, q, r, t] = [
         l[0].to_array(),
         l[1].to_array(),
         l[2].to_array(),
         l[3].to_array(),
     ];
-    crate::mat3::inverse_slow([[p[0], p[1], q[0]], [q[1], r[0], r[1]], [t[0], t[1], z]])
+    crate::mat3::inverse_slow([[p[0], p[1], q[0]], [q[1], b_y, r[0]], [r[1], t[0], t[1]]])
 }
 
 /// The 3x3 inverse of an `f64` matrix given as columns, or `None` if the quick test fails;
@@ -440,10 +443,11 @@ fn mat3_inverse_f64_cold(l: [m128d; 4], z: f64) -> Result<[[f64; 3]; 3], crate::
 /// `det = (a_x r0_x + a_y r0_y) + a_z r0_z` too, then copied to both lanes. As in the `f32`
 /// kernel ([`mat3_inverse_regs`]) the adjugate is arranged before the division in the
 /// result's memory order, `[r0_x, r1_x]`, `[r2_x, r0_y]`, `[r1_y, r2_y]`, `[r0_z, r1_z]`,
-/// `[r2_z, 4]` (five shuffles), so that only the products with `s = 1 / det`, the quick test
-/// and the stores follow the division. The quick test: the lanewise sum of the five products
-/// and `[0, 4 det]` is finite in both lanes (each element is in one, and lane 1 holds
-/// `4 s + 4 det`, the determinant guard, finite only when `det` and `1 / det` are normal).
+/// `[r2_z, r2_x]` (four shuffles), so that only the products with `s = 1 / det`, the
+/// finiteness test and the stores follow the division. The quick test as in the `f32`
+/// kernel: `det` usable ([`det_bits_usable_f64`](crate::equilibrate::det_bits_usable_f64),
+/// on the bits, before the division), then the lanewise sum of the five products finite in
+/// both lanes (each element is in one).
 #[inline(always)]
 pub(crate) fn mat3_inverse_f64_quick(m: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
     use safe_arch::{mul_m128d_s as mul_s, shuffle_abi_f64_all_m128d as shuf_pd};
@@ -464,15 +468,17 @@ pub(crate) fn mat3_inverse_f64_quick(m: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> 
         add_m128d_s(mul_s(l0, unpack_high_m128d(n0, n0)), mul_s(l1, y0)),
         mul_s(l2, n0),
     );
+    if !crate::equilibrate::det_bits_usable_f64(get_f64_from_m128d_s(det)) {
+        return None;
+    }
     let det = unpack_low_m128d(det, det);
     let k = [
         unpack_high_m128d(n0, n1),
         shuf_pd::<0b01>(n2, y0),
         unpack_low_m128d(y1, y2),
         unpack_low_m128d(n0, n1),
-        shuf_pd::<0b00>(n2, set_splat_m128d(4.0)),
+        n2,
     ];
-    let guard = mul_m128d(det, m128d::from_array([0.0, 4.0]));
     let s = safe_arch::div_m128d(set_splat_m128d(1.0), det);
     let k = [
         mul_m128d(k[0], s),
@@ -483,7 +489,7 @@ pub(crate) fn mat3_inverse_f64_quick(m: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> 
     ];
     let t = add_m128d(
         add_m128d(add_m128d(k[0], k[1]), add_m128d(k[2], k[3])),
-        add_m128d(k[4], guard),
+        k[4],
     );
     let inf = set_splat_m128d(f64::INFINITY);
     if move_mask_m128d(cmp_eq_mask_m128d(safe_arch::bitand_m128d(t, inf), inf)) == 0 {
