@@ -298,10 +298,10 @@ pub(crate) fn mat3_inverse_quick(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
     mat3_inverse_regs(a, b, c)
 }
 
-/// [`Mat3::inverse`](crate::Mat3::inverse) for `f32`: [`mat3_inverse_quick`], and where its
-/// test refuses, the slow path with the columns as loaded. They are passed as registers to a
-/// cold function, which spills them only on that path (an array argument made the fast path
-/// store the matrix on every call).
+/// [`Mat3::inverse`](crate::Mat3::inverse) for `f32`: [`mat3_inverse_regs`] on the loaded
+/// columns, and where its test refuses, the slow path with the columns as loaded. They are
+/// passed as registers to a cold function, which spills them only on that path (an array
+/// argument made the fast path store the matrix on every call).
 #[inline(always)]
 pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
     let [a, b, c] = load3(m);
