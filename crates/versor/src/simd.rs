@@ -1,5 +1,5 @@
-//! SSE2 kernels: for `f32` the quaternion product and the 4x4 matrix operations, for `f64`
-//! the 4x4 inverse (two `f64` lanes to a register).
+//! SSE2 kernels: for `f32` the quaternion product, the 4x4 matrix operations and the 3x3
+//! inverse, for `f64` the 4x4 and 3x3 inverses (two `f64` lanes to a register).
 //!
 //! Compiled only for `x86_64` with `sse2` (every x86_64 CPU has it, so this is the default
 //! target); elsewhere the scalar kernels are used. They are reached through the hidden kernel
@@ -298,10 +298,10 @@ pub(crate) fn mat3_inverse_quick(m: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
     mat3_inverse_regs(a, b, c)
 }
 
-/// [`Mat3::inverse`](crate::Mat3::inverse) for `f32`: [`mat3_inverse_quick`], and where its
-/// test refuses, the slow path with the columns as loaded. They are passed as registers to a
-/// cold function, which spills them only on that path (an array argument made the fast path
-/// store the matrix on every call).
+/// [`Mat3::inverse`](crate::Mat3::inverse) for `f32`: [`mat3_inverse_regs`] on the loaded
+/// columns, and where its test refuses, the slow path with the columns as loaded. They are
+/// passed as registers to a cold function, which spills them only on that path (an array
+/// argument made the fast path store the matrix on every call).
 #[inline(always)]
 pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
     let [a, b, c] = load3(m);
@@ -331,54 +331,183 @@ fn load3(m: [[f32; 3]; 3]) -> [m128; 3] {
 }
 
 /// The 3x3 inverse of an `f32` matrix given as its columns loaded by [`load3`], or `None` if
-/// the quick test ([`all_finite3`], with the determinant's guard) fails; the SSE2 form of
-/// `mat3::scalar_inverse`, bit-identical to it when `Some`.
+/// the quick test fails; the SSE2 form of `mat3::scalar_inverse`, bit-identical to it when
+/// `Some`.
 ///
 /// The fourth lane of each column holds a neighbouring element and is ignored (the shuffles
-/// keep it in lane 3). The adjugate's rows are cross products,
-/// `u x v = u_yzx v_zxy - u_zxy v_yzx` (six shuffles for all three), `det = (a_x r0_x +
-/// a_y r0_y) + a_z r0_z` as in the scalar code, and the scaled rows are transposed into
-/// columns by five shuffles; each column's fourth lane then repeats one of its real elements,
-/// so the finiteness test ([`all_finite3`]) can look at all lanes.
+/// keep it in lane 3). The adjugate's rows are cross products, each computed rotated:
+/// `e = u v_yzx - u_yzx v` is `u x v` in the order `[z, x, y]`, with the scalar code's
+/// operations in each lane (three shuffles for all three rows, the rotation being absorbed by
+/// the rearrangement below). `det = (a_x r0_x + a_y r0_y) + a_z r0_z` as in the scalar code,
+/// from `a_zxy e0`, in every lane. Little follows the division: the adjugate is rearranged
+/// before it into the result's memory order, `k0 = [r0_x, r1_x, r2_x, r0_y]`,
+/// `k1 = [r1_y, r2_y, r0_z, r1_z]`, `k2 = [r2_z; 4]` (seven shuffles, where transposing the
+/// scaled rows took ten after it), so the division is followed only by the three products
+/// with `s = 1 / det`, the finiteness test and the stores.
+///
+/// The quick test, in two parts. Before the division, `det` must be usable
+/// ([`det_bits_usable_f32`](crate::equilibrate::det_bits_usable_f32), exactly
+/// `det_is_usable`, with integer instructions on its bits; this replaced the guard term
+/// `4 (det + s)` in the sum, which took two vector instructions). After it,
+/// `(k0 s + k1 s) + k2 s` must be finite in every lane (see [`all_finite_lanes`]): each of
+/// the nine elements is in some lane, so a non-finite one makes that lane non-finite. An
+/// overflowing sum of finite elements is a false alarm, which the caller's slow path settles
+/// with the exact test.
 #[inline(always)]
 fn mat3_inverse_regs(a: m128, b: m128, c: m128) -> Option<[[f32; 3]; 3]> {
     let yzx = |v: m128| shuf!(v, v, [1, 2, 0, 3]);
-    let zxy = |v: m128| shuf!(v, v, [2, 0, 1, 3]);
-    let (a1, a2, b1, b2, c1, c2) = (yzx(a), zxy(a), yzx(b), zxy(b), yzx(c), zxy(c));
-    let r0 = sub_m128(mul_m128(b1, c2), mul_m128(b2, c1));
-    let r1 = sub_m128(mul_m128(c1, a2), mul_m128(c2, a1));
-    let r2 = sub_m128(mul_m128(a1, b2), mul_m128(a2, b1));
-    let p = mul_m128(a, r0);
-    let det = add_m128_s(
-        add_m128_s(p, shuf!(p, p, [1, 1, 1, 1])),
-        move_high_low_m128(p, p),
+    let (a1, b1, c1) = (yzx(a), yzx(b), yzx(c));
+    // `e = u v_yzx - u_yzx v` holds `u x v` rotated: `[z, x, y]`.
+    let e0 = sub_m128(mul_m128(b, c1), mul_m128(b1, c));
+    let e1 = sub_m128(mul_m128(c, a1), mul_m128(c1, a));
+    let e2 = sub_m128(mul_m128(a, b1), mul_m128(a1, b));
+    // `[a_z r0_z, a_x r0_x, a_y r0_y]`
+    let p = mul_m128(shuf!(a, a, [2, 0, 1, 3]), e0);
+    let det = add_m128(
+        add_m128(shuf!(p, p, [1, 1, 1, 1]), shuf!(p, p, [2, 2, 2, 2])),
+        shuf!(p, p, [0, 0, 0, 0]),
     );
-    let det = get_f32_from_m128_s(det);
-    let inv_det = 1.0 / det;
-    let s = set_splat_m128(inv_det);
-    let (r0, r1, r2) = (mul_m128(r0, s), mul_m128(r1, s), mul_m128(r2, s));
-    // The test looks at the scaled rows: the same nine elements in lanes 0 to 2, and in lane
-    // 3 a value made from input elements (see `all_finite3`).
-    if all_finite3(&[r0, r1, r2], det_guard(det, inv_det)) {
-        let (r0, r1, r2) = (r0.to_array(), r1.to_array(), r2.to_array());
+    // The adjugate in the result's memory order (see above).
+    let lo = unpack_low_m128(e0, e1); // [r0_z, r1_z, r0_x, r1_x]
+    let hi = unpack_high_m128(e0, e1); // [r0_y, r1_y, .., ..]
+    let k0 = shuf!(lo, shuf!(e2, hi, [1, 1, 0, 0]), [2, 3, 0, 2]);
+    let k1 = shuf!(shuf!(hi, e2, [1, 1, 2, 2]), lo, [0, 2, 0, 1]);
+    let k2 = shuf!(e2, e2, [0, 0, 0, 0]);
+    if !crate::equilibrate::det_bits_usable_f32(get_f32_from_m128_s(det)) {
+        return None;
+    }
+    let s = safe_arch::div_m128(set_splat_m128(1.0), det);
+    let (k0, k1, k2) = (mul_m128(k0, s), mul_m128(k1, s), mul_m128(k2, s));
+    if all_finite_lanes(add_m128(add_m128(k0, k1), k2)) {
+        let (k0, k1, k2) = (k0.to_array(), k1.to_array(), k2.to_array());
         Some([
-            [r0[0], r1[0], r2[0]],
-            [r0[1], r1[1], r2[1]],
-            [r0[2], r1[2], r2[2]],
+            [k0[0], k0[1], k0[2]],
+            [k0[3], k1[0], k1[1]],
+            [k1[2], k1[3], k2[0]],
         ])
     } else {
         None
     }
 }
 
-/// The quick test of lanes 0 to 2 of three vectors and the guard `g`, as [`all_finite`]'s on
-/// all four lanes. It may also fail because of lane 3 (in [`mat3_inverse`] a product of input
-/// elements, which can overflow) or an overflowing sum: false alarms, which the caller's slow
-/// path settles with the scalar kernel's exact test. When it passes, lanes 0 to 2 are finite.
+/// Whether every lane of `t` is finite: its exponent bits (`t & inf`) are not all ones. A bit
+/// mask and a comparison, so the test adds little latency after the last sum.
 #[inline(always)]
-fn all_finite3(c: &[m128; 3], g: f32) -> bool {
-    let t = add_m128(add_m128(add_m128(c[0], c[1]), c[2]), set_splat_m128(g));
-    move_mask_m128(cmp_eq_mask_m128(sub_m128(t, t), zeroed_m128())) == 0b1111
+fn all_finite_lanes(t: m128) -> bool {
+    let inf = set_splat_m128(f32::INFINITY);
+    move_mask_m128(cmp_eq_mask_m128(safe_arch::bitand_m128(t, inf), inf)) == 0
+}
+
+/// [`Mat3::inverse`](crate::Mat3::inverse) for `f64`: [`mat3_inverse_f64_quick`], and where
+/// its test refuses, the slow path, with the matrix passed as four pairs and one element (as
+/// it lies in memory, the loads the kernel makes anyway) to a cold function. (An array
+/// argument made the fast path store the whole matrix on every call; nine scalar arguments
+/// kept too many registers alive.)
+#[inline(always)]
+pub(crate) fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
+    let pair = |x: f64, y: f64| m128d::from_array([x, y]);
+    let l = [
+        pair(m[0][0], m[0][1]),
+        pair(m[0][2], m[1][0]),
+        pair(m[1][2], m[2][0]),
+        pair(m[2][1], m[2][2]),
+    ];
+    match mat3_inverse_f64_quick(m) {
+        Some(inv) => Ok(inv),
+        None => mat3_inverse_f64_cold(l, m[1][1]),
+    }
+}
+
+/// The slow path of [`mat3_inverse_f64`]: the matrix back from its registers, then
+/// `mat3::inverse_slow`.
+#[cold]
+#[inline(never)]
+fn mat3_inverse_f64_cold(l: [m128d; 4], b_y: f64) -> Result<[[f64; 3]; 3], crate::Error> {
+    let [p, q, r, t] = [
+        l[0].to_array(),
+        l[1].to_array(),
+        l[2].to_array(),
+        l[3].to_array(),
+    ];
+    crate::mat3::inverse_slow([[p[0], p[1], q[0]], [q[1], b_y, r[0]], [r[1], t[0], t[1]]])
+}
+
+/// The 3x3 inverse of an `f64` matrix given as columns, or `None` if the quick test fails;
+/// the SSE2 form of `mat3::scalar_inverse`, bit-identical to it when `Some`.
+///
+/// With the elements numbered as they lie in memory (`e0 = a_x`, ..., `e8 = c_z`) and
+/// `L_i = [e_i, e_(i+1)]` (one unaligned load each), three pairs of adjugate elements need no
+/// shuffle: `L3 L7 - L4 L6 = [r0_z, r0_x]`, `L6 L1 - L7 L0 = [r1_z, r1_x]` and
+/// `L0 L4 - L1 L3 = [r2_z, r2_x]` (rows `r0 = b x c`, `r1 = c x a`, `r2 = a x b`, each lane
+/// the scalar cross product's operations); the `y` elements are computed in lane 0 alone, and
+/// `det = (a_x r0_x + a_y r0_y) + a_z r0_z` too, then copied to both lanes. As in the `f32`
+/// kernel ([`mat3_inverse_regs`]) the adjugate is arranged before the division in the
+/// result's memory order, `[r0_x, r1_x]`, `[r2_x, r0_y]`, `[r1_y, r2_y]`, `[r0_z, r1_z]`,
+/// `[r2_z, r2_x]` (four shuffles), so that only the products with `s = 1 / det`, the
+/// finiteness test and the stores follow the division. The quick test as in the `f32`
+/// kernel: `det` usable ([`det_bits_usable_f64`](crate::equilibrate::det_bits_usable_f64),
+/// on the bits, before the division), then the lanewise sum of the five products finite in
+/// both lanes (each element is in one).
+#[inline(always)]
+pub(crate) fn mat3_inverse_f64_quick(m: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
+    use safe_arch::{mul_m128d_s as mul_s, shuffle_abi_f64_all_m128d as shuf_pd};
+    let e = |i: usize| m[i / 3][i % 3];
+    let l = |i: usize| m128d::from_array([e(i), e(i + 1)]);
+    let (l0, l1, l2, l3, l4, l5, l6, l7) = (l(0), l(1), l(2), l(3), l(4), l(5), l(6), l(7));
+    let e8 = m128d::from_array([e(8), 0.0]);
+    let minor =
+        |p: m128d, q: m128d, u: m128d, v: m128d| sub_m128d(mul_m128d(p, q), mul_m128d(u, v));
+    let minor_s = |p: m128d, q: m128d, u: m128d, v: m128d| sub_m128d_s(mul_s(p, q), mul_s(u, v));
+    let n0 = minor(l3, l7, l4, l6); // [r0_z, r0_x]
+    let n1 = minor(l6, l1, l7, l0); // [r1_z, r1_x]
+    let n2 = minor(l0, l4, l1, l3); // [r2_z, r2_x]
+    let y0 = minor_s(l5, l6, l3, e8); // r0_y = b_z c_x - b_x c_z
+    let y1 = minor_s(e8, l0, l6, l2); // r1_y = c_z a_x - c_x a_z
+    let y2 = minor_s(l2, l3, l0, l5); // r2_y = a_z b_x - a_x b_z
+    let det = add_m128d_s(
+        add_m128d_s(mul_s(l0, unpack_high_m128d(n0, n0)), mul_s(l1, y0)),
+        mul_s(l2, n0),
+    );
+    if !crate::equilibrate::det_bits_usable_f64(get_f64_from_m128d_s(det)) {
+        return None;
+    }
+    let det = unpack_low_m128d(det, det);
+    let k = [
+        unpack_high_m128d(n0, n1),
+        shuf_pd::<0b01>(n2, y0),
+        unpack_low_m128d(y1, y2),
+        unpack_low_m128d(n0, n1),
+        n2,
+    ];
+    let s = safe_arch::div_m128d(set_splat_m128d(1.0), det);
+    let k = [
+        mul_m128d(k[0], s),
+        mul_m128d(k[1], s),
+        mul_m128d(k[2], s),
+        mul_m128d(k[3], s),
+        mul_m128d(k[4], s),
+    ];
+    let t = add_m128d(
+        add_m128d(add_m128d(k[0], k[1]), add_m128d(k[2], k[3])),
+        k[4],
+    );
+    let inf = set_splat_m128d(f64::INFINITY);
+    if move_mask_m128d(cmp_eq_mask_m128d(safe_arch::bitand_m128d(t, inf), inf)) == 0 {
+        let k = [
+            k[0].to_array(),
+            k[1].to_array(),
+            k[2].to_array(),
+            k[3].to_array(),
+            k[4].to_array(),
+        ];
+        Some([
+            [k[0][0], k[0][1], k[1][0]],
+            [k[1][1], k[2][0], k[2][1]],
+            [k[3][0], k[3][1], k[4][0]],
+        ])
+    } else {
+        None
+    }
 }
 
 /// A column of `f64` as two registers: `(x, y)` and `(z, w)`.
@@ -696,6 +825,38 @@ mod tests {
         }
         assert!(
             some > N / 4 && none > N / 20 && alarms < N / 50,
+            "{some} {none} {alarms}"
+        );
+    }
+
+    #[test]
+    fn mat3_f64_inverse_is_bit_identical() {
+        let same64 = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        let mut r = Rng(0x94D0_49BB_1331_11EB);
+        let (mut some, mut none, mut alarms) = (0, 0, 0);
+        for _ in 0..N {
+            let m4 = r.mat64();
+            let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
+            // Against the exact test: false alarms allowed (and rare), false acceptances not;
+            // when both accept, bit for bit the scalar kernel's result.
+            let exact = crate::mat3::scalar_inverse_exact(m);
+            match (super::mat3_inverse_f64_quick(m), exact) {
+                (Some(v), Some(w)) => {
+                    some += 1;
+                    let ok = v
+                        .iter()
+                        .flatten()
+                        .zip(w.iter().flatten())
+                        .all(|(x, y)| same64(*x, *y));
+                    assert!(ok, "{m:?}: {v:?} != {w:?}");
+                }
+                (None, None) => none += 1,
+                (None, Some(_)) => alarms += 1,
+                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
+            }
+        }
+        assert!(
+            some > N / 2 && none > N / 20 && alarms < N / 50,
             "{some} {none} {alarms}"
         );
     }
