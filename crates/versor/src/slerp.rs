@@ -342,12 +342,39 @@ fn negate_if_less(b: Quat<f64>, m2: f64, d2: f64) -> Quat<f64> {
 /// order that measured fastest for each precision. `f32`: the weights, then the sum (scaling
 /// the quaternions first measured no faster here and costs instructions). `f64`: `1 / sin(phi)`
 /// goes on the quaternions while the sines are evaluated, so only a multiplication and an add
-/// follow them.
+/// follow them. On x86_64 the `f64` form is written in SSE2 lanes, `(x, y)` and `(z, w)` of
+/// each quaternion times the broadcast factors (three `unpcklpd` / `pshufd`, eight `mulpd`,
+/// two `addpd`): the same operations on the same values as the scalar form, which the
+/// compiler had packed with the two quaternions transposed (`[a.x, b.y]`, `[b.x, a.y]`
+/// against `[s_a, s_b]` and its swap, eight shuffles instead of three); callgrind 214 -> 207
+/// instructions per slerp.
 #[inline(always)]
 fn combine<T: Real>(a: Quat<f64>, b: Quat<f64>, sa: f64, sb: f64, inv_s: f64) -> Quat<f64> {
     if trig::is_f32::<T>() {
-        a * (sa * inv_s) + b * (sb * inv_s)
-    } else {
+        return a * (sa * inv_s) + b * (sb * inv_s);
+    }
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use safe_arch::{add_m128d, m128d, mul_m128d, set_splat_m128d};
+        let (s, wa, wb) = (
+            set_splat_m128d(inv_s),
+            set_splat_m128d(sa),
+            set_splat_m128d(sb),
+        );
+        let half = |x: [f64; 2], y: [f64; 2]| {
+            let (x, y) = (m128d::from_array(x), m128d::from_array(y));
+            add_m128d(
+                mul_m128d(mul_m128d(x, s), wa),
+                mul_m128d(mul_m128d(y, s), wb),
+            )
+            .to_array()
+        };
+        let [x, y] = half([a.x, a.y], [b.x, b.y]);
+        let [z, w] = half([a.z, a.w], [b.z, b.w]);
+        Quat::new(x, y, z, w)
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
         (a * inv_s) * sa + (b * inv_s) * sb
     }
 }
