@@ -220,6 +220,8 @@ trait Lanes: Copy + core::ops::Add<Output = Self> + core::ops::Mul<Output = Self
     fn gt_mask(self, c: f64) -> Self;
     /// Per lane: `a` where `mask` is all ones, `b` where it is zero.
     fn select(mask: Self, a: Self, b: Self) -> Self;
+    /// Per lane `if self < o { self } else { o }` (`minsd` / `minpd`: `o` for a NaN).
+    fn min_or_second(self, o: Self) -> Self;
 }
 
 impl Lanes for f64 {
@@ -247,6 +249,14 @@ impl Lanes for f64 {
     fn select(mask: Self, a: Self, b: Self) -> Self {
         let m = mask.to_bits();
         f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+    }
+    #[inline(always)]
+    fn min_or_second(self, o: Self) -> Self {
+        if self < o {
+            self
+        } else {
+            o
+        }
     }
 }
 
@@ -332,6 +342,10 @@ impl Lanes for F2 {
             safe_arch::bitandnot_m128d(mask.0, b.0),
         ))
     }
+    #[inline(always)]
+    fn min_or_second(self, o: Self) -> Self {
+        F2(safe_arch::min_m128d(self.0, o.0))
+    }
 }
 
 #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
@@ -399,6 +413,10 @@ impl Lanes for F2 {
             <f64 as Lanes>::select(mask.0[0], a.0[0], b.0[0]),
             <f64 as Lanes>::select(mask.0[1], a.0[1], b.0[1]),
         ])
+    }
+    #[inline(always)]
+    fn min_or_second(self, o: Self) -> Self {
+        self.map2(o, <f64 as Lanes>::min_or_second)
     }
 }
 
@@ -958,12 +976,18 @@ fn sin_f64(x: f64) -> f64 {
 /// `1 - v^2/2` and `sin(v)` as `v`, which is well within the size of `lo`). Branch-free: a
 /// branch on `|x| > pi/4` would be mispredicted about half the time on random angles.
 /// With `COS_LO` clear the low part is left out of `s` (when `s` serves only as a sine below
-/// `pi/4`, where it is zero anyway): two operations fewer.
+/// `pi/4`, where it is zero anyway): two operations fewer. The argument is `ax = |x|` (the
+/// callers' `abs`, which slerp's non-negative arguments skip).
+///
+/// `v` is `min(|x|, pi/2 - |x|)` (one `minpd` instead of a select of three operations
+/// after the comparison): the same value, since `PIO2_HI = 2 FRAC_PI_4` exactly and
+/// `PIO2_HI - |x|` is exact from `FRAC_PI_4` on (Sterbenz), so it is below `|x|` exactly
+/// when `|x| > FRAC_PI_4`, equal to it at `FRAC_PI_4`, and above it (rounded, but not below
+/// `FRAC_PI_4`) below that.
 #[inline(always)]
-fn sin_cos_parts<V: Lanes, const COS_LO: bool>(x: V) -> (V, V, V) {
-    let ax = x.abs();
+fn sin_cos_parts<V: Lanes, const COS_LO: bool>(ax: V) -> (V, V, V) {
     let big = ax.gt_mask(core::f64::consts::FRAC_PI_4);
-    let v = V::select(big, V::splat(PIO2_HI).sub(ax), ax);
+    let v = ax.min_or_second(V::splat(PIO2_HI).sub(ax));
     let z = v * v;
     let lo = V::select(big, V::splat(PIO2_LO), V::splat(0.0));
     let hz = V::splat(0.5) * z;
@@ -981,7 +1005,7 @@ fn sin_cos_parts<V: Lanes, const COS_LO: bool>(x: V) -> (V, V, V) {
 /// check): `sin(|x|)` is `s` or `c` of [`sin_cos_parts`], with the sign of `x`.
 #[inline(always)]
 fn sin_kernel_f64<V: Lanes>(x: V) -> V {
-    let (s, c, big) = sin_cos_parts::<V, false>(x);
+    let (s, c, big) = sin_cos_parts::<V, false>(x.abs());
     V::select(big, c, s).copysign(x)
 }
 
@@ -1066,6 +1090,7 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
         let z = v * v;
         (v + v * (z * poly::<F2, 5>(z, &SIN_F32))).to_array()
     } else {
+        // Non-negative arguments: no `abs`.
         let (s, c, big) = sin_cos_parts::<F2, false>(F2::new(x[0], x[1]));
         F2::select(big, c, s).to_array()
     }
@@ -1189,7 +1214,7 @@ pub(crate) fn sin_cos_wide<T: Real>(x: f64) -> (f64, f64) {
         let [s, c] = sin_poly(F2::new(x, (PIO2_HI - ax) + PIO2_LO), &SIN_F32).to_array();
         (s, c)
     } else {
-        let (s, c, big) = sin_cos_parts::<f64, true>(x);
+        let (s, c, big) = sin_cos_parts::<f64, true>(ax);
         let sin = <f64 as Lanes>::select(big, c, s).copysign(x);
         let cos = <f64 as Lanes>::select(big, s, c);
         (sin, cos)
