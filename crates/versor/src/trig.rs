@@ -1048,22 +1048,57 @@ pub(crate) fn atan2_first_octant_unchecked<T: Real>(y: f64, x: f64, y2: f64, x2:
         (n2, d2): (f64, f64),
         q: &[f64; N],
     ) -> f64 {
-        let i =
-            (n2 > T2[0] * d2) as usize + (n2 > T2[1] * d2) as usize + (n2 > T2[2] * d2) as usize;
-        let c = C[i];
+        let j = interval_code(n2, d2);
+        let c = C_BY_CODE[j];
         let u = (n - c * d) / (d + c * n);
         let z = u * u;
         let p = (u * z) * poly::<f64, N>(z, q);
         if EXACT {
             // Dekker's fast two-sum of K_hi + u, as in `atan2_poly`.
-            let kh = K_HI[i];
+            let kh = K_HI_BY_CODE[j];
             let h = kh + u;
             let e = (kh - h) + u;
-            h + ((e + K_LO[i]) + p)
+            h + ((e + K_LO_BY_CODE[j]) + p)
         } else {
-            K_HI[i] + (u + p)
+            K_HI_BY_CODE[j] + (u + p)
         }
     }
+    /// The interval of `n2 / d2` as `m0 + 2 m1 + m2` (`m_k = n2 > T2[k] d2`, nested: `0, 1,
+    /// 3, 4` for intervals `0, 1, 2, 3`): on x86_64 the first two comparisons as one `cmpltpd`
+    /// and `movmskpd`, the third as `cmpltsd` and `movmskpd`, instead of three comparisons
+    /// into integer registers and their sum; the same products, so the same interval.
+    #[inline(always)]
+    fn interval_code(n2: f64, d2: f64) -> usize {
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        {
+            use safe_arch::{
+                cmp_lt_mask_m128d, cmp_lt_mask_m128d_s, m128d, move_mask_m128d, mul_m128d,
+                set_splat_m128d,
+            };
+            let (n, d) = (set_splat_m128d(n2), set_splat_m128d(d2));
+            let low = cmp_lt_mask_m128d(mul_m128d(d, m128d::from_array([T2[0], T2[1]])), n);
+            // The upper lane is d2 * 0 = +0 (sign bit clear: no bit in the mask).
+            let high = cmp_lt_mask_m128d_s(mul_m128d(d, m128d::from_array([T2[2], 0.0])), n);
+            // At most 4; the mask tells the compiler that the tables need no bounds check.
+            (move_mask_m128d(low) + move_mask_m128d(high)) as usize & 7
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+        {
+            ((n2 > T2[0] * d2) as usize
+                + 2 * (n2 > T2[1] * d2) as usize
+                + (n2 > T2[2] * d2) as usize)
+                & 7
+        }
+    }
+    /// [`C`], [`K_HI`] and [`K_LO`] (first octant) by [`interval_code`]: `0, 1, 3, 4` for
+    /// intervals `0, 1, 2, 3`; codes 2 and 5 to 7 do not occur (they repeat intervals 2 and
+    /// 3), the table is 8 long so that `& 7` bounds the index.
+    const fn by_code(t: [f64; 4]) -> [f64; 8] {
+        [t[0], t[1], t[2], t[2], t[3], t[3], t[3], t[3]]
+    }
+    const C_BY_CODE: [f64; 8] = by_code(C);
+    const K_HI_BY_CODE: [f64; 8] = by_code([K_HI[0], K_HI[1], K_HI[2], K_HI[3]]);
+    const K_LO_BY_CODE: [f64; 8] = by_code([K_LO[0], K_LO[1], K_LO[2], K_LO[3]]);
     if is_f32::<T>() {
         kernel::<4, false>(y, x, (y2, x2), &ATAN_F32)
     } else {
