@@ -1126,9 +1126,61 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
         (v + v * (z * poly::<F2, 5>(z, &SIN_F32))).to_array()
     } else {
         // Non-negative arguments: no `abs`.
-        let (s, c, big) = sin_cos_parts::<F2, false>(F2::new(x[0], x[1]));
-        F2::select(big, c, s).to_array()
+        sin2_first_quadrant_f64(F2::new(x[0], x[1])).to_array()
     }
+}
+
+/// [`SIN_F64`] and [`COS_F64`] (with a zero of degree 6, which adds `+0` in Estrin's scheme
+/// and so changes no value) in the lanes of an [`F2`], for each pair of lane flags `big`
+/// (bit `l` set: lane `l` takes the cosine): entry `[m][k]` is the `k`-th coefficient of
+/// each lane's polynomial.
+const SIN_COS_LANES: [[[f64; 2]; 7]; 4] = {
+    let cos = [
+        COS_F64[0], COS_F64[1], COS_F64[2], COS_F64[3], COS_F64[4], COS_F64[5], 0.0,
+    ];
+    let mut t = [[[0.0; 2]; 7]; 4];
+    let mut m = 0;
+    while m < 4 {
+        let mut k = 0;
+        while k < 7 {
+            t[m][k] = [
+                if m & 1 != 0 { cos[k] } else { SIN_F64[k] },
+                if m & 2 != 0 { cos[k] } else { SIN_F64[k] },
+            ];
+            k += 1;
+        }
+        m += 1;
+    }
+    t
+};
+
+/// The `f64` sines of [`sin2_first_quadrant_wide`]: the values of `sin_cos_parts` and the
+/// selection of `s` or `c` (`sin_kernel_f64` on each lane), with one polynomial evaluation
+/// instead of two. Each lane's polynomial is the sine's or the cosine's, its coefficients
+/// loaded per lane from [`SIN_COS_LANES`] by the lanes' `big` flags (`movmskpd`), and both
+/// results are written as `A + (B + (M (z Q(z)) - D))`: `A = v`, `B = +0`, `M = v`, `D = v
+/// lo = +0` for the sine (`v + v z Q(z)`: adding and subtracting `+0` changes no value, and
+/// where `v z Q(z)` is `-0`, `v` is `+0` or larger than it), `A = w`, `B = (1 - w) - z/2`,
+/// `M = z`, `D = v lo` for the cosine (the expression of `sin_cos_parts`). The same
+/// operations on the same values, so the same bits (tested against [`sin2_wide`]).
+#[inline(always)]
+fn sin2_first_quadrant_f64(ax: F2) -> F2 {
+    let big = ax.gt_mask(core::f64::consts::FRAC_PI_4);
+    let v = ax.min_or_second(F2::splat(PIO2_HI).sub(ax));
+    let z = v * v;
+    let lo = F2::select(big, F2::splat(PIO2_LO), F2::splat(0.0));
+    let hz = F2::splat(0.5) * z;
+    let w = F2::splat(1.0).sub(hz);
+    let c = &SIN_COS_LANES[big.sign_bits() as usize & 3];
+    // `poly::<F2, 7>` with per-lane coefficients: the same operations in the same order.
+    let ck = |k: usize| F2::load(&c[k]);
+    let (z2, pair) = (z * z, |k: usize| ck(k) + ck(k + 1) * z);
+    let z4 = z2 * z2;
+    let q = (pair(0) + pair(2) * z2) + (pair(4) + ck(6) * z2) * z4;
+    let a = F2::select(big, w, v);
+    let b = (F2::splat(1.0).sub(w)).sub(hz).and(big);
+    let m = F2::select(big, z, v);
+    a + (b + (m * (z * q)).sub(v * lo))
 }
 
 /// The `f32` slerp weights from the squared chords alone, for `0 < t < 1`:
