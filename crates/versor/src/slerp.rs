@@ -654,7 +654,19 @@ mod tests {
             // The sines' range, 1.5708 (pi/2 rounded up a little).
             let top = 15708.0 / 10000.0;
             let s = [next().abs() * top, next().abs() * top];
-            let s = if k == 0 { [0.0, top] } else { s };
+            // The ends, and the sine / cosine boundary at pi/4 (the lanes' polynomials).
+            let q = core::f64::consts::FRAC_PI_4;
+            let (below, above) = (
+                f64::from_bits(q.to_bits() - 1),
+                f64::from_bits(q.to_bits() + 1),
+            );
+            let s = match k {
+                0 => [0.0, top],
+                1 => [q, above],
+                2 => [below, q],
+                3 => [above, 1e-300],
+                _ => s,
+            };
             assert_eq!(
                 trig::sin2_first_quadrant_wide::<f64>(s).map(f64::to_bits),
                 trig::sin2_wide::<f64>(s).map(f64::to_bits)
