@@ -319,9 +319,14 @@ fn chord_squares(a: Quat<f64>, b: Quat<f64>) -> [f64; 2] {
 fn negate_if_less(b: Quat<f64>, m2: f64, d2: f64) -> Quat<f64> {
     #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
     {
-        use safe_arch::{bitand_m128d, bitxor_m128d, cmp_lt_mask_m128d, m128d, set_splat_m128d};
+        use safe_arch::{
+            bitand_m128d, bitxor_m128d, cmp_lt_mask_m128d, m128d, set_splat_m128d,
+            shuffle_abi_f64_all_m128d,
+        };
+        // [m2, d2] < [d2, m2] (the swapped pair is `trig::sorted_pair`'s too), lane 0 spread.
+        let lt = cmp_lt_mask_m128d(m128d::from_array([m2, d2]), m128d::from_array([d2, m2]));
         let mask = bitand_m128d(
-            cmp_lt_mask_m128d(set_splat_m128d(m2), set_splat_m128d(d2)),
+            shuffle_abi_f64_all_m128d::<0b00>(lt, lt),
             set_splat_m128d(-0.0),
         );
         let [x, y] = bitxor_m128d(m128d::from_array([b.x, b.y]), mask).to_array();
