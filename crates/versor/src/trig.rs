@@ -1117,7 +1117,9 @@ pub(crate) fn atan2_first_octant_unchecked<T: Real>(y: f64, x: f64, y2: f64, x2:
 /// has no range test and no fallback calls around it) that measured 176 -> 155 instructions
 /// and about 10% faster in `f32`, and 228 -> 225 instructions at the same speed in `f64`
 /// (where the compiler had already packed most of the scalar code); [`sin2_wide`]'s note
-/// records the opposite result for its own, checked form.
+/// records the opposite result for its own, checked form. In `f64` each lane then evaluates
+/// only its own polynomial, the sine's or the cosine's ([`sin2_first_quadrant_f64`]: 197 ->
+/// 192 instructions per slerp, the same bits).
 #[inline(always)]
 pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     if is_f32::<T>() {
