@@ -49,7 +49,8 @@ impl<T: Real> Quat<T> {
         // predictable tests (the first on t, which is available early), which establish the
         // domains of the unchecked kernels. Everything else (identical or antipodal inputs,
         // the endpoints, extrapolation, non-finite or badly scaled input) goes to the general
-        // code, out of line. Both compute the same values in the same order.
+        // code, out of line (for either precision behind the C calling convention, so that the
+        // operands stay in registers). Both compute the same values in the same order.
         let (a64, b64, t64) = (wide(self), wide(other), t.to_f64());
         let [d2, m2] = chord_squares(a64, b64);
         let [n2, x2] = trig::sorted_pair(d2, m2);
@@ -67,7 +68,11 @@ impl<T: Real> Quat<T> {
         }
         let usual = t > T::ZERO && t < T::ONE && n2 >= f64::MIN_POSITIVE && x2 <= 0.5 * f64::MAX;
         if !usual {
-            return self.slerp_general(other, t);
+            // The coefficients as scalars, in registers (callgrind 225 -> 214 instructions per
+            // slerp, about 5% faster measured back to back).
+            return narrow(slerp_general_f64_c(
+                a64.x, a64.y, a64.z, a64.w, b64.x, b64.y, b64.z, b64.w, t64,
+            ));
         }
         // The end chosen (b or -b), negated off the critical path.
         let b64 = negate_if_less(b64, m2, d2);
@@ -82,15 +87,8 @@ impl<T: Real> Quat<T> {
         narrow(combine::<T>(a64, b64, sa, sb, inv_s))
     }
 
-    /// [`slerp`](Self::slerp)'s general code (every input), out of line so that the fast path
-    /// stays small enough to be inlined.
-    #[cold]
-    #[inline(never)]
-    fn slerp_general(self, other: Self, t: T) -> Self {
-        self.slerp_arc(other, t, true)
-    }
-
-    /// [`slerp_general`](Self::slerp_general) with the C calling convention, for `f32`: a
+    /// [`slerp`](Self::slerp)'s general code (every input) for `f32`, out of line so that the
+    /// fast path stays small enough to be inlined, with the C calling convention: a
     /// `#[repr(C)]` quaternion of four `f32` goes in (and comes back in) two SSE registers on
     /// x86_64 instead of through memory, so the fast path keeps its operands in registers
     /// (with the Rust convention they were stored to the stack for this call and the fast
@@ -223,6 +221,29 @@ impl<T: Real> Quat<T> {
     }
 }
 
+/// [`Quat::slerp`]'s general code for `f64` (`T` is `f64` there, so `wide` and `narrow` are
+/// the identity), out of line with the C calling convention and the coefficients as nine
+/// scalars: on x86_64 the first eight go in `xmm0` to `xmm7` (and `t` on the stack), so the
+/// fast path keeps the quaternions it loaded in registers. With the Rust convention (two
+/// quaternions by reference) the fast path stored both to the stack for this call and read
+/// them back from there, a store forwarding at the head of its chain.
+#[cold]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+extern "C" fn slerp_general_f64_c(
+    ax: f64,
+    ay: f64,
+    az: f64,
+    aw: f64,
+    bx: f64,
+    by: f64,
+    bz: f64,
+    bw: f64,
+    t: f64,
+) -> Quat<f64> {
+    Quat::new(ax, ay, az, aw).slerp_arc(Quat::new(bx, by, bz, bw), t, true)
+}
+
 /// `q` converted to `f64` (exactly). On x86_64 an `f32` quaternion is converted explicitly
 /// as one vector, two `cvtps2pd` of its halves: left to itself the compiler has also
 /// produced four `cvtss2sd` (which keep a false dependency on their destination register
@@ -298,9 +319,14 @@ fn chord_squares(a: Quat<f64>, b: Quat<f64>) -> [f64; 2] {
 fn negate_if_less(b: Quat<f64>, m2: f64, d2: f64) -> Quat<f64> {
     #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
     {
-        use safe_arch::{bitand_m128d, bitxor_m128d, cmp_lt_mask_m128d, m128d, set_splat_m128d};
+        use safe_arch::{
+            bitand_m128d, bitxor_m128d, cmp_lt_mask_m128d, m128d, set_splat_m128d,
+            shuffle_abi_f64_all_m128d,
+        };
+        // [m2, d2] < [d2, m2] (the swapped pair is `trig::sorted_pair`'s too), lane 0 spread.
+        let lt = cmp_lt_mask_m128d(m128d::from_array([m2, d2]), m128d::from_array([d2, m2]));
         let mask = bitand_m128d(
-            cmp_lt_mask_m128d(set_splat_m128d(m2), set_splat_m128d(d2)),
+            shuffle_abi_f64_all_m128d::<0b00>(lt, lt),
             set_splat_m128d(-0.0),
         );
         let [x, y] = bitxor_m128d(m128d::from_array([b.x, b.y]), mask).to_array();
@@ -321,12 +347,39 @@ fn negate_if_less(b: Quat<f64>, m2: f64, d2: f64) -> Quat<f64> {
 /// order that measured fastest for each precision. `f32`: the weights, then the sum (scaling
 /// the quaternions first measured no faster here and costs instructions). `f64`: `1 / sin(phi)`
 /// goes on the quaternions while the sines are evaluated, so only a multiplication and an add
-/// follow them.
+/// follow them. On x86_64 the `f64` form is written in SSE2 lanes, `(x, y)` and `(z, w)` of
+/// each quaternion times the broadcast factors (three `unpcklpd` / `pshufd`, eight `mulpd`,
+/// two `addpd`): the same operations on the same values as the scalar form, which the
+/// compiler had packed with the two quaternions transposed (`[a.x, b.y]`, `[b.x, a.y]`
+/// against `[s_a, s_b]` and its swap, eight shuffles instead of three); callgrind 214 -> 207
+/// instructions per slerp.
 #[inline(always)]
 fn combine<T: Real>(a: Quat<f64>, b: Quat<f64>, sa: f64, sb: f64, inv_s: f64) -> Quat<f64> {
     if trig::is_f32::<T>() {
-        a * (sa * inv_s) + b * (sb * inv_s)
-    } else {
+        return a * (sa * inv_s) + b * (sb * inv_s);
+    }
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use safe_arch::{add_m128d, m128d, mul_m128d, set_splat_m128d};
+        let (s, wa, wb) = (
+            set_splat_m128d(inv_s),
+            set_splat_m128d(sa),
+            set_splat_m128d(sb),
+        );
+        let half = |x: [f64; 2], y: [f64; 2]| {
+            let (x, y) = (m128d::from_array(x), m128d::from_array(y));
+            add_m128d(
+                mul_m128d(mul_m128d(x, s), wa),
+                mul_m128d(mul_m128d(y, s), wb),
+            )
+            .to_array()
+        };
+        let [x, y] = half([a.x, a.y], [b.x, b.y]);
+        let [z, w] = half([a.z, a.w], [b.z, b.w]);
+        Quat::new(x, y, z, w)
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
         (a * inv_s) * sa + (b * inv_s) * sb
     }
 }
@@ -570,13 +623,13 @@ mod tests {
             let t = (next() + 1.0) / 2.0;
             assert_eq!(
                 bits64(a.slerp(b, t)),
-                bits64(a.slerp_general(b, t)),
+                bits64(a.slerp_arc(b, t, true)),
                 "{a:?} {b:?} {t}"
             );
             let (a32, b32, t32) = (n(a), n(b), t as f32);
             assert_eq!(
                 bits32(a32.slerp(b32, t32)),
-                bits32(a32.slerp_general(b32, t32)),
+                bits32(a32.slerp_arc(b32, t32, true)),
                 "{a32:?} {b32:?} {t32}"
             );
         }
@@ -606,7 +659,19 @@ mod tests {
             // The sines' range, 1.5708 (pi/2 rounded up a little).
             let top = 15708.0 / 10000.0;
             let s = [next().abs() * top, next().abs() * top];
-            let s = if k == 0 { [0.0, top] } else { s };
+            // The ends, and the sine / cosine boundary at pi/4 (the lanes' polynomials).
+            let q = core::f64::consts::FRAC_PI_4;
+            let (below, above) = (
+                f64::from_bits(q.to_bits() - 1),
+                f64::from_bits(q.to_bits() + 1),
+            );
+            let s = match k {
+                0 => [0.0, top],
+                1 => [q, above],
+                2 => [below, q],
+                3 => [above, 1e-300],
+                _ => s,
+            };
             assert_eq!(
                 trig::sin2_first_quadrant_wide::<f64>(s).map(f64::to_bits),
                 trig::sin2_wide::<f64>(s).map(f64::to_bits)

@@ -220,6 +220,8 @@ trait Lanes: Copy + core::ops::Add<Output = Self> + core::ops::Mul<Output = Self
     fn gt_mask(self, c: f64) -> Self;
     /// Per lane: `a` where `mask` is all ones, `b` where it is zero.
     fn select(mask: Self, a: Self, b: Self) -> Self;
+    /// Per lane `if self < o { self } else { o }` (`minsd` / `minpd`: `o` for a NaN).
+    fn min_or_second(self, o: Self) -> Self;
 }
 
 impl Lanes for f64 {
@@ -247,6 +249,14 @@ impl Lanes for f64 {
     fn select(mask: Self, a: Self, b: Self) -> Self {
         let m = mask.to_bits();
         f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+    }
+    #[inline(always)]
+    fn min_or_second(self, o: Self) -> Self {
+        if self < o {
+            self
+        } else {
+            o
+        }
     }
 }
 
@@ -332,6 +342,10 @@ impl Lanes for F2 {
             safe_arch::bitandnot_m128d(mask.0, b.0),
         ))
     }
+    #[inline(always)]
+    fn min_or_second(self, o: Self) -> Self {
+        F2(safe_arch::min_m128d(self.0, o.0))
+    }
 }
 
 #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
@@ -399,6 +413,10 @@ impl Lanes for F2 {
             <f64 as Lanes>::select(mask.0[0], a.0[0], b.0[0]),
             <f64 as Lanes>::select(mask.0[1], a.0[1], b.0[1]),
         ])
+    }
+    #[inline(always)]
+    fn min_or_second(self, o: Self) -> Self {
+        self.map2(o, <f64 as Lanes>::min_or_second)
     }
 }
 
@@ -958,12 +976,18 @@ fn sin_f64(x: f64) -> f64 {
 /// `1 - v^2/2` and `sin(v)` as `v`, which is well within the size of `lo`). Branch-free: a
 /// branch on `|x| > pi/4` would be mispredicted about half the time on random angles.
 /// With `COS_LO` clear the low part is left out of `s` (when `s` serves only as a sine below
-/// `pi/4`, where it is zero anyway): two operations fewer.
+/// `pi/4`, where it is zero anyway): two operations fewer. The argument is `ax = |x|` (the
+/// callers' `abs`, which slerp's non-negative arguments skip).
+///
+/// `v` is `min(|x|, pi/2 - |x|)` (one `minpd` instead of a select of three operations
+/// after the comparison): the same value, since `PIO2_HI = 2 FRAC_PI_4` exactly and
+/// `PIO2_HI - |x|` is exact from `FRAC_PI_4` on (Sterbenz), so it is below `|x|` exactly
+/// when `|x| > FRAC_PI_4`, equal to it at `FRAC_PI_4`, and above it (rounded, but not below
+/// `FRAC_PI_4`) below that.
 #[inline(always)]
-fn sin_cos_parts<V: Lanes, const COS_LO: bool>(x: V) -> (V, V, V) {
-    let ax = x.abs();
+fn sin_cos_parts<V: Lanes, const COS_LO: bool>(ax: V) -> (V, V, V) {
     let big = ax.gt_mask(core::f64::consts::FRAC_PI_4);
-    let v = V::select(big, V::splat(PIO2_HI).sub(ax), ax);
+    let v = ax.min_or_second(V::splat(PIO2_HI).sub(ax));
     let z = v * v;
     let lo = V::select(big, V::splat(PIO2_LO), V::splat(0.0));
     let hz = V::splat(0.5) * z;
@@ -981,7 +1005,7 @@ fn sin_cos_parts<V: Lanes, const COS_LO: bool>(x: V) -> (V, V, V) {
 /// check): `sin(|x|)` is `s` or `c` of [`sin_cos_parts`], with the sign of `x`.
 #[inline(always)]
 fn sin_kernel_f64<V: Lanes>(x: V) -> V {
-    let (s, c, big) = sin_cos_parts::<V, false>(x);
+    let (s, c, big) = sin_cos_parts::<V, false>(x.abs());
     V::select(big, c, s).copysign(x)
 }
 
@@ -1024,22 +1048,57 @@ pub(crate) fn atan2_first_octant_unchecked<T: Real>(y: f64, x: f64, y2: f64, x2:
         (n2, d2): (f64, f64),
         q: &[f64; N],
     ) -> f64 {
-        let i =
-            (n2 > T2[0] * d2) as usize + (n2 > T2[1] * d2) as usize + (n2 > T2[2] * d2) as usize;
-        let c = C[i];
+        let j = interval_code(n2, d2);
+        let c = C_BY_CODE[j];
         let u = (n - c * d) / (d + c * n);
         let z = u * u;
         let p = (u * z) * poly::<f64, N>(z, q);
         if EXACT {
             // Dekker's fast two-sum of K_hi + u, as in `atan2_poly`.
-            let kh = K_HI[i];
+            let kh = K_HI_BY_CODE[j];
             let h = kh + u;
             let e = (kh - h) + u;
-            h + ((e + K_LO[i]) + p)
+            h + ((e + K_LO_BY_CODE[j]) + p)
         } else {
-            K_HI[i] + (u + p)
+            K_HI_BY_CODE[j] + (u + p)
         }
     }
+    /// The interval of `n2 / d2` as `m0 + 2 m1 + m2` (`m_k = n2 > T2[k] d2`, nested: `0, 1,
+    /// 3, 4` for intervals `0, 1, 2, 3`): on x86_64 the first two comparisons as one `cmpltpd`
+    /// and `movmskpd`, the third as `cmpltsd` and `movmskpd`, instead of three comparisons
+    /// into integer registers and their sum; the same products, so the same interval.
+    #[inline(always)]
+    fn interval_code(n2: f64, d2: f64) -> usize {
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        {
+            use safe_arch::{
+                cmp_lt_mask_m128d, cmp_lt_mask_m128d_s, m128d, move_mask_m128d, mul_m128d,
+                set_splat_m128d,
+            };
+            let (n, d) = (set_splat_m128d(n2), set_splat_m128d(d2));
+            let low = cmp_lt_mask_m128d(mul_m128d(d, m128d::from_array([T2[0], T2[1]])), n);
+            // The upper lane is d2 * 0 = +0 (sign bit clear: no bit in the mask).
+            let high = cmp_lt_mask_m128d_s(mul_m128d(d, m128d::from_array([T2[2], 0.0])), n);
+            // At most 4; the mask tells the compiler that the tables need no bounds check.
+            (move_mask_m128d(low) + move_mask_m128d(high)) as usize & 7
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+        {
+            ((n2 > T2[0] * d2) as usize
+                + 2 * (n2 > T2[1] * d2) as usize
+                + (n2 > T2[2] * d2) as usize)
+                & 7
+        }
+    }
+    /// [`C`], [`K_HI`] and [`K_LO`] (first octant) by [`interval_code`]: `0, 1, 3, 4` for
+    /// intervals `0, 1, 2, 3`; codes 2 and 5 to 7 do not occur (they repeat intervals 2 and
+    /// 3), the table is 8 long so that `& 7` bounds the index.
+    const fn by_code(t: [f64; 4]) -> [f64; 8] {
+        [t[0], t[1], t[2], t[2], t[3], t[3], t[3], t[3]]
+    }
+    const C_BY_CODE: [f64; 8] = by_code(C);
+    const K_HI_BY_CODE: [f64; 8] = by_code([K_HI[0], K_HI[1], K_HI[2], K_HI[3]]);
+    const K_LO_BY_CODE: [f64; 8] = by_code([K_LO[0], K_LO[1], K_LO[2], K_LO[3]]);
     if is_f32::<T>() {
         kernel::<4, false>(y, x, (y2, x2), &ATAN_F32)
     } else {
@@ -1058,7 +1117,9 @@ pub(crate) fn atan2_first_octant_unchecked<T: Real>(y: f64, x: f64, y2: f64, x2:
 /// has no range test and no fallback calls around it) that measured 176 -> 155 instructions
 /// and about 10% faster in `f32`, and 228 -> 225 instructions at the same speed in `f64`
 /// (where the compiler had already packed most of the scalar code); [`sin2_wide`]'s note
-/// records the opposite result for its own, checked form.
+/// records the opposite result for its own, checked form. In `f64` each lane then evaluates
+/// only its own polynomial, the sine's or the cosine's ([`sin2_first_quadrant_f64`]: 197 ->
+/// 192 instructions per slerp, the same bits).
 #[inline(always)]
 pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
     if is_f32::<T>() {
@@ -1066,9 +1127,62 @@ pub(crate) fn sin2_first_quadrant_wide<T: Real>(x: [f64; 2]) -> [f64; 2] {
         let z = v * v;
         (v + v * (z * poly::<F2, 5>(z, &SIN_F32))).to_array()
     } else {
-        let (s, c, big) = sin_cos_parts::<F2, false>(F2::new(x[0], x[1]));
-        F2::select(big, c, s).to_array()
+        // Non-negative arguments: no `abs`.
+        sin2_first_quadrant_f64(F2::new(x[0], x[1])).to_array()
     }
+}
+
+/// [`SIN_F64`] and [`COS_F64`] (with a zero of degree 6, which adds `+0` in Estrin's scheme
+/// and so changes no value) in the lanes of an [`F2`], for each pair of lane flags `big`
+/// (bit `l` set: lane `l` takes the cosine): entry `[m][k]` is the `k`-th coefficient of
+/// each lane's polynomial.
+const SIN_COS_LANES: [[[f64; 2]; 7]; 4] = {
+    let cos = [
+        COS_F64[0], COS_F64[1], COS_F64[2], COS_F64[3], COS_F64[4], COS_F64[5], 0.0,
+    ];
+    let mut t = [[[0.0; 2]; 7]; 4];
+    let mut m = 0;
+    while m < 4 {
+        let mut k = 0;
+        while k < 7 {
+            t[m][k] = [
+                if m & 1 != 0 { cos[k] } else { SIN_F64[k] },
+                if m & 2 != 0 { cos[k] } else { SIN_F64[k] },
+            ];
+            k += 1;
+        }
+        m += 1;
+    }
+    t
+};
+
+/// The `f64` sines of [`sin2_first_quadrant_wide`]: the values of `sin_cos_parts` and the
+/// selection of `s` or `c` (`sin_kernel_f64` on each lane), with one polynomial evaluation
+/// instead of two. Each lane's polynomial is the sine's or the cosine's, its coefficients
+/// loaded per lane from [`SIN_COS_LANES`] by the lanes' `big` flags (`movmskpd`), and both
+/// results are written as `A + (B + (M (z Q(z)) - D))`: `A = v`, `B = +0`, `M = v`, `D = v
+/// lo = +0` for the sine (`v + v z Q(z)`: adding and subtracting `+0` changes no value, and
+/// where `v z Q(z)` is `-0`, `v` is `+0` or larger than it), `A = w`, `B = (1 - w) - z/2`,
+/// `M = z`, `D = v lo` for the cosine (the expression of `sin_cos_parts`). The same
+/// operations on the same values, so the same bits (tested against [`sin2_wide`]).
+#[inline(always)]
+fn sin2_first_quadrant_f64(ax: F2) -> F2 {
+    let big = ax.gt_mask(core::f64::consts::FRAC_PI_4);
+    let v = ax.min_or_second(F2::splat(PIO2_HI).sub(ax));
+    let z = v * v;
+    let lo = F2::select(big, F2::splat(PIO2_LO), F2::splat(0.0));
+    let hz = F2::splat(0.5) * z;
+    let w = F2::splat(1.0).sub(hz);
+    let c = &SIN_COS_LANES[big.sign_bits() as usize & 3];
+    // `poly::<F2, 7>` with per-lane coefficients: the same operations in the same order.
+    let ck = |k: usize| F2::load(&c[k]);
+    let (z2, pair) = (z * z, |k: usize| ck(k) + ck(k + 1) * z);
+    let z4 = z2 * z2;
+    let q = (pair(0) + pair(2) * z2) + (pair(4) + ck(6) * z2) * z4;
+    let a = F2::select(big, w, v);
+    let b = (F2::splat(1.0).sub(w)).sub(hz).and(big);
+    let m = F2::select(big, z, v);
+    a + (b + (m * (z * q)).sub(v * lo))
 }
 
 /// The `f32` slerp weights from the squared chords alone, for `0 < t < 1`:
@@ -1189,7 +1303,7 @@ pub(crate) fn sin_cos_wide<T: Real>(x: f64) -> (f64, f64) {
         let [s, c] = sin_poly(F2::new(x, (PIO2_HI - ax) + PIO2_LO), &SIN_F32).to_array();
         (s, c)
     } else {
-        let (s, c, big) = sin_cos_parts::<f64, true>(x);
+        let (s, c, big) = sin_cos_parts::<f64, true>(ax);
         let sin = <f64 as Lanes>::select(big, c, s).copysign(x);
         let cos = <f64 as Lanes>::select(big, s, c);
         (sin, cos)
