@@ -38,12 +38,13 @@
 //! ## Speed
 //!
 //! Where a platform kernel pays, the generic code reaches it through hidden hooks of the
-//! sealed trait: on x86-64, `f32` quaternion products and 4x4 matrix operations run as SSE2
-//! kernels that do the scalar code's operations in the same order (the same bits on every
-//! platform). [`Vec4`] and [`Mat4`] are aligned to 16 bytes for them. The transcendental
+//! sealed trait: on x86-64, `f32` quaternion products and 4x4 matrix operations, and the 3x3
+//! and 4x4 inverses in both precisions, run as SSE2 kernels that do the scalar code's
+//! operations in the same order (the same bits on every platform). [`Vec4`] and [`Mat4`] are aligned to 16 bytes for them. The transcendental
 //! functions of slerp, Euler extraction and the exponential map are versor's own polynomial
-//! kernels (about an ulp in `f64`; `f32` evaluated in `f64` and rounded once), two lanes at a
-//! time where two values are needed. The common case of the longer functions takes a short,
+//! kernels (about an ulp in `f64`; `f32` evaluated in `f64` and rounded once; the `f32`
+//! slerp's angle by a rational `atan` of the squared chords, without a square root), two
+//! lanes at a time where two values are needed. The common case of the longer functions takes a short,
 //! call-free path ([`Quat::slerp`] for `0 < t < 1`, [`Quat::to_euler`] away from gimbal lock,
 //! [`Mat3::inverse`] and [`Mat4::inverse`] with a usable determinant), and the rest goes to
 //! out-of-line general code with the same results. With `std`, the

@@ -222,9 +222,15 @@ trait Lanes: Copy + core::ops::Add<Output = Self> + core::ops::Mul<Output = Self
     fn select(mask: Self, a: Self, b: Self) -> Self;
     /// Per lane `if self < o { self } else { o }` (`minsd` / `minpd`: `o` for a NaN).
     fn min_or_second(self, o: Self) -> Self;
+    /// Whether [`min_or_second`](Self::min_or_second) is one instruction that beats a select
+    /// after a comparison already made: true for the SSE2 pairs (`minpd`); false for scalars,
+    /// where the select measured 3 instructions and about 5% of `Quat::from_rotation_vector`
+    /// cheaper in `f64`.
+    const MIN_IS_CHEAP: bool;
 }
 
 impl Lanes for f64 {
+    const MIN_IS_CHEAP: bool = false;
     #[inline(always)]
     fn splat(c: f64) -> Self {
         c
@@ -305,6 +311,7 @@ impl core::ops::Mul for F2 {
 
 #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
 impl Lanes for F2 {
+    const MIN_IS_CHEAP: bool = true;
     #[inline(always)]
     fn splat(c: f64) -> Self {
         F2(safe_arch::set_splat_m128d(c))
@@ -387,6 +394,7 @@ impl core::ops::Mul for F2 {
 
 #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
 impl Lanes for F2 {
+    const MIN_IS_CHEAP: bool = false;
     #[inline(always)]
     fn splat(c: f64) -> Self {
         F2([c, c])
@@ -979,15 +987,20 @@ fn sin_f64(x: f64) -> f64 {
 /// `pi/4`, where it is zero anyway): two operations fewer. The argument is `ax = |x|` (the
 /// callers' `abs`, which slerp's non-negative arguments skip).
 ///
-/// `v` is `min(|x|, pi/2 - |x|)` (one `minpd` instead of a select of three operations
-/// after the comparison): the same value, since `PIO2_HI = 2 FRAC_PI_4` exactly and
+/// For the SSE2 pairs `v` is `min(|x|, pi/2 - |x|)` (one `minpd` instead of a select of
+/// three operations after the comparison; scalars keep the select, see
+/// [`Lanes::MIN_IS_CHEAP`]): the same value, since `PIO2_HI = 2 FRAC_PI_4` exactly and
 /// `PIO2_HI - |x|` is exact from `FRAC_PI_4` on (Sterbenz), so it is below `|x|` exactly
 /// when `|x| > FRAC_PI_4`, equal to it at `FRAC_PI_4`, and above it (rounded, but not below
 /// `FRAC_PI_4`) below that.
 #[inline(always)]
 fn sin_cos_parts<V: Lanes, const COS_LO: bool>(ax: V) -> (V, V, V) {
     let big = ax.gt_mask(core::f64::consts::FRAC_PI_4);
-    let v = ax.min_or_second(V::splat(PIO2_HI).sub(ax));
+    let v = if V::MIN_IS_CHEAP {
+        ax.min_or_second(V::splat(PIO2_HI).sub(ax))
+    } else {
+        V::select(big, V::splat(PIO2_HI).sub(ax), ax)
+    };
     let z = v * v;
     let lo = V::select(big, V::splat(PIO2_LO), V::splat(0.0));
     let hz = V::splat(0.5) * z;
