@@ -740,6 +740,65 @@ mod tests {
         a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
     }
 
+    /// Equal bit for bit, except that any NaN equals any NaN, for either precision.
+    trait SameBits: Copy + core::fmt::Debug {
+        fn same_bits(self, o: Self) -> bool;
+    }
+    impl SameBits for f32 {
+        fn same_bits(self, o: Self) -> bool {
+            same(self, o)
+        }
+    }
+    impl SameBits for f64 {
+        fn same_bits(self, o: Self) -> bool {
+            self.to_bits() == o.to_bits() || (self.is_nan() && o.is_nan())
+        }
+    }
+
+    /// The outcomes of a quick inverse kernel against the exact one over many matrices: both
+    /// accept (`some`; then the results must be equal bit for bit), both refuse (`none`), or
+    /// the quick test refuses a finite result (`alarms`, settled by the slow path). A quick
+    /// test that accepts what the exact test refuses panics, as does any differing bit.
+    #[derive(Default, Debug)]
+    struct Tally {
+        some: usize,
+        none: usize,
+        alarms: usize,
+    }
+
+    impl Tally {
+        fn add<E: SameBits, const R: usize, const C: usize>(
+            &mut self,
+            m: &impl core::fmt::Debug,
+            quick: Option<[[E; R]; C]>,
+            exact: Option<[[E; R]; C]>,
+        ) {
+            match (quick, exact) {
+                (Some(v), Some(w)) => {
+                    self.some += 1;
+                    let ok = v
+                        .iter()
+                        .flatten()
+                        .zip(w.iter().flatten())
+                        .all(|(x, y)| x.same_bits(*y));
+                    assert!(ok, "{m:?}: {v:?} != {w:?}");
+                }
+                (None, None) => self.none += 1,
+                (None, Some(_)) => self.alarms += 1,
+                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
+            }
+        }
+
+        /// Both outcomes more often than `n / some` and `n / none` times, false alarms fewer
+        /// than `n / alarms` times.
+        fn check(&self, n: usize, some: usize, none: usize, alarms: usize) {
+            assert!(
+                self.some > n / some && self.none > n / none && self.alarms < n / alarms,
+                "{self:?}"
+            );
+        }
+    }
+
     fn same4(a: [f32; 4], b: [f32; 4]) -> bool {
         a.iter().zip(&b).all(|(x, y)| same(*x, *y))
     }
@@ -774,7 +833,7 @@ mod tests {
     #[test]
     fn mat4_determinant_and_inverse_are_bit_identical() {
         let mut r = Rng(0x94D0_49BB_1331_11EB);
-        let (mut some, mut none, mut alarms) = (0, 0, 0);
+        let mut tally = Tally::default();
         for _ in 0..N {
             let m = r.mat();
             let (d, e) = (super::mat4_determinant(m), s::determinant(m));
@@ -782,89 +841,43 @@ mod tests {
             // The scalar kernel's test is exact; the SSE2 kernel's quick test may refuse a
             // finite result (a false alarm, settled by `Mat4::inverse`'s slow path with the
             // scalar kernel), but never accepts a result the exact test refuses.
-            match (super::mat4_inverse_quick(m), s::inverse(m)) {
-                (Some(v), Some(w)) => {
-                    some += 1;
-                    assert!(same16(v, w), "{m:?}: {v:?} != {w:?}");
-                }
-                (None, None) => none += 1,
-                (None, Some(_)) => alarms += 1,
-                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
-            }
+            tally.add(&m, super::mat4_inverse_quick(m), s::inverse(m));
         }
         // Both outcomes were exercised often, and false alarms are rare.
-        assert!(
-            some > N / 4 && none > N / 10 && alarms < N / 50,
-            "{some} {none} {alarms}"
-        );
+        tally.check(N, 4, 10, 50);
     }
 
     #[test]
     fn f64_inverse_is_bit_identical() {
-        let same64 = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
-        let same64x16 = |a: [[f64; 4]; 4], b: [[f64; 4]; 4]| {
-            a.iter()
-                .flatten()
-                .zip(b.iter().flatten())
-                .all(|(x, y)| same64(*x, *y))
-        };
         let mut r = Rng(0xBF58_476D_1CE4_E5B9);
-        let (mut some, mut none, mut alarms) = (0, 0, 0);
+        let mut tally = Tally::default();
         for _ in 0..N {
             let m = r.mat64();
             // As for f32: false alarms allowed (and rare), false acceptances not.
-            match (super::mat4_inverse_f64(m), s::inverse(m)) {
-                (Some(v), Some(w)) => {
-                    some += 1;
-                    assert!(same64x16(v, w), "{m:?}: {v:?} != {w:?}");
-                }
-                (None, None) => none += 1,
-                (None, Some(_)) => alarms += 1,
-                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
-            }
+            tally.add(&m, super::mat4_inverse_f64(m), s::inverse(m));
         }
-        assert!(
-            some > N / 4 && none > N / 20 && alarms < N / 50,
-            "{some} {none} {alarms}"
-        );
+        tally.check(N, 4, 20, 50);
     }
 
     #[test]
     fn mat3_f64_inverse_is_bit_identical() {
-        let same64 = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
         let mut r = Rng(0x94D0_49BB_1331_11EB);
-        let (mut some, mut none, mut alarms) = (0, 0, 0);
+        let mut tally = Tally::default();
         for _ in 0..N {
             let m4 = r.mat64();
             let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
             // Against the exact test: false alarms allowed (and rare), false acceptances not;
             // when both accept, bit for bit the scalar kernel's result.
             let exact = crate::mat3::scalar_inverse_exact(m);
-            match (super::mat3_inverse_f64_quick(m), exact) {
-                (Some(v), Some(w)) => {
-                    some += 1;
-                    let ok = v
-                        .iter()
-                        .flatten()
-                        .zip(w.iter().flatten())
-                        .all(|(x, y)| same64(*x, *y));
-                    assert!(ok, "{m:?}: {v:?} != {w:?}");
-                }
-                (None, None) => none += 1,
-                (None, Some(_)) => alarms += 1,
-                (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
-            }
+            tally.add(&m, super::mat3_inverse_f64_quick(m), exact);
         }
-        assert!(
-            some > N / 2 && none > N / 20 && alarms < N / 50,
-            "{some} {none} {alarms}"
-        );
+        tally.check(N, 2, 20, 50);
     }
 
     #[test]
     fn mat3_inverse_is_bit_identical() {
         let mut r = Rng(0x2545_F491_4F6C_DD1D);
-        let (mut some, mut none, mut alarms) = (0, 0, 0);
+        let mut tally = Tally::default();
         for _ in 0..N {
             let m4 = r.mat();
             let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
@@ -872,25 +885,9 @@ mod tests {
             // false acceptances not; the scalar kernel's quick test alike.
             let exact = crate::mat3::scalar_inverse_exact(m);
             for quick in [super::mat3_inverse_quick(m), crate::mat3::scalar_inverse(m)] {
-                match (quick, exact) {
-                    (Some(v), Some(w)) => {
-                        some += 1;
-                        let ok = v
-                            .iter()
-                            .flatten()
-                            .zip(w.iter().flatten())
-                            .all(|(x, y)| same(*x, *y));
-                        assert!(ok, "{m:?}: {v:?} != {w:?}");
-                    }
-                    (None, None) => none += 1,
-                    (None, Some(_)) => alarms += 1,
-                    (v, w) => panic!("{m:?}: {v:?} vs {w:?}"),
-                }
+                tally.add(&m, quick, exact);
             }
         }
-        assert!(
-            some > N / 2 && none > N / 10 && alarms < N / 25,
-            "{some} {none} {alarms}"
-        );
+        tally.check(N, 2, 10, 25);
     }
 }
