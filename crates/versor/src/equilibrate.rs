@@ -30,6 +30,11 @@ pub(crate) fn det_is_usable<T: crate::Real>(det: T) -> bool {
 /// unsigned range test of the bits without the sign (zero, subnormals, huge numbers,
 /// infinities and NaNs fall outside). Integer instructions, which leave the vector units to
 /// the kernels.
+// Used by the SSE2 kernels (`simd.rs`); tested on every target.
+#[cfg_attr(
+    not(all(target_arch = "x86_64", target_feature = "sse2")),
+    allow(dead_code)
+)]
 #[inline(always)]
 pub(crate) fn det_bits_usable_f64(det: f64) -> bool {
     const LO: u64 = f64::MIN_POSITIVE.to_bits() << 1;
@@ -38,6 +43,11 @@ pub(crate) fn det_bits_usable_f64(det: f64) -> bool {
 }
 
 /// [`det_bits_usable_f64`] for `f32`.
+// Used by the SSE2 kernels (`simd.rs`); tested on every target.
+#[cfg_attr(
+    not(all(target_arch = "x86_64", target_feature = "sse2")),
+    allow(dead_code)
+)]
 #[inline(always)]
 pub(crate) fn det_bits_usable_f32(det: f32) -> bool {
     const LO: u32 = f32::MIN_POSITIVE.to_bits() << 1;
