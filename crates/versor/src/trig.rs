@@ -653,19 +653,14 @@ const K_PAIRS: [[f64; 2]; 16] = {
 };
 
 /// The lane operations of the two-lane `atan2` ([`atan2_poly2`]) beyond [`Lanes`]: SSE2's
-/// `divpd`, `minpd`, `maxpd`, comparisons, bit operations, `movmskpd` and the per-lane table
-/// index.
+/// `divpd`, `maxpd` (`minpd` is [`Lanes::min_or_second`]), comparisons, bit operations,
+/// `movmskpd` and the per-lane table index.
 #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
 impl F2 {
     /// `self / o`, lane by lane.
     #[inline(always)]
     fn div(self, o: Self) -> Self {
         F2(safe_arch::div_m128d(self.0, o.0))
-    }
-    /// Per lane `if self < o { self } else { o }` (`minpd`: `o` for a NaN).
-    #[inline(always)]
-    fn min_or_second(self, o: Self) -> Self {
-        F2(safe_arch::min_m128d(self.0, o.0))
     }
     /// Per lane `if self > o { self } else { o }` (`maxpd`: `o` for a NaN).
     #[inline(always)]
@@ -746,11 +741,6 @@ impl F2 {
     #[inline(always)]
     fn div(self, o: Self) -> Self {
         self.map2(o, |a, b| a / b)
-    }
-    /// Per lane `if self < o { self } else { o }`.
-    #[inline(always)]
-    fn min_or_second(self, o: Self) -> Self {
-        self.map2(o, |a, b| if a < b { a } else { b })
     }
     /// Per lane `if self > o { self } else { o }`.
     #[inline(always)]
