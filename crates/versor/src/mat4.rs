@@ -187,6 +187,49 @@ impl<T: Real> Mat4<T> {
         [a.to_array(), b.to_array(), c.to_array(), d.to_array()]
     }
 
+    /// Compile-time check of the layout facts [`cols_ref`](Self::cols_ref) and
+    /// [`cols_mut`](Self::cols_mut) rely on: `Mat4<T>` has the size of `[[T; 4]; 4]` (no
+    /// padding) and an alignment at least as strict.
+    const SAME_LAYOUT_AS_COLS: () = assert!(
+        core::mem::size_of::<Self>() == core::mem::size_of::<Cols4<T>>()
+            && core::mem::align_of::<Self>() >= core::mem::align_of::<Cols4<T>>()
+    );
+
+    /// The columns as arrays, borrowed where they are (no copy).
+    ///
+    /// With [`cols_mut`](Self::cols_mut) this is versor's only `unsafe` code outside the
+    /// `bytemuck` feature's `Pod` impls: a reference cast, so that the `f32` SSE2 kernels of
+    /// `Mat4::transpose` and `Mat4 * Mat4` read and write each column with one 16-byte load or
+    /// store. Through a copy (`to_cols`, arrays by value) LLVM's scalar replacement splits the
+    /// matrix into its sixteen fields, and the vectoriser rebuilt the transpose from eight
+    /// 8-byte loads and ten shuffles: 1.37x glam's time in `BENCHMARKS.md`, after four safe
+    /// formulations had compiled to the same loop; with the cast it is glam's instruction
+    /// sequence (26 instructions per call, like glam), and the product is 74 instead of 77.
+    #[inline(always)]
+    #[allow(unsafe_code)]
+    fn cols_ref(&self) -> &Cols4<T> {
+        let () = Self::SAME_LAYOUT_AS_COLS;
+        // SAFETY: `Mat4<T>` is `#[repr(C)]` with the one field `cols: [Vec4<T>; 4]`, and
+        // `Vec4<T>` is `#[repr(C, align(16))]` with the fields `x, y, z, w: T` in that order,
+        // so for `T = f32` (16 bytes) and `f64` (32 bytes) a column is laid out as `[T; 4]`
+        // with no padding (the size is checked at compile time above). So `Cols4<T> =
+        // [[T; 4]; 4]` has the same size and the same offsets, and its alignment is no
+        // stricter; every bit pattern is a valid `T`, and the shared borrow has `self`'s
+        // lifetime.
+        unsafe { &*(self as *const Self).cast::<Cols4<T>>() }
+    }
+
+    /// The columns as arrays, borrowed mutably where they are; see [`cols_ref`](Self::cols_ref).
+    #[inline(always)]
+    #[allow(unsafe_code)]
+    fn cols_mut(&mut self) -> &mut Cols4<T> {
+        let () = Self::SAME_LAYOUT_AS_COLS;
+        // SAFETY: as in `cols_ref`, the layouts agree; in addition every bit pattern of
+        // `Cols4<T>` is a valid `Mat4<T>` (plain `T` fields, no invariant), so writes through
+        // the borrow, which is exclusive and has `self`'s lifetime, keep `self` valid.
+        unsafe { &mut *(self as *mut Self).cast::<Cols4<T>>() }
+    }
+
     /// The matrix with columns given as arrays.
     #[inline(always)]
     fn from_cols_arrays(c: Cols4<T>) -> Self {
@@ -199,10 +242,13 @@ impl<T: Real> Mat4<T> {
         )
     }
 
-    /// The transpose. Exact; an SSE2 kernel (eight shuffles) for `f32` on x86_64.
+    /// The transpose. Exact; an SSE2 kernel (eight shuffles, the columns read and written in
+    /// place) for `f32` on x86_64.
     #[inline]
     pub fn transpose(&self) -> Self {
-        Self::from_cols_arrays(T::mat4_transpose(self.to_cols()))
+        let mut t = Self::default();
+        T::mat4_transpose(self.cols_ref(), t.cols_mut());
+        t
     }
 
     /// The determinant, by the Laplace expansion along the first two columns: with the 2x2
@@ -318,7 +364,9 @@ impl<T: Real> Mul for Mat4<T> {
     /// Column `j` is `self * o.cols[j]` ([`Mat4::mul_vec4`]); an SSE2 kernel for `f32` on
     /// x86_64, bit-identical to the scalar one.
     fn mul(self, o: Self) -> Self {
-        Self::from_cols_arrays(T::mat4_mul(self.to_cols(), o.to_cols()))
+        let mut p = Self::default();
+        T::mat4_mul(self.cols_ref(), o.cols_ref(), p.cols_mut());
+        p
     }
 }
 
@@ -480,6 +528,36 @@ mod tests {
             [1.0, -0.5, 3.0, 0.5],
             [0.1, 0.2, -0.3, 1.0],
         ])
+    }
+
+    /// The transpose and the product read and write the columns in place (`cols_ref`,
+    /// `cols_mut`, the `unsafe` casts); checked element by element against the definitions in
+    /// both precisions, and run under Miri (`cargo +nightly miri test -p versor --lib
+    /// columns_in_place`) to check the casts themselves.
+    #[test]
+    fn columns_in_place() {
+        fn check<T: Real>() {
+            let v = |i: usize| T::from_f64(i as f64 * 0.75 - 5.0);
+            let a = Mat4::from_rows_array(core::array::from_fn(|i| {
+                core::array::from_fn(|j| v(4 * i + j))
+            }));
+            let b = Mat4::from_rows_array(core::array::from_fn(|i| {
+                core::array::from_fn(|j| v(3 * j + i + 1))
+            }));
+            let (t, p) = (a.transpose(), a * b);
+            for i in 0..4 {
+                for j in 0..4 {
+                    assert_eq!(t.get(i, j), a.get(j, i));
+                    let dot = ((a.get(i, 0) * b.get(0, j) + a.get(i, 1) * b.get(1, j))
+                        + a.get(i, 2) * b.get(2, j))
+                        + a.get(i, 3) * b.get(3, j);
+                    assert_eq!(p.get(i, j), dot);
+                }
+            }
+            assert_eq!(t.transpose(), a);
+        }
+        check::<f32>();
+        check::<f64>();
     }
 
     #[test]

@@ -22,7 +22,9 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, S
 /// kernel as its default, and on `x86_64` `f32` overrides all of them and `f64` the 4x4 and
 /// 3x3 inverses with the SSE2 kernels of `simd.rs` (bit-identical to the scalar ones; see there).
 /// Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix as its
-/// columns), so the hooks know nothing of the public types and cost nothing to call.
+/// columns), so the hooks know nothing of the public types and cost nothing to call; the 4x4
+/// transpose and product borrow their columns and write the result through `out`, so that
+/// the `f32` kernels move whole columns (see `Mat4::cols_ref`).
 pub(crate) mod sealed {
     use super::Real;
     use crate::mat4::scalar as mat4;
@@ -40,13 +42,13 @@ pub(crate) mod sealed {
         {
             super::scalar_quat_mul(q, p)
         }
-        /// The transpose (`Mat4::transpose`).
+        /// The transpose of `m`, written to `out` (`Mat4::transpose`).
         #[inline(always)]
-        fn mat4_transpose(m: Cols4<Self>) -> Cols4<Self>
+        fn mat4_transpose(m: &Cols4<Self>, out: &mut Cols4<Self>)
         where
             Self: Real,
         {
-            mat4::transpose(m)
+            *out = mat4::transpose(*m)
         }
         /// Matrix times vector (`Mat4::mul_vec4`).
         #[inline(always)]
@@ -56,13 +58,13 @@ pub(crate) mod sealed {
         {
             mat4::mul_vec4(m, v)
         }
-        /// Matrix product (`Mat4 * Mat4`).
+        /// The matrix product `a b`, written to `out` (`Mat4 * Mat4`).
         #[inline(always)]
-        fn mat4_mul(a: Cols4<Self>, b: Cols4<Self>) -> Cols4<Self>
+        fn mat4_mul(a: &Cols4<Self>, b: &Cols4<Self>, out: &mut Cols4<Self>)
         where
             Self: Real,
         {
-            mat4::mul(a, b)
+            *out = mat4::mul(*a, *b)
         }
         /// The determinant (`Mat4::determinant`).
         #[inline(always)]
@@ -107,8 +109,8 @@ pub(crate) mod sealed {
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
-        fn mat4_transpose(m: Cols4<f32>) -> Cols4<f32> {
-            crate::simd::mat4_transpose(m)
+        fn mat4_transpose(m: &Cols4<f32>, out: &mut Cols4<f32>) {
+            crate::simd::mat4_transpose(m, out)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
@@ -117,8 +119,8 @@ pub(crate) mod sealed {
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
-        fn mat4_mul(a: Cols4<f32>, b: Cols4<f32>) -> Cols4<f32> {
-            crate::simd::mat4_mul(a, b)
+        fn mat4_mul(a: &Cols4<f32>, b: &Cols4<f32>, out: &mut Cols4<f32>) {
+            crate::simd::mat4_mul(a, b, out)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]

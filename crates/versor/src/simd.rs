@@ -8,7 +8,10 @@
 //!
 //! The intrinsics come from [`safe_arch`], whose wrappers are safe functions (the workspace
 //! denies `unsafe_code`). A `[f32; 4]` becomes an [`m128`] with `m128::from_array` and back
-//! with `to_array`; matrices are arrays of columns, as `Mat4` stores them.
+//! with `to_array`; matrices are arrays of columns, as `Mat4` stores them. The 4x4 transpose
+//! and product take the columns by reference instead and move them with `load_unaligned_m128`
+//! and `store_unaligned_m128`, one 16-byte access each (arrays by value were split into
+//! scalars by LLVM there; see `Mat4::cols_ref`).
 //!
 //! # Exactness
 //!
@@ -22,11 +25,11 @@
 
 use safe_arch::{
     add_m128, add_m128_s, add_m128d, add_m128d_s, bitxor_m128, bitxor_m128d, cmp_eq_mask_m128,
-    cmp_eq_mask_m128d, get_f32_from_m128_s, get_f64_from_m128d_s, m128, m128d, move_high_low_m128,
-    move_low_high_m128, move_mask_m128, move_mask_m128d, mul_m128, mul_m128d, set_splat_m128,
-    set_splat_m128d, shuffle_abi_f32_all_m128, sub_m128, sub_m128_s, sub_m128d, sub_m128d_s,
-    unpack_high_m128, unpack_high_m128d, unpack_low_m128, unpack_low_m128d, zeroed_m128,
-    zeroed_m128d,
+    cmp_eq_mask_m128d, get_f32_from_m128_s, get_f64_from_m128d_s, load_unaligned_m128, m128, m128d,
+    move_high_low_m128, move_low_high_m128, move_mask_m128, move_mask_m128d, mul_m128, mul_m128d,
+    set_splat_m128, set_splat_m128d, shuffle_abi_f32_all_m128, store_unaligned_m128, sub_m128,
+    sub_m128_s, sub_m128d, sub_m128d_s, unpack_high_m128, unpack_high_m128d, unpack_low_m128,
+    unpack_low_m128d, zeroed_m128, zeroed_m128d,
 };
 
 use crate::equilibrate::det_guard;
@@ -98,18 +101,17 @@ fn store4(c: [m128; 4]) -> [[f32; 4]; 4] {
 /// `movlhps`/`movhlps` pairs gather the top and bottom halves of two columns, and a `shufps`
 /// taking the even (odd) lanes of two of those makes a row. Eight shuffles; exact.
 #[inline(always)]
-pub(crate) fn mat4_transpose(m: [[f32; 4]; 4]) -> [[f32; 4]; 4] {
-    let [c0, c1, c2, c3] = load4(m);
+pub(crate) fn mat4_transpose(m: &[[f32; 4]; 4], out: &mut [[f32; 4]; 4]) {
+    let [c0, c1, c2, c3] = m.each_ref().map(load_unaligned_m128);
     let top01 = move_low_high_m128(c0, c1); // c0x c0y c1x c1y
     let bot01 = move_high_low_m128(c1, c0); // c0z c0w c1z c1w
     let top23 = move_low_high_m128(c2, c3);
     let bot23 = move_high_low_m128(c3, c2);
-    store4([
-        shuf!(top01, top23, [0, 2, 0, 2]),
-        shuf!(top01, top23, [1, 3, 1, 3]),
-        shuf!(bot01, bot23, [0, 2, 0, 2]),
-        shuf!(bot01, bot23, [1, 3, 1, 3]),
-    ])
+    let [r0, r1, r2, r3] = out;
+    store_unaligned_m128(r0, shuf!(top01, top23, [0, 2, 0, 2]));
+    store_unaligned_m128(r1, shuf!(top01, top23, [1, 3, 1, 3]));
+    store_unaligned_m128(r2, shuf!(bot01, bot23, [0, 2, 0, 2]));
+    store_unaligned_m128(r3, shuf!(bot01, bot23, [1, 3, 1, 3]));
 }
 
 /// `M v = c0 v_x + c1 v_y + c2 v_z + c3 v_w`, summed left to right like the scalar code:
@@ -132,15 +134,11 @@ pub(crate) fn mat4_mul_vec4(m: [[f32; 4]; 4], v: [f32; 4]) -> [f32; 4] {
 /// The product `a b` of two matrices given as columns: column `j` is `a (b_j)`.
 /// Bit-identical to the scalar kernel.
 #[inline(always)]
-pub(crate) fn mat4_mul(a: [[f32; 4]; 4], b: [[f32; 4]; 4]) -> [[f32; 4]; 4] {
-    let a = load4(a);
-    let [b0, b1, b2, b3] = load4(b);
-    store4([
-        mul_vec4(&a, b0),
-        mul_vec4(&a, b1),
-        mul_vec4(&a, b2),
-        mul_vec4(&a, b3),
-    ])
+pub(crate) fn mat4_mul(a: &[[f32; 4]; 4], b: &[[f32; 4]; 4], out: &mut [[f32; 4]; 4]) {
+    let a = a.each_ref().map(load_unaligned_m128);
+    for (o, b) in out.iter_mut().zip(b) {
+        store_unaligned_m128(o, mul_vec4(&a, load_unaligned_m128(b)));
+    }
 }
 
 /// The twelve 2x2 minors of the column pairs `(a, b)` (`s`) and `(c, d)` (`k`), packed as
@@ -824,9 +822,13 @@ mod tests {
         let mut r = Rng(0xD1B5_4A32_D192_ED03);
         for _ in 0..N {
             let (a, b, v) = (r.mat(), r.mat(), r.vec());
-            assert!(same16(super::mat4_transpose(a), s::transpose(a)));
+            let mut t = [[0.0; 4]; 4];
+            super::mat4_transpose(&a, &mut t);
+            assert!(same16(t, s::transpose(a)));
             assert!(same4(super::mat4_mul_vec4(a, v), s::mul_vec4(a, v)));
-            assert!(same16(super::mat4_mul(a, b), s::mul(a, b)));
+            let mut p = [[0.0; 4]; 4];
+            super::mat4_mul(&a, &b, &mut p);
+            assert!(same16(p, s::mul(a, b)));
         }
     }
 

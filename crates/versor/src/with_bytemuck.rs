@@ -10,9 +10,9 @@
 //!
 //! # Unsafe code
 //!
-//! This is the one module of versor with `unsafe`: the `unsafe impl` lines below, which
-//! assert the layout facts above (bytemuck's derive would expand to the same impls). The
-//! workspace lint is `unsafe_code = "deny"` and this module alone allows it.
+//! The `unsafe impl` lines below assert the layout facts above (bytemuck's derive would
+//! expand to the same impls). The workspace lint is `unsafe_code = "deny"`; this module allows
+//! it, and so do the two layout casts of `Mat4` (`mat4.rs`, for the SSE2 kernels).
 #![allow(unsafe_code)]
 
 use bytemuck::{Pod, Zeroable};
