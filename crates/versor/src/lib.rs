@@ -38,9 +38,9 @@
 //! ## Speed
 //!
 //! Where a platform kernel pays, the generic code reaches it through hidden hooks of the
-//! sealed trait: on x86-64, `f32` quaternion products and 4x4 matrix operations, and the 3x3
-//! and 4x4 inverses in both precisions, run as SSE2 kernels that do the scalar code's
-//! operations in the same order (the same bits on every platform). [`Vec4`] and [`Mat4`] are aligned to 16 bytes for them. The transcendental
+//! sealed trait: on x86-64, `f32` quaternion products, 4x4 matrix operations and 3x3
+//! products, and the 3x3 and 4x4 inverses in both precisions, run as SSE2 kernels that do
+//! the scalar code's operations in the same order (the same bits on every platform). [`Vec4`] and [`Mat4`] are aligned to 16 bytes for them. The transcendental
 //! functions of slerp, Euler extraction and the exponential map are versor's own polynomial
 //! kernels (about an ulp in `f64`; `f32` evaluated in `f64` and rounded once; the `f32`
 //! slerp's angle by a rational `atan` of the squared chords, without a square root), two

@@ -326,14 +326,18 @@ impl<T: Real> Mat3<T> {
 
 impl<T: Real> Mul for Mat3<T> {
     type Output = Self;
-    /// The product `self * o`: first `o`, then `self`.
+    /// The product `self * o`: first `o`, then `self`. Column `j` is `self * o.cols[j]`
+    /// ([`mul_vec3`](Mat3::mul_vec3)), so element `(i, j)` is
+    /// `(s_i0 o_0j + s_i1 o_1j) + s_i2 o_2j`, summed in that order for both precisions (the
+    /// SSE2 kernel for `f32` performs the same operations).
     #[inline]
     fn mul(self, o: Self) -> Self {
-        Self::from_cols(
-            self.mul_vec3(o.cols[0]),
-            self.mul_vec3(o.cols[1]),
-            self.mul_vec3(o.cols[2]),
-        )
+        let [a, b, c] = self.cols;
+        let [d, e, f] = o.cols;
+        Self::from_col_arrays(T::mat3_mul(
+            [a.to_array(), b.to_array(), c.to_array()],
+            [d.to_array(), e.to_array(), f.to_array()],
+        ))
     }
 }
 
@@ -395,6 +399,16 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
     fn index(&self, (i, j): (usize, usize)) -> &T {
         &self.cols[j][i]
     }
+}
+
+/// The product `a b` of two matrices given as columns: the hook's default kernel, used for
+/// `f64` and for `f32` where there is no SSE2 kernel (`simd::mat3_mul` performs the same
+/// operations). Column `j` is `(a_0 b_j0 + a_1 b_j1) + a_2 b_j2` (`a_k` column `k` of `a`),
+/// summed left to right as in [`Mat3::mul_vec3`].
+#[inline(always)]
+pub(crate) fn scalar_mul<T: Real>(a: [[T; 3]; 3], b: [[T; 3]; 3]) -> [[T; 3]; 3] {
+    let col = |v: [T; 3]| [0, 1, 2].map(|i| a[0][i] * v[0] + a[1][i] * v[1] + a[2][i] * v[2]);
+    [col(b[0]), col(b[1]), col(b[2])]
 }
 
 /// [`Mat3::inverse`] when the direct kernel's quick test refused, off the fast path: see
@@ -463,6 +477,52 @@ fn adjugate_over_det<T: Real>(m: [[T; 3]; 3]) -> (T, T, [[T; 3]; 3]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `Mat3 * Mat3` (through the hook: the SSE2 kernel for `f32` on x86_64) is bit for bit
+    /// the column-by-column `mul_vec3` it is documented as, at random inputs in both
+    /// precisions, and sums each element in the order `(t0 + t1) + t2`.
+    #[test]
+    fn product_is_mul_vec3_per_column_in_order() {
+        fn check<T: Real>(e: T) {
+            let mut g = crate::test_rng::uniform(0x243F_6A88_85A3_08D3);
+            let mut v = || {
+                let s = T::from_f64(2f64.powi((g() * 40.0) as i32));
+                Vec3::new(T::from_f64(g()), T::from_f64(g()), T::from_f64(g())) * s
+            };
+            for _ in 0..2000 {
+                let a = Mat3::from_cols(v(), v(), v());
+                let b = Mat3::from_cols(v(), v(), v());
+                let (p, q) = (
+                    a * b,
+                    Mat3::from_cols(a * b.cols[0], a * b.cols[1], a * b.cols[2]),
+                );
+                let bits = |m: Mat3<T>| {
+                    m.cols
+                        .map(|c| c.to_array().map(T::to_f64).map(f64::to_bits))
+                };
+                assert_eq!(bits(p), bits(q), "{a:?} * {b:?}");
+            }
+            // With `e` half an ulp of 1, `(1 + e) + e` is 1 (each sum a tie, rounded to
+            // even) and `(e + e) + 1` is `1 + 2e`, exactly: the order shows in every element.
+            for k in 0..3 {
+                let mut a = Mat3::from_cols(Vec3::splat(e), Vec3::splat(e), Vec3::splat(e));
+                a.cols[k] = Vec3::splat(T::ONE);
+                let b = Mat3::from_cols(
+                    Vec3::splat(T::ONE),
+                    Vec3::splat(T::ONE),
+                    Vec3::splat(T::ONE),
+                );
+                let want = if k == 2 { T::ONE + (e + e) } else { T::ONE };
+                assert_eq!(
+                    a * b,
+                    Mat3::from_cols(Vec3::splat(want), Vec3::splat(want), Vec3::splat(want)),
+                    "k = {k}"
+                );
+            }
+        }
+        check::<f32>(f32::EPSILON / 2.0);
+        check::<f64>(f64::EPSILON / 2.0);
+    }
 
     #[test]
     fn skew_is_cross() {

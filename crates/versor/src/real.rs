@@ -84,6 +84,14 @@ pub(crate) mod sealed {
                 None => crate::mat4::inverse_slow(m),
             }
         }
+        /// Matrix product (`Mat3 * Mat3`), the matrices as columns.
+        #[inline(always)]
+        fn mat3_mul(a: [[Self; 3]; 3], b: [[Self; 3]; 3]) -> [[Self; 3]; 3]
+        where
+            Self: Real,
+        {
+            crate::mat3::scalar_mul(a, b)
+        }
         /// The 3x3 inverse (`Mat3::inverse`): the kernel, and where its quick test refuses,
         /// the slow path `mat3::inverse_slow` (its errors, or the equilibrated inverse).
         #[inline(always)]
@@ -129,6 +137,11 @@ pub(crate) mod sealed {
         #[inline(always)]
         fn mat4_inverse(m: Cols4<f32>) -> Result<Cols4<f32>, crate::Error> {
             crate::simd::mat4_inverse(m)
+        }
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        #[inline(always)]
+        fn mat3_mul(a: [[f32; 3]; 3], b: [[f32; 3]; 3]) -> [[f32; 3]; 3] {
+            crate::simd::mat3_mul(a, b)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
