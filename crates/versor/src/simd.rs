@@ -3,8 +3,9 @@
 //!
 //! Compiled only for `x86_64` with `sse2` (every x86_64 CPU has it, so this is the default
 //! target); elsewhere the scalar kernels are used. They are reached through the hidden kernel
-//! hooks of the sealed scalar trait (`real.rs`), which `f32` overrides with these functions; the
-//! generic code in `quat.rs`, `mat3.rs` and `mat4.rs` calls the hooks and never this module directly.
+//! hooks of the sealed scalar trait (`real.rs`), which `f32` overrides with these functions;
+//! the generic code in `quat.rs`, `mat3.rs` and `mat4.rs` calls the hooks and never this
+//! module directly.
 //!
 //! The intrinsics come from [`safe_arch`], whose wrappers are safe functions (the workspace
 //! denies `unsafe_code`). A `[f32; 4]` becomes an [`m128`] with `m128::from_array` and back
