@@ -363,18 +363,30 @@ impl<T: Real> Quat<T> {
     /// checked constructors never produce one.
     #[inline]
     pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
-        self.rotation_matrix_scaled(T::TWO / self.length_squared())
+        self.rotation_matrix_scaled::<false>(T::TWO / self.length_squared())
     }
 
     /// The matrix of [`to_rotation_matrix`](Self::to_rotation_matrix) with `s` in place of
-    /// `2 / |q|^2`.
+    /// `2 / |q|^2`: with `(xs, ys, zs) = (x s, y s, z s)`, the squares are `xx = xs x` (and
+    /// so on), `w` times a component is `xs w`, and the diagonal is `1 - (yy + zz)`.
+    ///
+    /// The cross products `xy, xz, yz` are `x ys, x zs, y zs`; with `EXACT_SCALE` (only for
+    /// `s = 2`, where scaling is exact) they are `xs y, xs z, ys z`, the same values (both are
+    /// `2xy` rounded once, unless `2|x|` overflows, when the diagonal is already infinite),
+    /// which LLVM's vectoriser packs into fewer shuffles (`f64` 52 instructions against 54,
+    /// `f32` 54 against 55, in the `mat3 from quat` benchmark). For other `s` the two round
+    /// differently, so `to_rotation_matrix` keeps `x ys`.
     #[inline(always)]
-    fn rotation_matrix_scaled(self, s: T) -> RotationMatrix<T> {
+    fn rotation_matrix_scaled<const EXACT_SCALE: bool>(self, s: T) -> RotationMatrix<T> {
         let Self { x, y, z, w } = self;
         let (xs, ys, zs) = (x * s, y * s, z * s);
-        let (wx, wy, wz) = (w * xs, w * ys, w * zs);
-        let (xx, xy, xz) = (x * xs, x * ys, x * zs);
-        let (yy, yz, zz) = (y * ys, y * zs, z * zs);
+        let (xy, xz, yz) = if EXACT_SCALE {
+            (xs * y, xs * z, ys * z)
+        } else {
+            (x * ys, x * zs, y * zs)
+        };
+        let (xx, yy, zz) = (xs * x, ys * y, zs * z);
+        let (wx, wy, wz) = (xs * w, ys * w, zs * w);
         let one = T::ONE;
         RotationMatrix::from_orthonormal_unchecked(Mat3::from_rows_array([
             [one - (yy + zz), xy - wz, xz + wy],
@@ -406,7 +418,7 @@ impl<T: Real> Quat<T> {
     #[inline]
     pub fn to_rotation_matrix_unit(self) -> RotationMatrix<T> {
         // x * 2 is exact, the same bits as x + x.
-        self.rotation_matrix_scaled(T::TWO)
+        self.rotation_matrix_scaled::<true>(T::TWO)
     }
 
     /// The unit quaternion of a rotation matrix; see [`RotationMatrix::to_quat`].
@@ -530,6 +542,7 @@ impl<T: Real> From<RotationMatrix<T>> for Quat<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_rng::Lcg;
 
     #[test]
     fn hamilton_units() {
@@ -605,5 +618,120 @@ mod tests {
         assert!((a.angle_to(-b) - 1e-9).abs() < 1e-16);
         let c = Quat::from_rotation_x(0.3 + core::f64::consts::PI);
         assert!((a.angle_to(c) - core::f64::consts::PI).abs() < 1e-15);
+    }
+
+    /// The error of the unit path's diagonal against its exact value `1 - 2(b^2 + c^2)` at
+    /// the given (rounded) quaternion, in units of `EPSILON` ("ulps of 1"): for `f32` input
+    /// the reference is computed in `f64` (the squares are exact there and the sum is off by
+    /// at most 2^-52 of 2, far below an `f32` ulp); for `f64` in double-double, with the squares
+    /// split exactly by `mul_add`.
+    fn diagonal_errors_f32(q: Quat<f32>) -> [f64; 3] {
+        let m = q.to_rotation_matrix_unit();
+        let [x, y, z] = [q.x, q.y, q.z].map(f64::from);
+        let exact = [
+            1.0 - 2.0 * (y * y + z * z),
+            1.0 - 2.0 * (x * x + z * z),
+            1.0 - 2.0 * (x * x + y * y),
+        ];
+        core::array::from_fn(|i| {
+            (f64::from(m.get(i, i)) - exact[i]).abs() / f64::from(f32::EPSILON)
+        })
+    }
+
+    fn diagonal_errors_f64(q: Quat<f64>) -> [f64; 3] {
+        // Double-double: (hi, lo) with hi + lo the value.
+        fn two_sum(a: f64, b: f64) -> (f64, f64) {
+            let s = a + b;
+            let bb = s - a;
+            (s, (a - (s - bb)) + (b - bb))
+        }
+        fn add(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+            let (s, e) = two_sum(a.0, b.0);
+            two_sum(s, e + a.1 + b.1)
+        }
+        fn square(a: f64) -> (f64, f64) {
+            let p = a * a;
+            (p, Real::mul_add(a, a, -p))
+        }
+        let m = q.to_rotation_matrix_unit();
+        let (x, y, z) = (square(q.x), square(q.y), square(q.z));
+        let pairs = [add(y, z), add(x, z), add(x, y)];
+        core::array::from_fn(|i| {
+            let (sh, sl) = pairs[i];
+            // exact = 1 - 2 (sh + sl); the error (m - (1 - 2 sh)) + 2 sl.
+            let (eh, el) = two_sum(m.get(i, i) - 1.0, 2.0 * sh);
+            (eh + (el + 2.0 * sl)).abs() / f64::EPSILON
+        })
+    }
+
+    /// Calls `f(kind, q)` for `n` unit quaternions of each kind, about random axes: `kind` 0
+    /// has the rotation angle `pi - d` (near a half turn), 1 the angle `d` (near the identity),
+    /// 2 a uniform angle in [0, pi); `d` is log-uniform in [1e-8, 1e-1].
+    fn for_each_quat(seed: u64, n: usize, mut f: impl FnMut(usize, Quat<f64>)) {
+        let mut g = Lcg(seed);
+        for _ in 0..n {
+            let mut d = 1.0 + 9.0 * g.unit();
+            for _ in 0..2 + (g.unit() * 7.0) as usize {
+                d *= 0.1;
+            }
+            let (a, b, c) = (g.signed(), g.signed(), g.signed());
+            let r = Real::sqrt(a * a + b * b + c * c);
+            let pi = core::f64::consts::PI;
+            for (kind, angle) in [(0, pi - d), (1, d), (2, pi * g.unit())] {
+                let (s, c2) = Real::sin_cos(angle / 2.0);
+                f(
+                    kind,
+                    Quat::new(s * a / r, s * b / r, s * c / r, c2).normalize(),
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn rotation_matrix_diagonal_accuracy() {
+        // Measured worst cases, 20000 of each kind (f32, f64): near a half turn 1.237, 1.241
+        // ulps of 1; near the identity 0.251, 0.253 (one rounding of the result, which is in
+        // [0.5, 1), plus the products' roundings; a formula that rounds `1 - yy` before
+        // subtracting `zz` reaches 0.5 here); uniform angles 1.228, 1.212. `worst[kind]` is
+        // `[f32, f64]`.
+        let mut worst = [[0.0f64; 2]; 3];
+        for_each_quat(0x9e37_79b9_7f4a_7c15, 20000, |kind, q| {
+            let w = &mut worst[kind];
+            w[0] = diagonal_errors_f32(q.cast::<f32>())
+                .into_iter()
+                .fold(w[0], f64::max);
+            w[1] = diagonal_errors_f64(q).into_iter().fold(w[1], f64::max);
+        });
+        let [wh, ws, wa] = worst;
+        assert!(wh[0] <= 1.3 && wh[1] <= 1.3, "near a half turn {wh:?}");
+        assert!(ws[0] <= 0.26 && ws[1] <= 0.26, "near the identity {ws:?}");
+        assert!(wa[0] <= 1.3 && wa[1] <= 1.3, "uniform {wa:?}");
+    }
+
+    #[test]
+    fn unit_path_is_the_general_formula_at_s_two() {
+        // `xs * y` and `x * ys` are the same value when `s = 2`: the unit path equals the
+        // kernel with the general pairing, bit for bit.
+        for_each_quat(7, 2000, |_, q| {
+            for q in [q, q * 0.75, q * 1e-160, q * 1e150] {
+                let bits = |m: RotationMatrix<f64>| {
+                    m.as_mat3().to_rows_array().map(|r| r.map(f64::to_bits))
+                };
+                assert_eq!(
+                    bits(q.to_rotation_matrix_unit()),
+                    bits(q.rotation_matrix_scaled::<false>(2.0)),
+                    "{q:?}"
+                );
+                let q32 = q.cast::<f32>();
+                let bits = |m: RotationMatrix<f32>| {
+                    m.as_mat3().to_rows_array().map(|r| r.map(f32::to_bits))
+                };
+                assert_eq!(
+                    bits(q32.to_rotation_matrix_unit()),
+                    bits(q32.rotation_matrix_scaled::<false>(2.0)),
+                    "{q32:?}"
+                );
+            }
+        });
     }
 }
