@@ -301,11 +301,15 @@ impl<T: Real> EulerAngles<T> {
             Frame::Extrinsic => ((a2.index(), a1.index(), a0.index()), (t2, t1, t0)),
         };
         let half = T::HALF;
-        let (sa, ca) = (ta * half).sin_cos();
+        // Only the order of evaluation is chosen here (the same operations, the same values):
+        // the products of the first two pairs are written before the third `sin_cos`. In `f64`
+        // each `sin_cos` is a library call that clobbers every vector register, and with this
+        // order LLVM spills and reloads around the calls in fewer instructions.
         let (sb, cb) = (tb * half).sin_cos();
+        let (sa, ca) = (ta * half).sin_cos();
+        let (sacb, casb, cacb, sasb) = (sa * cb, ca * sb, ca * cb, sa * sb);
         let (sc, cc) = (tc * half).sin_cos();
         let positive = (j + 3 - i) % 3 == 1;
-        let (sacb, casb, cacb, sasb) = (sa * cb, ca * sb, ca * cb, sa * sb);
         let mut v = [T::ZERO; 3];
         let w;
         if i == k_given {
