@@ -262,9 +262,15 @@ impl<T: Real> Mat3<T> {
         // the adjugate, so it leaves a non-finite element in the inverse. Only then is the
         // cause looked for.
         // The hook runs the kernel and, only when its test refuses, `inverse_slow`.
-        let [a, b, c] = self.cols;
-        let inv = T::mat3_inverse([a.to_array(), b.to_array(), c.to_array()])?;
+        let inv = T::mat3_inverse(self.to_col_arrays())?;
         Ok(Self::from_col_arrays(inv))
+    }
+
+    /// The columns as arrays, the form the kernels take.
+    #[inline(always)]
+    fn to_col_arrays(self) -> [[T; 3]; 3] {
+        let [a, b, c] = self.cols;
+        [a.to_array(), b.to_array(), c.to_array()]
     }
 
     /// A matrix from its columns as arrays.
@@ -332,12 +338,7 @@ impl<T: Real> Mul for Mat3<T> {
     /// SSE2 kernel for `f32` performs the same operations).
     #[inline]
     fn mul(self, o: Self) -> Self {
-        let [a, b, c] = self.cols;
-        let [d, e, f] = o.cols;
-        Self::from_col_arrays(T::mat3_mul(
-            [a.to_array(), b.to_array(), c.to_array()],
-            [d.to_array(), e.to_array(), f.to_array()],
-        ))
+        Self::from_col_arrays(T::mat3_mul(self.to_col_arrays(), o.to_col_arrays()))
     }
 }
 
