@@ -170,6 +170,8 @@ mod spline;
 mod squad;
 mod swing_twist;
 #[cfg(test)]
+mod test_dd;
+#[cfg(test)]
 mod test_rng;
 #[cfg(feature = "alloc")]
 mod track;

@@ -639,20 +639,8 @@ mod tests {
     }
 
     fn diagonal_errors_f64(q: Quat<f64>) -> [f64; 3] {
-        // Double-double: (hi, lo) with hi + lo the value.
-        fn two_sum(a: f64, b: f64) -> (f64, f64) {
-            let s = a + b;
-            let bb = s - a;
-            (s, (a - (s - bb)) + (b - bb))
-        }
-        fn add(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
-            let (s, e) = two_sum(a.0, b.0);
-            two_sum(s, e + a.1 + b.1)
-        }
-        fn square(a: f64) -> (f64, f64) {
-            let p = a * a;
-            (p, Real::mul_add(a, a, -p))
-        }
+        use crate::test_dd::{add, mul, two_sum};
+        let square = |a: f64| mul((a, 0.0), (a, 0.0));
         let m = q.to_rotation_matrix_unit();
         let (x, y, z) = (square(q.x), square(q.y), square(q.z));
         let pairs = [add(y, z), add(x, z), add(x, y)];

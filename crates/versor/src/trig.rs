@@ -1337,42 +1337,7 @@ mod tests {
     use super::*;
     use std::{println, vec::Vec};
 
-    // Double-double reference arithmetic (Knuth's two-sum, the FMA two-product; the same
-    // algorithms as `versor-bench/src/dd.rs`), enough for references good to about 1e-30.
-    type Dd = (f64, f64);
-
-    fn two_sum(a: f64, b: f64) -> Dd {
-        let s = a + b;
-        let bb = s - a;
-        (s, (a - (s - bb)) + (b - bb))
-    }
-    fn quick(a: f64, b: f64) -> Dd {
-        let s = a + b;
-        (s, b - (s - a))
-    }
-    fn add(a: Dd, b: Dd) -> Dd {
-        let (s, e) = two_sum(a.0, b.0);
-        let (t, f) = two_sum(a.1, b.1);
-        let (s, e) = quick(s, e + t);
-        quick(s, e + f)
-    }
-    fn neg(a: Dd) -> Dd {
-        (-a.0, -a.1)
-    }
-    fn mul(a: Dd, b: Dd) -> Dd {
-        let p = a.0 * b.0;
-        let e = a.0.mul_add(b.0, -p);
-        quick(p, e + (a.0 * b.1 + a.1 * b.0))
-    }
-    fn div(a: Dd, b: Dd) -> Dd {
-        let q1 = a.0 / b.0;
-        let r = add(a, neg(mul(b, (q1, 0.0))));
-        let q2 = r.0 / b.0;
-        let r = add(r, neg(mul(b, (q2, 0.0))));
-        let q3 = r.0 / b.0;
-        let (q1, q2) = quick(q1, q2);
-        add((q1, q2), (q3, 0.0))
-    }
+    use crate::test_dd::{add, div, mul, neg, quick, two_sum, Dd};
 
     /// `atan(k / 8)` for k = 0..8 as hi + lo (from `trig_coefficients.py`, mpmath).
     const ATAN_EIGHTHS: [Dd; 9] = [
