@@ -200,7 +200,7 @@ fn rotate_each<T: Real>(rotations: &[Quat<T>], points: &mut [Vec3<T>]) {
 #[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
 fn compose_quats<T: Real>(a: &[Quat<T>], b: &[Quat<T>], out: &mut [Quat<T>]) {
     for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
-        *o = Quat::from_array(crate::real::scalar_quat_mul(a.to_array(), b.to_array()));
+        *o = Quat::from_array(crate::scalar::scalar_quat_mul(a.to_array(), b.to_array()));
     }
 }
 

@@ -128,100 +128,37 @@ extern crate alloc;
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("versor needs either the `std` feature (default) or the `libm` feature");
 
-pub mod coming_from;
-pub mod guide;
-
-mod affine;
-mod align;
-mod axis_angle;
 mod batch;
-#[cfg(feature = "alloc")]
-mod bezier;
-#[cfg(feature = "alloc")]
-mod bspline;
-mod dual_quat;
-mod eigen;
-mod equilibrate;
+mod docs;
 mod error;
-mod euler;
-mod integrate;
-mod mat3;
-mod mat4;
-mod mean;
-mod motion;
-#[cfg(feature = "alloc")]
-mod numdiff;
-mod quat;
-#[cfg(feature = "rand")]
-mod random;
-mod real;
-mod rigid;
+mod estimation;
+mod interop;
+mod interpolation;
+mod kernels;
+mod lie;
+mod linear;
 mod rotation;
-mod rotvec;
-mod se3;
-mod shear;
-#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-mod simd;
-mod slerp;
-mod so3;
-#[cfg(feature = "alloc")]
-mod spline;
-#[cfg(feature = "alloc")]
-mod squad;
-mod swing_twist;
+mod scalar;
 #[cfg(test)]
-mod test_dd;
-#[cfg(test)]
-mod test_rng;
-#[cfg(feature = "alloc")]
-mod track;
-mod trig;
-mod vec3;
-mod vec4;
-#[cfg(feature = "approx")]
-mod with_approx;
-#[cfg(feature = "bytemuck")]
-mod with_bytemuck;
-#[cfg(feature = "glam")]
-mod with_glam;
-#[cfg(feature = "mint")]
-mod with_mint;
-#[cfg(feature = "nalgebra")]
-mod with_nalgebra;
-#[cfg(feature = "serde")]
-mod with_serde;
+mod testing;
+mod transform;
 
-pub use affine::{Affine3, Decomposition};
-pub use align::{Alignment, RigidAlignment};
-pub use axis_angle::AxisAngle;
+pub use docs::{coming_from, guide};
+
 #[cfg(feature = "rayon")]
 pub use batch::PAR_CHUNK;
-#[cfg(feature = "alloc")]
-pub use bezier::BezierSpline;
-#[cfg(feature = "alloc")]
-pub use bspline::CumulativeBSpline;
-pub use dual_quat::DualQuat;
 pub use error::Error;
-pub use euler::{Axis, EulerAngles, EulerConvention, Frame};
-pub use mat3::Mat3;
-pub use mat4::Mat4;
-pub use mean::{KarcherMean, KarcherOptions};
-pub use motion::Motion;
-pub use quat::Quat;
-pub use real::Real;
-pub use rigid::RigidTransform;
-pub use rotation::RotationMatrix;
-pub use rotvec::RotationVector;
-pub use se3::Twist;
-pub use shear::Shear;
+pub use estimation::{Alignment, KarcherMean, KarcherOptions, RigidAlignment};
+pub use interpolation::Motion;
 #[cfg(feature = "alloc")]
-pub use spline::RotationSpline;
-#[cfg(feature = "alloc")]
-pub use squad::Squad;
-#[cfg(feature = "alloc")]
-pub use track::KeyframeTrack;
-pub use vec3::Vec3;
-pub use vec4::Vec4;
+pub use interpolation::{BezierSpline, CumulativeBSpline, KeyframeTrack, RotationSpline, Squad};
+pub use lie::Twist;
+pub use linear::{Mat3, Mat4, Shear, Vec3, Vec4};
+pub use rotation::{
+    Axis, AxisAngle, EulerAngles, EulerConvention, Frame, Quat, RotationMatrix, RotationVector,
+};
+pub use scalar::Real;
+pub use transform::{Affine3, Decomposition, DualQuat, RigidTransform};
 
 /// The README's code blocks, compiled and run as doctests so the README cannot drift.
 #[cfg(doctest)]

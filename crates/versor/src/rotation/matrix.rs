@@ -2,7 +2,7 @@
 
 use core::ops::{Index, Mul};
 
-use crate::eigen::{quat_k_matrix, top_eigenvector4};
+use crate::linear::eigen::{quat_k_matrix, top_eigenvector4};
 use crate::{Error, Mat3, Quat, Real, Vec3};
 
 /// A 3x3 rotation matrix: orthonormal columns and determinant +1.
@@ -429,7 +429,7 @@ mod tests {
         }
     }
 
-    use crate::test_rng::uniform;
+    use crate::testing::rng::uniform;
 
     fn bits<T: Real>(q: Quat<T>) -> [u64; 4] {
         [q.x, q.y, q.z, q.w].map(|c| c.to_f64().to_bits())

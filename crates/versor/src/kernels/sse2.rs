@@ -33,7 +33,7 @@ use safe_arch::{
     unpack_low_m128d, zeroed_m128, zeroed_m128d,
 };
 
-use crate::equilibrate::det_guard;
+use crate::kernels::equilibrate::det_guard;
 
 /// The `shufps` immediate selecting lanes `[a[i0], a[i1], b[i2], b[i3]]` from `(a, b)`.
 const fn sel(i0: i32, i1: i32, i2: i32, i3: i32) -> i32 {
@@ -213,7 +213,7 @@ pub(crate) fn mat4_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Err
 #[cold]
 #[inline(never)]
 fn mat4_inverse_cold(a: m128, b: m128, c: m128, d: m128) -> Result<[[f32; 4]; 4], crate::Error> {
-    crate::mat4::inverse_slow([a.to_array(), b.to_array(), c.to_array(), d.to_array()])
+    crate::linear::mat4::inverse_slow([a.to_array(), b.to_array(), c.to_array(), d.to_array()])
 }
 
 /// The inverse `adj(M) / det(M)` of a 4x4 matrix given as columns, or `None` if the
@@ -355,7 +355,7 @@ pub(crate) fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Err
 #[inline(never)]
 fn mat3_inverse_cold(a: m128, b: m128, c: m128) -> Result<[[f32; 3]; 3], crate::Error> {
     let (a, b, c) = (a.to_array(), b.to_array(), c.to_array());
-    crate::mat3::inverse_slow([[a[0], a[1], a[2]], [b[0], b[1], b[2]], [c[0], c[1], c[2]]])
+    crate::linear::mat3::inverse_slow([[a[0], a[1], a[2]], [b[0], b[1], b[2]], [c[0], c[1], c[2]]])
 }
 
 /// The columns of a 3x3 `f32` matrix in lanes 0 to 2 of three registers, with whole 16-byte
@@ -384,7 +384,7 @@ fn load3(m: [[f32; 3]; 3]) -> [m128; 3] {
 /// with `s = 1 / det`, the finiteness test and the stores.
 ///
 /// The quick test, in two parts. Before the division, `det` must be usable
-/// ([`det_bits_usable_f32`](crate::equilibrate::det_bits_usable_f32), exactly
+/// ([`det_bits_usable_f32`](crate::kernels::equilibrate::det_bits_usable_f32), exactly
 /// `det_is_usable`, with integer instructions on its bits; this replaced the guard term
 /// `4 (det + s)` in the sum, which took two vector instructions). After it,
 /// `(k0 s + k1 s) + k2 s` must be finite in every lane (see [`all_finite_lanes`]): each of
@@ -411,7 +411,7 @@ fn mat3_inverse_regs(a: m128, b: m128, c: m128) -> Option<[[f32; 3]; 3]> {
     let k0 = shuf!(lo, shuf!(e2, hi, [1, 1, 0, 0]), [2, 3, 0, 2]);
     let k1 = shuf!(shuf!(hi, e2, [1, 1, 2, 2]), lo, [0, 2, 0, 1]);
     let k2 = shuf!(e2, e2, [0, 0, 0, 0]);
-    if !crate::equilibrate::det_bits_usable_f32(get_f32_from_m128_s(det)) {
+    if !crate::kernels::equilibrate::det_bits_usable_f32(get_f32_from_m128_s(det)) {
         return None;
     }
     let s = safe_arch::div_m128(set_splat_m128(1.0), det);
@@ -467,7 +467,7 @@ fn mat3_inverse_f64_cold(l: [m128d; 4], b_y: f64) -> Result<[[f64; 3]; 3], crate
         l[2].to_array(),
         l[3].to_array(),
     ];
-    crate::mat3::inverse_slow([[p[0], p[1], q[0]], [q[1], b_y, r[0]], [r[1], t[0], t[1]]])
+    crate::linear::mat3::inverse_slow([[p[0], p[1], q[0]], [q[1], b_y, r[0]], [r[1], t[0], t[1]]])
 }
 
 /// The 3x3 inverse of an `f64` matrix given as columns, or `None` if the quick test fails;
@@ -483,7 +483,7 @@ fn mat3_inverse_f64_cold(l: [m128d; 4], b_y: f64) -> Result<[[f64; 3]; 3], crate
 /// result's memory order, `[r0_x, r1_x]`, `[r2_x, r0_y]`, `[r1_y, r2_y]`, `[r0_z, r1_z]`,
 /// `[r2_z, r2_x]` (four shuffles), so that only the products with `s = 1 / det`, the
 /// finiteness test and the stores follow the division. The quick test as in the `f32`
-/// kernel: `det` usable ([`det_bits_usable_f64`](crate::equilibrate::det_bits_usable_f64),
+/// kernel: `det` usable ([`det_bits_usable_f64`](crate::kernels::equilibrate::det_bits_usable_f64),
 /// on the bits, before the division), then the lanewise sum of the five products finite in
 /// both lanes (each element is in one).
 #[inline(always)]
@@ -506,7 +506,7 @@ pub(crate) fn mat3_inverse_f64_quick(m: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> 
         add_m128d_s(mul_s(l0, unpack_high_m128d(n0, n0)), mul_s(l1, y0)),
         mul_s(l2, n0),
     );
-    if !crate::equilibrate::det_bits_usable_f64(get_f64_from_m128d_s(det)) {
+    if !crate::kernels::equilibrate::det_bits_usable_f64(get_f64_from_m128d_s(det)) {
         return None;
     }
     let det = unpack_low_m128d(det, det);
@@ -675,7 +675,7 @@ mod tests {
     //! and at edge inputs (zeros of both signs, singular, tiny, huge, infinite and NaN
     //! elements).
 
-    use crate::mat4::scalar as s;
+    use crate::linear::mat4::scalar as s;
 
     /// A small deterministic generator (xorshift64*), so the tests need no dependency.
     struct Rng(u64);
@@ -852,7 +852,7 @@ mod tests {
         let mut r = Rng(0x9E37_79B9_7F4A_7C15);
         for _ in 0..N {
             let (q, p) = (r.vec(), r.vec());
-            let (v, w) = (super::quat_mul(q, p), crate::real::scalar_quat_mul(q, p));
+            let (v, w) = (super::quat_mul(q, p), crate::scalar::scalar_quat_mul(q, p));
             assert!(same4(v, w), "{q:?} * {p:?}: {v:?} != {w:?}");
         }
     }
@@ -878,7 +878,7 @@ mod tests {
         let m3 = |m4: [[f32; 4]; 4]| [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
         for _ in 0..N {
             let (a, b) = (m3(r.mat()), m3(r.mat()));
-            let (v, w) = (super::mat3_mul(a, b), crate::mat3::scalar_mul(a, b));
+            let (v, w) = (super::mat3_mul(a, b), crate::linear::mat3::scalar_mul(a, b));
             let ok = v
                 .iter()
                 .flatten()
@@ -926,7 +926,7 @@ mod tests {
             let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
             // Against the exact test: false alarms allowed (and rare), false acceptances not;
             // when both accept, bit for bit the scalar kernel's result.
-            let exact = crate::mat3::scalar_inverse_exact(m);
+            let exact = crate::linear::mat3::scalar_inverse_exact(m);
             tally.add(&m, super::mat3_inverse_f64_quick(m), exact);
         }
         tally.check(N, 2, 20, 50);
@@ -941,8 +941,11 @@ mod tests {
             let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
             // Against the exact test: false alarms of the quick tests allowed (and rare),
             // false acceptances not; the scalar kernel's quick test alike.
-            let exact = crate::mat3::scalar_inverse_exact(m);
-            for quick in [super::mat3_inverse_quick(m), crate::mat3::scalar_inverse(m)] {
+            let exact = crate::linear::mat3::scalar_inverse_exact(m);
+            for quick in [
+                super::mat3_inverse_quick(m),
+                crate::linear::mat3::scalar_inverse(m),
+            ] {
                 tally.add(&m, quick, exact);
             }
         }

@@ -4,7 +4,7 @@
 
 use alloc::vec::Vec;
 
-use crate::numdiff::{eval_segments, motion_segments};
+use crate::interpolation::numdiff::{eval_segments, motion_segments};
 use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector, Vec3};
 
 /// A C1 curve through every keyframe made of cubic spherical Bezier segments.

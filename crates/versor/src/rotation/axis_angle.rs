@@ -1,6 +1,7 @@
 //! [`AxisAngle`]: a unit axis and an angle in [0, pi].
 
-use crate::{trig, Error, Quat, Real, RotationMatrix, Vec3};
+use crate::kernels::trig;
+use crate::{Error, Quat, Real, RotationMatrix, Vec3};
 
 /// A rotation by `angle` radians about the unit vector `axis` (right-hand rule), kept in the
 /// canonical range `angle` in [0, pi].

@@ -3,7 +3,8 @@
 use core::fmt;
 use core::str::FromStr;
 
-use crate::{trig, Error, Quat, Real, RotationMatrix};
+use crate::kernels::trig;
+use crate::{Error, Quat, Real, RotationMatrix};
 
 /// How close (in machine epsilons, radians) the middle angle must come to a lock value for
 /// [`Quat::to_euler`] to treat the rotation as locked. Four ulps is the rounding level of a
@@ -803,7 +804,7 @@ mod tests {
     use super::*;
     use std::vec::Vec;
 
-    use crate::test_rng::Lcg;
+    use crate::testing::rng::Lcg;
 
     #[test]
     fn round_trip_every_convention() {

@@ -1,6 +1,7 @@
 //! Spherical linear interpolation of quaternions ([`Quat::slerp`]) and its relatives.
 
-use crate::{trig, Error, Quat, Real};
+use crate::kernels::trig;
+use crate::{Error, Quat, Real};
 
 impl<T: Real> Quat<T> {
     /// Spherical linear interpolation along the shortest arc: the rotation a fraction `t` of the
@@ -506,7 +507,7 @@ mod tests {
         assert!(worst32 <= 0.3, "f32 {worst32} eps");
     }
 
-    use crate::test_rng::uniform;
+    use crate::testing::rng::uniform;
 
     /// The f32 slerp (the fast path of `slerp`, and the kernels it replaced, for comparison)
     /// against the f64 library formula of the same f32 inputs (about 1e-16 from exact, far

@@ -2,7 +2,7 @@
 //! geodesic (Karcher) mean ([`Quat::karcher_mean`]) with its convergence report
 //! ([`KarcherMean`]).
 
-use crate::eigen::top_eigenvector4;
+use crate::linear::eigen::top_eigenvector4;
 use crate::{Error, Quat, Real, Vec3};
 
 /// Checks optional weights against `n` items and returns the largest weight (1 without

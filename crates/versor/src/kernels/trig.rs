@@ -1337,7 +1337,7 @@ mod tests {
     use super::*;
     use std::{println, vec::Vec};
 
-    use crate::test_dd::{add, div, mul, neg, quick, two_sum, Dd};
+    use crate::testing::dd::{add, div, mul, neg, quick, two_sum, Dd};
 
     /// `atan(k / 8)` for k = 0..8 as hi + lo (from `trig_coefficients.py`, mpmath).
     const ATAN_EIGHTHS: [Dd; 9] = [
@@ -1419,7 +1419,7 @@ mod tests {
         (diff.0 + diff.1).abs() / ulp
     }
 
-    use crate::test_rng::Lcg;
+    use crate::testing::rng::Lcg;
 
     /// Samples per test: `VERSOR_TRIG_SAMPLES` or 200 000 (the measurements quoted in the doc
     /// comments used 20 million, in release mode).

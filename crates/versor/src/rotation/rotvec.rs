@@ -1,6 +1,7 @@
 //! [`RotationVector`]: the exponential map, `r = theta * axis`.
 
-use crate::{trig, Mat3, Quat, Real, RotationMatrix, Vec3};
+use crate::kernels::trig;
+use crate::{Mat3, Quat, Real, RotationMatrix, Vec3};
 
 /// A rotation vector (exponential coordinates, angular displacement vector): the rotation by
 /// `theta = |r|` radians about the axis `r / |r|`.
@@ -382,7 +383,7 @@ mod tests {
         ))));
     }
 
-    use crate::test_rng::Lcg;
+    use crate::testing::rng::Lcg;
 
     #[test]
     fn kernels_match_the_library_formulas() {

@@ -27,7 +27,7 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, S
 /// the `f32` kernels move whole columns (see `Mat4::cols_ref`).
 pub(crate) mod sealed {
     use super::Real;
-    use crate::mat4::scalar as mat4;
+    use crate::linear::mat4::scalar as mat4;
 
     /// A 4x4 matrix as its four columns.
     pub type Cols4<T> = [[T; 4]; 4];
@@ -83,7 +83,7 @@ pub(crate) mod sealed {
         {
             match mat4::inverse(m) {
                 Some(inv) => Ok(inv),
-                None => crate::mat4::inverse_slow(m),
+                None => crate::linear::mat4::inverse_slow(m),
             }
         }
         /// Matrix product (`Mat3 * Mat3`), the matrices as columns.
@@ -92,7 +92,7 @@ pub(crate) mod sealed {
         where
             Self: Real,
         {
-            crate::mat3::scalar_mul(a, b)
+            crate::linear::mat3::scalar_mul(a, b)
         }
         /// The 3x3 inverse (`Mat3::inverse`): the kernel, and where its quick test refuses,
         /// the slow path `mat3::inverse_slow` (its errors, or the equilibrated inverse).
@@ -101,9 +101,9 @@ pub(crate) mod sealed {
         where
             Self: Real,
         {
-            match crate::mat3::scalar_inverse(m) {
+            match crate::linear::mat3::scalar_inverse(m) {
                 Some(inv) => Ok(inv),
-                None => crate::mat3::inverse_slow(m),
+                None => crate::linear::mat3::inverse_slow(m),
             }
         }
     }
@@ -113,42 +113,42 @@ pub(crate) mod sealed {
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn quat_mul(q: [f32; 4], p: [f32; 4]) -> [f32; 4] {
-            crate::simd::quat_mul(q, p)
+            crate::kernels::sse2::quat_mul(q, p)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat4_transpose(m: &Cols4<f32>, out: &mut Cols4<f32>) {
-            crate::simd::mat4_transpose(m, out)
+            crate::kernels::sse2::mat4_transpose(m, out)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat4_mul_vec4(m: Cols4<f32>, v: [f32; 4]) -> [f32; 4] {
-            crate::simd::mat4_mul_vec4(m, v)
+            crate::kernels::sse2::mat4_mul_vec4(m, v)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat4_mul(a: &Cols4<f32>, b: &Cols4<f32>, out: &mut Cols4<f32>) {
-            crate::simd::mat4_mul(a, b, out)
+            crate::kernels::sse2::mat4_mul(a, b, out)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat4_determinant(m: Cols4<f32>) -> f32 {
-            crate::simd::mat4_determinant(m)
+            crate::kernels::sse2::mat4_determinant(m)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat4_inverse(m: Cols4<f32>) -> Result<Cols4<f32>, crate::Error> {
-            crate::simd::mat4_inverse(m)
+            crate::kernels::sse2::mat4_inverse(m)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat3_mul(a: [[f32; 3]; 3], b: [[f32; 3]; 3]) -> [[f32; 3]; 3] {
-            crate::simd::mat3_mul(a, b)
+            crate::kernels::sse2::mat3_mul(a, b)
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
-            crate::simd::mat3_inverse(m)
+            crate::kernels::sse2::mat3_inverse(m)
         }
     }
 
@@ -160,15 +160,15 @@ pub(crate) mod sealed {
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat4_inverse(m: Cols4<f64>) -> Result<Cols4<f64>, crate::Error> {
-            match crate::simd::mat4_inverse_f64(m) {
+            match crate::kernels::sse2::mat4_inverse_f64(m) {
                 Some(inv) => Ok(inv),
-                None => crate::mat4::inverse_slow(m),
+                None => crate::linear::mat4::inverse_slow(m),
             }
         }
         #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
         #[inline(always)]
         fn mat3_inverse(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
-            crate::simd::mat3_inverse_f64(m)
+            crate::kernels::sse2::mat3_inverse_f64(m)
         }
     }
 }

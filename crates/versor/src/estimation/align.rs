@@ -1,8 +1,8 @@
 //! Aligning vector sets: Wahba's problem ([`Quat::align_vectors`], Davenport's q-method) and its
 //! rigid variant with a translation ([`RigidTransform::align_points`], Kabsch).
 
-use crate::eigen::{quat_k_matrix, sym_eigen4};
-use crate::mean::{check_weights, weight};
+use crate::estimation::mean::{check_weights, weight};
+use crate::linear::eigen::{quat_k_matrix, sym_eigen4};
 use crate::{Error, Mat3, Quat, Real, RigidTransform, Vec3};
 
 /// The result of [`Quat::align_vectors`].

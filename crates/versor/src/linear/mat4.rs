@@ -2,7 +2,7 @@
 
 use core::ops::{Index, Mul};
 
-use crate::real::sealed::Cols4;
+use crate::scalar::sealed::Cols4;
 use crate::{Error, Mat3, Real, Shear, Vec3, Vec4};
 
 /// A 4x4 homogeneous matrix, stored column-major and applied to column vectors: `v' = M v`.
@@ -459,7 +459,7 @@ pub(crate) mod scalar {
 
     /// The inverse `adj(M) / det(M)` as columns, or `None` if an element of it is not finite
     /// or the determinant is not usable
-    /// ([`det_is_usable`](crate::equilibrate::det_is_usable)).
+    /// ([`det_is_usable`](crate::kernels::equilibrate::det_is_usable)).
     #[inline(always)]
     pub(crate) fn inverse<T: Real>(m: Cols4<T>) -> Option<Cols4<T>> {
         let [a, b, c, d] = m;
@@ -505,16 +505,17 @@ pub(crate) mod scalar {
         let [u, v, w, x] = inv;
         let finite =
             |c: [T; 4]| c[0].is_finite() & c[1].is_finite() & c[2].is_finite() & c[3].is_finite();
-        (crate::equilibrate::det_is_usable(det) && (finite(u) & finite(v) & finite(w) & finite(x)))
-            .then_some(inv)
+        (crate::kernels::equilibrate::det_is_usable(det)
+            && (finite(u) & finite(v) & finite(w) & finite(x)))
+        .then_some(inv)
     }
 }
 
 /// [`Mat4::inverse`] when the direct kernel's quick test refused, off the fast path: see
-/// [`slow_inverse`](crate::equilibrate::slow_inverse) (with this size's exact kernel).
+/// [`slow_inverse`](crate::kernels::equilibrate::slow_inverse) (with this size's exact kernel).
 #[inline]
 pub(crate) fn inverse_slow<T: Real>(cols: Cols4<T>) -> Result<Cols4<T>, Error> {
-    crate::equilibrate::slow_inverse(cols, scalar::inverse, scalar::inverse::<f64>)
+    crate::kernels::equilibrate::slow_inverse(cols, scalar::inverse, scalar::inverse::<f64>)
 }
 
 #[cfg(test)]

@@ -413,10 +413,14 @@ pub(crate) fn scalar_mul<T: Real>(a: [[T; 3]; 3], b: [[T; 3]; 3]) -> [[T; 3]; 3]
 }
 
 /// [`Mat3::inverse`] when the direct kernel's quick test refused, off the fast path: see
-/// [`slow_inverse`](crate::equilibrate::slow_inverse) (with this size's exact kernel).
+/// [`slow_inverse`](crate::kernels::equilibrate::slow_inverse) (with this size's exact kernel).
 #[inline]
 pub(crate) fn inverse_slow<T: Real>(cols: [[T; 3]; 3]) -> Result<[[T; 3]; 3], Error> {
-    crate::equilibrate::slow_inverse(cols, scalar_inverse_exact, scalar_inverse_exact::<f64>)
+    crate::kernels::equilibrate::slow_inverse(
+        cols,
+        scalar_inverse_exact,
+        scalar_inverse_exact::<f64>,
+    )
 }
 
 /// The 3x3 inverse of a matrix given as columns: the hook's default kernel, used for `f64` and
@@ -426,7 +430,7 @@ pub(crate) fn inverse_slow<T: Real>(cols: [[T; 3]; 3]) -> Result<[[T; 3]; 3], Er
 /// `det = a . r0` (summed left to right), `s = 1 / det`, and element `(i, j)` of the result
 /// `r_i[j] * s`. `Some` only when the quick test finds every element finite and `det` usable
 /// (not zero, subnormal, or so large that `1 / det` is: see
-/// [`det_guard`](crate::equilibrate::det_guard)); `None` otherwise, also when
+/// [`det_guard`](crate::kernels::equilibrate::det_guard)); `None` otherwise, also when
 /// the quick test fails on finite elements (its sum overflowing), which
 /// [`scalar_inverse_exact`] then settles off the fast path.
 #[inline(always)]
@@ -437,7 +441,7 @@ pub(crate) fn scalar_inverse<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
     // as the elements lie in memory, four (f32) or two (f64) to a register. The determinant's
     // guard term joins the sum, so one test also refuses an unusable determinant.
     let (p0, p1, p2, p3) = (u[0] + v[1], u[1] + v[2], u[2] + w[0], v[0] + w[1]);
-    let guard = crate::equilibrate::det_guard(det, s);
+    let guard = crate::kernels::equilibrate::det_guard(det, s);
     (((((p0 + p2) + (p1 + p3)) + w[2]) + guard).is_finite()).then_some([u, v, w])
 }
 
@@ -446,7 +450,7 @@ pub(crate) fn scalar_inverse<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
 #[inline]
 pub(crate) fn scalar_inverse_exact<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
     let (det, _, inv) = adjugate_over_det(m);
-    (crate::equilibrate::det_is_usable(det) && inv.iter().flatten().all(|x| x.is_finite()))
+    (crate::kernels::equilibrate::det_is_usable(det) && inv.iter().flatten().all(|x| x.is_finite()))
         .then_some(inv)
 }
 
@@ -485,7 +489,7 @@ mod tests {
     #[test]
     fn product_is_mul_vec3_per_column_in_order() {
         fn check<T: Real>(e: T) {
-            let mut g = crate::test_rng::uniform(0x243F_6A88_85A3_08D3);
+            let mut g = crate::testing::rng::uniform(0x243F_6A88_85A3_08D3);
             let mut v = || {
                 let s = T::from_f64(2f64.powi((g() * 40.0) as i32));
                 Vec3::new(T::from_f64(g()), T::from_f64(g()), T::from_f64(g())) * s

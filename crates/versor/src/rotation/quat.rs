@@ -542,7 +542,7 @@ impl<T: Real> From<RotationMatrix<T>> for Quat<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_rng::Lcg;
+    use crate::testing::rng::Lcg;
 
     #[test]
     fn hamilton_units() {
@@ -639,7 +639,7 @@ mod tests {
     }
 
     fn diagonal_errors_f64(q: Quat<f64>) -> [f64; 3] {
-        use crate::test_dd::{add, mul, two_sum};
+        use crate::testing::dd::{add, mul, two_sum};
         let square = |a: f64| mul((a, 0.0), (a, 0.0));
         let m = q.to_rotation_matrix_unit();
         let (x, y, z) = (square(q.x), square(q.y), square(q.z));

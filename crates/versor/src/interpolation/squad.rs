@@ -2,7 +2,7 @@
 
 use alloc::vec::Vec;
 
-use crate::numdiff::{eval_segments, motion_segments};
+use crate::interpolation::numdiff::{eval_segments, motion_segments};
 use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector};
 
 /// Spherical quadrangle interpolation (Shoemake 1987, "Animating rotation with quaternion

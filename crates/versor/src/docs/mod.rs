@@ -1,0 +1,5 @@
+//! The top layer, documentation: the guide through the lecture and the name tables for users
+//! of other libraries. Doc modules only, with running examples.
+
+pub mod coming_from;
+pub mod guide;
