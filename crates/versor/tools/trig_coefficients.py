@@ -1,15 +1,22 @@
 #!/usr/bin/env python3
-"""Coefficients and constants of `trig.rs` (versor's polynomial atan2 and sin kernels).
+"""Generates `crates/versor/src/kernels/trig/coefficients.rs`: the coefficients and constants
+of versor's polynomial atan2 and sin kernels (`kernels/trig/mod.rs`).
 
-Run: `python3 crates/versor/src/trig_coefficients.py` (written with Python 3.11 and mpmath
-1.3.0, its only dependency). It prints the Rust constants pasted into `trig.rs` and the
-error of each polynomial (coefficients rounded to `f64`, evaluated exactly) on a dense grid.
+Run from anywhere (Python 3.11, mpmath 1.3.0 as pinned in `requirements.txt` beside this
+file, its only dependency):
+
+    python3 crates/versor/tools/trig_coefficients.py          # rewrites coefficients.rs
+    python3 crates/versor/tools/trig_coefficients.py --check  # exits 1 if it differs
+
+The file holds each table with the error of its polynomial (coefficients rounded to `f64`,
+evaluated exactly) on a dense grid. CI runs `--check`, so the committed table is always the
+one this script computes.
 
 Method. The kernels have the forms (Muller, "Elementary Functions: Algorithms and
 Implementation", 3rd ed. 2016, ch. 3 and 11; the same splits as Cody & Waite, "Software Manual
 for the Elementary Functions", 1980):
 
-    atan(u) = u + u z Q(z),         z = u^2, |u| <= U_MAX (after the reduction in trig.rs)
+    atan(u) = u + u z Q(z),         z = u^2, |u| <= U_MAX (after the reduction in kernels/trig)
     sin(x)  = x + x z Q(z),         z = x^2, |x| <= pi/4 (f64) or pi/2 (f32 results)
     cos(y)  = 1 - z/2 + z^2 Q(z),   z = y^2, |y| <= pi/4 (f64 sin above pi/4: cos(pi/2 - x))
 
@@ -29,12 +36,15 @@ The f32 slerp's half angle uses a rational `atan(r) = r P(r^2) / Q(r^2)` on all 
 Koerner, IEEE Trans. Automatic Control 8, 1963, with Lawson's reweighting; Muller ch. 3 on
 rational approximation).
 """
+import sys
+from pathlib import Path
+
 import mpmath
 from mpmath import mp, mpf
 
 mp.dps = 60
 
-# atan reduction (see trig.rs): r = min/max of |y|, |x| in [0, 1] is reduced by
+# atan reduction (see kernels/trig/mod.rs): r = min/max of |y|, |x| in [0, 1] is reduced by
 # atan(r) = atan(c) + atan((r - c) / (1 + r c)) with c = C[i] in [T[i-1], T[i]]. The breakpoints
 # keep |atan(u)| small next to atan(c) where the two have opposite signs (so that the rounding
 # of u is not amplified by cancellation), and c a power of two (so that n - c d is exact).
@@ -135,37 +145,67 @@ def rational_atan(p, q, iters=60):
     return [[a, b] for a, b in zip(pc, qc)], worst
 
 
-def show(name, fitted, doc):
-    c64, worst = fitted
-    print(f"/// {doc}")
-    print(f"/// Relative error (exact arithmetic): {mpmath.nstr(worst, 3)}.")
-    print(f"const {name}: [f64; {len(c64)}] = [")
-    for c in c64:
-        print(f"    {c!r},")
-    print("];")
+def table(name, values, doc, worst=None, vis="pub(super)", tuples=False, one_line=False):
+    """A Rust `const` array of f64 (or pairs), with its doc comment lines."""
+    lines = [f"/// {line}" if line else "///" for line in doc]
+    if worst is not None:
+        lines.append(f"/// Relative error in exact arithmetic: {mpmath.nstr(worst, 3)}.")
+    if tuples:
+        ty = f"[(f64, f64); {len(values)}]"
+        body = [f"    ({a!r}, {b!r})," for a, b in values]
+    elif isinstance(values[0], (tuple, list)):
+        ty = f"[[f64; 2]; {len(values)}]"
+        body = [f"    [{a!r}, {b!r}]," for a, b in values]
+    else:
+        ty = f"[f64; {len(values)}]"
+        body = [f"    {v!r}," for v in values]
+    if one_line:
+        items = ", ".join(line.strip().rstrip(",") for line in body)
+        return "\n".join(lines + [f"{vis} const {name}: {ty} = [{items}];", ""])
+    return "\n".join(lines + [f"{vis} const {name}: {ty} = ["] + body + ["];", ""])
 
 
 def hi_lo(v):
+    """`v` as `hi + lo`: `hi` the double nearest `v`, `lo` the double nearest the rest."""
     hi = float(v)
     return hi, float(v - mpf(hi))
 
 
-if __name__ == "__main__":
-    print(f"// mpmath {mpmath.__version__}; u_max = {mpmath.nstr(U_MAX, 6)}")
-    show("ATAN_F64", odd(mpmath.atan, U_MAX, 7), f"atan, |u| <= {mpmath.nstr(U_MAX, 6)}")
-    show("ATAN_F32", odd(mpmath.atan, U_MAX, 3), f"atan, |u| <= {mpmath.nstr(U_MAX, 6)}")
-    show("SIN_F64", odd(mpmath.sin, QUARTER, 6), "sin, |x| <= 0.7854")
-    show("COS_F64", cosine(QUARTER, 5), "cos, |y| <= 0.7854")
-    show("SIN_F32", odd(mpmath.sin, SIN_MAX, 4), "sin, |x| <= 1.5708")
-    # slerp's f32 half angle: the rational atan on [0, 1] without reduction (trig.rs,
-    # slerp_weights_for_f32).
-    pq, worst = rational_atan(4, 4)
-    print("/// [P_k, Q_k] of atan(r) = r P(r^2) / Q(r^2), 0 <= r <= 1.")
-    print(f"/// Relative error (exact arithmetic): {mpmath.nstr(worst, 3)}.")
-    print(f"const ATAN_PQ_F32: [[f64; 2]; {len(pq)}] = [")
-    for a, b in pq:
-        print(f"    [{a!r}, {b!r}],")
-    print("];")
+def generate():
+    """The text of `coefficients.rs`."""
+    umax = mpmath.nstr(U_MAX, 6)
+    out = [
+        "//! The coefficient tables and constants of the trig kernels, generated by",
+        "//! `crates/versor/tools/trig_coefficients.py` (mpmath): do not edit by hand; change the",
+        "//! script and rerun it (CI checks that this file is what the script writes).",
+        "",
+        "// The tables hold values such as pi/4 on purpose.",
+        "#![allow(clippy::approx_constant)]",
+        "",
+    ]
+    c, w = odd(mpmath.atan, U_MAX, 7)
+    out.append(table("ATAN_F64", c, [f"`Q` of `atan(u) = u + u z Q(z)` (`z = u^2`) for `|u| <= {umax}`."], w))
+    c, w = odd(mpmath.atan, U_MAX, 3)
+    out.append(table("ATAN_F32", c, [f"`Q` of `atan(u) = u + u z Q(z)` for `|u| <= {umax}`, for `f32` results."], w))
+    c, w = odd(mpmath.sin, QUARTER, 6)
+    out.append(table("SIN_F64", c, ["`Q` of `sin(x) = x + x z Q(z)` (`z = x^2`) for `|x| <= 0.7854`."], w))
+    c, w = cosine(QUARTER, 5)
+    out.append(table("COS_F64", c, ["`Q` of `cos(y) = 1 - z/2 + z^2 Q(z)` (`z = y^2`) for `|y| <= 0.7854`."], w))
+    c, w = odd(mpmath.sin, SIN_MAX, 4)
+    out.append(table("SIN_F32", c, ["`Q` of `sin(x) = x + x z Q(z)` for `|x| <= 1.5708`, for `f32` results."], w))
+    pq, w = rational_atan(4, 4)
+    out.append(table("ATAN_PQ_F32", pq, [
+        "`[P_k, Q_k]`, low degree first, of the rational `atan(r) = r P(r^2) / Q(r^2)` for",
+        "`0 <= r <= 1`, for `f32` results (slerp's half angle), degree 4 over degree 4. Every",
+        "coefficient is positive, so the evaluation on non-negative operands has no cancellation."], w))
+    out.append(table("T", [float(t) for t in T], [
+        "Reduction thresholds of `atan2` on `r = min / max` of `|y|, |x|`: interval `i` is",
+        "`[T[i-1], T[i]]` and uses `c = C[i]`. Where `atan(u) < 0` (the lower end of an interval)",
+        "it stays below 15% of the result, so the rounding of `u` is not amplified by",
+        "cancellation."], one_line=True))
+    out.append(table("C", [float(c) for c in C], [
+        "`c` of each reduction interval: `atan(r) = atan(c) + atan((r - c) / (1 + r c))`; a power",
+        "of two (or 0), so that `n - c d` is exact."], one_line=True))
     # K = base angle atan(C[i]), then pi/2 - it (|y| > |x|), then pi minus those (x < 0).
     base = [mpmath.atan(c) for c in C]
     ks = []
@@ -174,15 +214,34 @@ if __name__ == "__main__":
             for b in base:
                 k = mp.pi / 2 - b if swap else b
                 ks.append(mp.pi - k if xneg else k)
-    print(f"const K_HI: [f64; {len(ks)}] = [")
-    for k in ks:
-        print(f"    {hi_lo(k)[0]!r},")
-    print("];")
-    print(f"const K_LO: [f64; {len(ks)}] = [")
-    for k in ks:
-        print(f"    {hi_lo(k)[1]!r},")
-    print("];")
-    print("// pi/2 as hi + lo:", hi_lo(mp.pi / 2))
-    print("// Reference constants for the tests (atan(k/8), k = 0..8, as hi + lo).")
-    for k in range(9):
-        print(f"    {hi_lo(mpmath.atan(mpf(k) / 8))!r},")
+    out.append(table("K_HI", [hi_lo(k)[0] for k in ks], [
+        "`hi` parts of the constant `K` added to `+-atan(u)`, index `i + 4 swap + 8 xneg` (interval",
+        "`i`, `|y| > |x|`, `x` negative): `atan(c_i)`, then `pi/2 - atan(c_i)`, then `pi` minus",
+        "those. Each `hi` is the double nearest `K`."]))
+    out.append(table("K_LO", [hi_lo(k)[1] for k in ks], [
+        "`lo` parts: the double nearest `K - hi`, so `hi + lo` is `K` to about 107 bits."]))
+    out.append("/// `pi/2 = PIO2_HI + PIO2_LO` to about 107 bits (Cody and Waite's reduction constant):")
+    out.append("/// `PIO2_HI` is `FRAC_PI_2`, this the double nearest the rest.")
+    out.append(f"pub(super) const PIO2_LO: f64 = {hi_lo(mp.pi / 2)[1]!r};")
+    out.append("")
+    out.append(table("ATAN_EIGHTHS", [hi_lo(mpmath.atan(mpf(k) / 8)) for k in range(9)], [
+        "`atan(k / 8)` for k = 0..8 as `hi + lo` pairs: the tests' double-double reference."],
+        vis="#[cfg(test)]\npub(super)", tuples=True))
+    out.append("/// `pi` as `hi + lo`, for the tests' double-double reference.")
+    out.append("#[cfg(test)]")
+    out.append(f"pub(super) const PI_DD: (f64, f64) = ({hi_lo(mp.pi)[0]!r}, {hi_lo(mp.pi)[1]!r});")
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":
+    target = Path(__file__).resolve().parent.parent / "src" / "kernels" / "trig" / "coefficients.rs"
+    text = generate()
+    if sys.argv[1:] == ["--check"]:
+        if target.read_text() != text:
+            sys.exit(f"{target} differs from what {Path(__file__).name} writes: rerun it")
+        print(f"{target.name} is what {Path(__file__).name} writes (mpmath {mpmath.__version__})")
+    elif sys.argv[1:]:
+        sys.exit("usage: trig_coefficients.py [--check]")
+    else:
+        target.write_text(text)
+        print(f"wrote {target}")
