@@ -133,7 +133,7 @@ impl Collector {
             "super" | "self" => self.module.clone(),
             _ => return,
         };
-        let mut rest = &segments[..];
+        let mut rest = segments;
         if first == "crate" {
             rest = &rest[1..];
         } else {
