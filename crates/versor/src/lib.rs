@@ -1,11 +1,40 @@
 //! # versor
 //!
-//! 3D transformations and orientation, for graphics, animation and robotics programmers and
-//! for people learning the subject: homogeneous transforms with shears, every rotation
-//! representation (quaternion, rotation matrix, 24 Euler conventions, rotation vector,
-//! axis-angle), conversions accurate to machine precision everywhere, also at gimbal lock and at
-//! half turns.
+//! 3D transformations and orientation, for graphics, animation and robotics programmers,
+//! scientists, and people learning the subject: homogeneous transforms with shears, every
+//! rotation representation (quaternion, rotation matrix, 24 Euler conventions, rotation
+//! vector, axis-angle, swing-twist), conversions accurate to machine precision everywhere,
+//! also at gimbal lock and at a half turn, interpolation with angular velocity, SO(3) and
+//! SE(3) tools, and estimation from data, in `f32` and `f64`.
 //!
+//! versor follows a lecture on 3D transforms (`shared/seed/000_2b33c407ec2c540f.txt` in the
+//! repository; "the lecture" in these docs): homogeneous 4x4 transforms, rotations, Euler
+//! angles `R = R_z R_y R_x` and gimbal lock, exponential maps and Rodrigues' formula,
+//! quaternions and interpolation.
+//!
+//! ```
+//! use versor::{EulerConvention, Quat, RotationVector, Vec3};
+//!
+//! // Yaw 90 degrees, then nothing else: the lecture's R = R_z R_y R_x.
+//! let q = Quat::from_euler(EulerConvention::INTRINSIC_ZYX, [90f64.to_radians(), 0.0, 0.0]);
+//! assert!((q * Vec3::X).max_abs_diff(Vec3::Y) < 1e-15); // x turns into y
+//!
+//! // The same rotation as a rotation vector (axis times angle) and back.
+//! let r = RotationVector::from_quat(q);
+//! assert!((r.angle() - core::f64::consts::FRAC_PI_2).abs() < 1e-15);
+//! assert!(r.to_quat().angle_to(q) < 1e-15);
+//! ```
+//!
+//! ## Where to start
+//!
+//! - [`guide`]: the lecture's topics in order, each with running code.
+//! - [`coming_from`]: the names you know from glam, nalgebra and scipy, and versor's.
+//! - The types: [`Quat`], [`RotationMatrix`], [`EulerAngles`] with [`EulerConvention`],
+//!   [`RotationVector`], [`AxisAngle`] for rotations; [`Vec3`], [`Mat3`], [`Mat4`], [`Affine3`],
+//!   [`RigidTransform`], [`DualQuat`] for transforms; [`Quat::slerp`], [`Squad`],
+//!   [`BezierSpline`], [`CumulativeBSpline`], [`RotationSpline`] and [`KeyframeTrack`] for
+//!   interpolation; [`Twist`] and the `exp` / `log` methods for SO(3) and SE(3);
+//!   [`KarcherMean`] and [`Alignment`] for estimation.
 //! ## Conventions
 //!
 //! Written once here and in the README, and tested (`tests/conventions.rs`):
@@ -28,39 +57,21 @@
 //!   `R = R_z R_y R_x` is [`EulerConvention::INTRINSIC_ZYX`].
 //! - **Angles** are radians.
 //!
-//! ## The scalar layer
+//! ## Layers
 //!
 //! Every type is generic over `T: `[`Real`], a small sealed trait implemented for `f32` and
-//! `f64` only. One generic implementation means each algorithm is written, documented and
-//! tested once, and the two precisions cannot drift apart; monomorphisation makes it as fast
-//! as concrete code.
+//! `f64` only: each algorithm is written, documented and tested once, and the two precisions
+//! cannot drift apart. The source is layered, each folder of `src/` one layer that uses only
+//! the ones below it: `kernels` (array code, the only place that knows about SSE2),
+//! `scalar`, `linear`, `rotation`, `transform`, `lie`, `interpolation`, `estimation`, and on
+//! top `batch`, `interop` and `docs`. `ARCHITECTURE.md` in the repository describes them and
+//! where a new representation or method goes; a test enforces the direction.
 //!
 //! ## Speed
 //!
-//! Where a platform kernel pays, the generic code reaches it through hidden hooks of the
-//! sealed trait: on x86-64, `f32` quaternion products, 4x4 matrix operations and 3x3
-//! products, and the 3x3 and 4x4 inverses in both precisions, run as SSE2 kernels that do
-//! the scalar code's operations in the same order (the same bits on every platform).
-//! [`Vec4`] and [`Mat4`] are aligned to 16 bytes for them. The transcendental functions of
-//! slerp, Euler extraction and the exponential map are versor's own polynomial kernels (about
-//! an ulp in `f64`; `f32` evaluated in `f64` and rounded once; the `f32` slerp's angle by a
-//! rational `atan` of the squared chords, without a square root), two lanes at a time where
-//! two values are needed. The common case of the longer functions takes a short, call-free
-//! path ([`Quat::slerp`] for `0 < t < 1`, [`Quat::to_euler`] away from gimbal lock,
-//! [`Mat3::inverse`] and [`Mat4::inverse`] with a usable determinant), and the rest goes to
-//! out-of-line general code with the same results. With `std`, the batch loops
-//! ([`Quat::rotate_slice`], [`Quat::rotate_each`], [`Quat::compose_slices`], ...) also come
-//! compiled for AVX2 and AVX-512 and pick one at run time, again with the same bits.
-//! `BENCHMARKS.md` in the repository times all of it beside glam, nalgebra, cgmath and
-//! ultraviolet.
-//!
-//! versor's own code has almost no `unsafe`: the SSE2 wrappers are `safe_arch`'s, and the
-//! run-time dispatch is generated by the `multiversion` macro, which checks the CPU features
-//! before calling a clone. The exceptions are the `bytemuck` feature's `Pod` impls and two
-//! reference casts in `mat4.rs` (shared and mutable), from a `Mat4` to the `[[T; 4]; 4]` of
-//! its columns (the same layout, checked at compile time, and exercised under Miri by a unit
-//! test), which let the `f32` 4x4 transpose and product load and store whole columns: the
-//! benchmark showed the safe code at 1.37x glam's time for the transpose.
+//! At or ahead of glam and nalgebra on the common operations, with the same results on every
+//! platform: `BENCHMARKS.md` in the repository has the numbers, and `ARCHITECTURE.md` how the
+//! platform kernels are arranged (and the two documented `unsafe` layout casts of [`Mat4`]).
 //!
 //! ## Errors
 //!
@@ -86,12 +97,7 @@
 //! - `rand` (optional): uniformly distributed random rotations from any `rand::Rng`
 //!   (`Quat::random`, `Quat::random_within`, `RotationMatrix::random`).
 //! - `rayon` (optional, implies `std`): the `par_` batch functions
-//!   ([`Quat::par_rotate_slice`], ...), which spread long slices over rayon's thread pool.
-//!
-//! ## Where to start
-//!
-//! - [`guide`]: the lecture's topics in order, each with running code.
-//! - [`coming_from`]: the names you know from glam, nalgebra and scipy, and versor's.
+//!   (`Quat::par_rotate_slice`, ...), which spread long slices over rayon's thread pool.
 //!
 //! ## A tour
 //!
@@ -162,5 +168,5 @@ pub use transform::{Affine3, Decomposition, DualQuat, RigidTransform};
 
 /// The README's code blocks, compiled and run as doctests so the README cannot drift.
 #[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
+#[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
