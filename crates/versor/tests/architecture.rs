@@ -1,4 +1,4 @@
-//! The crate's architecture, enforced: every module sits in a layer (its top-level folder or
+//! The crate's architecture, enforced. Every module sits in a layer (its top-level folder or
 //! file under `src/`), and a module may name items of its own layer or of lower layers only.
 //!
 //! The test parses every file of `src/` with `syn`, follows each `crate::`, `super::` and
@@ -393,4 +393,39 @@ fn the_checker_sees_upward_paths() {
     }
     // `super::super` from `linear::vec3` is the crate root: its next segment is the module.
     assert!(tos.iter().any(|t| t == "estimation"), "{tos:?}");
+}
+
+/// Comments say what and why; timings, instruction counts and benchmark rounds live in
+/// `BENCHMARKS.md` and its analysis. A comment (`//`, `///`, `//!`) that quotes one fails.
+#[test]
+fn no_comment_quotes_a_timing_or_instruction_count() {
+    let words = ["ns", "us", "Ir", "instructions", "cycles", "uops"];
+    let peers = ["glam", "nalgebra", "cgmath", "ultraviolet"];
+    let tools = ["llvm-mca", "callgrind", "cachegrind"];
+    let mut hits = Vec::new();
+    for (path, _) in source_files() {
+        for (n, line) in fs::read_to_string(&path).unwrap().lines().enumerate() {
+            let Some(at) = line.find("//") else { continue };
+            let comment = &line[at..];
+            let tokens: Vec<&str> = comment
+                .split(|c: char| c.is_whitespace() || "(),;:`".contains(c))
+                .filter(|t| !t.is_empty())
+                .collect();
+            let number = |t: &str| t.trim_end_matches('x').parse::<f64>().is_ok();
+            let quotes = tokens.windows(2).any(|w| {
+                // "54 Ir", "3.5 ns", "1.2x glam", "65 -> 58"
+                (number(w[0]) && words.contains(&w[1]))
+                    || (w[0].ends_with('x') && number(w[0]) && peers.contains(&w[1]))
+                    || (w[0] == "->" && number(w[1]))
+            }) || tools.iter().any(|t| comment.contains(t));
+            if quotes {
+                hits.push(format!("{}:{}: {}", path.display(), n + 1, line.trim()));
+            }
+        }
+    }
+    assert!(
+        hits.is_empty(),
+        "comments quoting measurements:\n{}",
+        hits.join("\n")
+    );
 }
