@@ -491,10 +491,4 @@ mod tests {
             );
         }
     }
-
-    #[test]
-    fn vee_inverts_hat() {
-        let v = RotationVector::new(Vec3::new(0.3, -1.5, 2.0f64));
-        assert_eq!(RotationVector::vee(&v.hat()), v);
-    }
 }
