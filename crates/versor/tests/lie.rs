@@ -1,5 +1,5 @@
 //! The Lie groups SO(3) and SE(3) against one law suite, as Sophus runs one `LieGroupTests<G>`
-//! per group: the [`LieGroup`] trait below describes a group the way the suite needs it
+//! per group: the `LieGroup` trait below describes a group the way the suite needs it
 //! (exp, log, compose, inverse, plus, minus, the adjoint, the Jacobians where the library has
 //! them, the tangent dimension), and every law is one generic function run for SO(3)
 //! (`Quat` / `Vec3` rotation vectors) and SE(3) (`RigidTransform` / `Twist`), in f32 and f64.
@@ -13,19 +13,19 @@
 //! - group axioms: identity, `X X^-1 = E`, associativity, `(XY)^-1 = Y^-1 X^-1`,
 //!   `Exp(-v) = Exp(v)^-1`, `Exp(s v) Exp(t v) = Exp((s + t) v)`, the action a homomorphism;
 //! - right plus and minus (eqs. 25, 26): `(X (+) v) (-) X = v` and `X (+) (Y (-) X) = Y`;
-//! - the adjoint: `Exp(Ad_X v) = X Exp(v) X^-1` for finite `v`, `Ad_X` the derivative of that
-//!   map at 0, `Ad_XY = Ad_X Ad_Y`, `Ad_X^-1 = (Ad_X)^-1`;
-//! - the Jacobians of inverse and compose are `-Ad_X`, `Ad_Y^-1` and `I` (section 4.2,
-//!   eqs. 62-64) against finite differences, for every group (so they test the adjoint), and
-//!   the library's own Jacobian functions where it has them (SO(3): right and left Jacobians
-//!   and their inverses, eqs. 143-146, and those of compose, inverse, act, plus and minus)
-//!   against finite differences, their products with their inverses, `Jr(-v) = Jl(v)` and
+//! - the adjoint (eq. 29): `Exp(Ad_X v) = X Exp(v) X^-1` for finite `v`, `Ad_X` the
+//!   derivative of that map at 0, `Ad_XY = Ad_X Ad_Y`, `Ad_X^-1 = (Ad_X)^-1`;
+//! - the Jacobians of inverse and compose are `-Ad_X`, `Ad_Y^-1` and `I` (section 4.2) against
+//!   finite differences, for every group (so they test the adjoint), and the library's own
+//!   Jacobian functions where it has them (SO(3): right and left Jacobians and their inverses,
+//!   eqs. 143-146, and those of compose, inverse, act, plus and minus) against finite
+//!   differences, their products with their inverses, `Jr(-v) = Jl(v)` and
 //!   `Jl(v) = Ad_Exp(v) Jr(v)`.
 //!
 //! Fixtures: random tangents at random angles in (0, pi), and the singular points: exactly 0,
 //! 1e-300, 1e-15, 1e-8, both sides of both series thresholds of the precision under test
-//! (`eps^(1/4)` and 1 radian, which SE(3) inherits through `V = Jl`), near pi (pi - 1e-3, pi - 1e-6,
-//! pi - 1e-10) and, where a law holds there, exactly pi and beyond (4 radians).
+//! (`eps^(1/4)` and 1 radian, which SE(3) inherits through `V = Jl`), near pi (pi - 1e-3,
+//! pi - 1e-6, pi - 1e-10) and, where a law holds there, exactly pi and beyond (4 radians).
 //!
 //! Group-specific checks follow the suite: the Gallego-Yezzi derivative of the Rodrigues map,
 //! `Jr^T = Jl` and the rotation-matrix forms for SO(3); pure translations, the adjoint matrix,
@@ -200,7 +200,7 @@ impl Matrix {
 
     /// `e^A` by scaling and squaring: `(sum_k (A / 2^s)^k / k!)^(2^s)` with `|A| / 2^s <= 1/2`
     /// and 24 terms (truncation below `1e-30` relative), in f64. The independent reference for
-    /// `Exp` (Sola et al. eq. 16: `Exp(v) = exp(hat(v))`).
+    /// `Exp` (Sola et al. eqs. 10 and 23: `Exp(v) = exp(hat(v))`).
     fn exp(&self) -> Self {
         let n = self.n();
         let norm = self.max_abs() * n as f64;
@@ -243,7 +243,7 @@ fn fd(n: usize, h: f64, f: impl Fn(&Vector) -> Vector) -> Matrix {
 // ------------------------------------------------------------------------------------------
 // The group description.
 
-/// The right Jacobians of `Exp` and `Log` at a tangent `v` (Sola et al. eqs. 41-44): `Jr`,
+/// The Jacobians of `Exp` and `Log` at a tangent `v` (Sola et al. eqs. 41 and 44): `Jr`,
 /// `Jl`, `Jr^-1`, `Jl^-1`, evaluated in the precision under test, as f64.
 struct ExpJacobians {
     right: Matrix,
@@ -693,7 +693,7 @@ fn exp_log_round_trip<G: LieGroup, T: Real>() {
     }
 }
 
-/// `Exp(v)` is the matrix exponential of `hat(v)` (eq. 16; reference in f64, scaling and
+/// `Exp(v)` is the matrix exponential of `hat(v)` (eqs. 10 and 23; reference in f64, scaling and
 /// squaring), everywhere including exactly pi and beyond; `vee(hat(v)) = v` exactly.
 fn exp_is_the_matrix_exponential<G: LieGroup, T: Real>() {
     for (v, _, _) in tangents::<G, T>(true) {
@@ -887,7 +887,7 @@ fn adjoint_laws<G: LieGroup, T: Real>() {
     }
 }
 
-/// The right and left Jacobians of `Exp` and their inverses (eqs. 41-44) against finite
+/// The right and left Jacobians of `Exp` and their inverses (eqs. 41 and 44) against finite
 /// differences: `Exp(v + d) = Exp(v) Exp(Jr d)`, `Exp(v + d) = Exp(Jl d) Exp(v)`,
 /// `Log(X Exp(d)) = v + Jr^-1 d`, `Log(Exp(d) X) = v + Jl^-1 d` (on the ball), the products
 /// `Jr Jr^-1 = Jl Jl^-1 = I`, `Jr(-v) = Jl(v)` and `Jl(v) = Ad_Exp(v) Jr(v)`.
@@ -947,7 +947,7 @@ fn exp_jacobians<G: LieGroup, T: Real>() {
 
 /// The Jacobians of the group operations against finite differences (right Jacobians,
 /// eq. 41). For every group: `J_a(a^-1) = -Ad_a`, `J_a(ab) = Ad_b^-1`, `J_b(ab) = I`
-/// (section 4.2, eqs. 62-64) and `J_a(a (+) v) = Ad_Exp(v)^-1`. Where the library has its own
+/// (section 4.2) and `J_a(a (+) v) = Ad_Exp(v)^-1`. Where the library has its own
 /// Jacobian functions, their values and Jacobians too: compose, inverse, the action, plus,
 /// and minus (on the ball).
 fn operation_jacobians<G: LieGroup, T: Real>() {
