@@ -139,12 +139,10 @@ impl<T: Real> CumulativeBSpline<T> {
     /// # Errors
     /// As [`eval`](Self::eval).
     pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
-        let (i, u) = self.track.segment(t)?;
-        if self.track.len() == 1 {
-            return Ok(Motion::at_rest(self.track.rotations()[0]));
-        }
-        let (q, w, a) = self.segment(i, u);
-        let dt = self.track.times()[i + 1] - self.track.times()[i];
-        Ok(Motion::from_body_per_u(q, w, a, dt))
+        self.track.on_segments(t, Motion::at_rest, |i, u| {
+            let (q, w, a) = self.segment(i, u);
+            let dt = self.track.times()[i + 1] - self.track.times()[i];
+            Motion::from_body_per_u(q, w, a, dt)
+        })
     }
 }

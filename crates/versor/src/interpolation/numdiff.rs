@@ -41,32 +41,17 @@ pub(crate) fn body_rates<T: Real>(f: impl Fn(T) -> Quat<T>, u: T) -> (Vec3<T>, V
     ((c * dq).vector() * T::TWO, (c * ddq).vector() * T::TWO)
 }
 
-/// The rotation at time `t` of a curve defined per segment by `seg(i, u)` over `track`: the
-/// one keyframe of a one-key track, else `seg` at the segment and local parameter of `t`.
-pub(crate) fn eval_segments<T: Real>(
-    track: &KeyframeTrack<T>,
-    t: T,
-    seg: impl Fn(usize, T) -> Quat<T>,
-) -> Result<Quat<T>, Error> {
-    let (i, u) = track.segment(t)?;
-    if track.len() == 1 {
-        return Ok(track.rotations()[0]);
-    }
-    Ok(seg(i, u))
-}
-
-/// [`eval_segments`] with numerical derivatives ([`body_rates`]) in the segment's own
-/// parameter, converted to time.
+/// The motion at time `t` of a curve defined per segment by the rotation `seg(i, u)` over
+/// `track` ([`KeyframeTrack::on_segments`]), with numerical derivatives ([`body_rates`]) in
+/// the segment's own parameter, converted to time.
 pub(crate) fn motion_segments<T: Real>(
     track: &KeyframeTrack<T>,
     t: T,
     seg: impl Fn(usize, T) -> Quat<T>,
 ) -> Result<Motion<T>, Error> {
-    let (i, u) = track.segment(t)?;
-    if track.len() == 1 {
-        return Ok(Motion::at_rest(track.rotations()[0]));
-    }
-    let (w, a) = body_rates(|x| seg(i, x), u);
-    let dt = track.times()[i + 1] - track.times()[i];
-    Ok(Motion::from_body_per_u(seg(i, u), w, a, dt))
+    track.on_segments(t, Motion::at_rest, |i, u| {
+        let (w, a) = body_rates(|x| seg(i, x), u);
+        let dt = track.times()[i + 1] - track.times()[i];
+        Motion::from_body_per_u(seg(i, u), w, a, dt)
+    })
 }

@@ -242,21 +242,19 @@ impl<T: Real> RotationSpline<T> {
     /// # Errors
     /// As [`eval`](Self::eval).
     pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
-        let (i, _) = self.track.segment(t)?;
-        if self.track.len() == 1 {
-            return Ok(Motion::at_rest(self.track.rotations()[0]));
-        }
-        let s = t - self.track.times()[i];
-        let [c0, c1, c2] = self.coeffs[i];
-        let three = T::from_f64(3.0);
-        let th = ((c0 * s + c1) * s + c2) * s;
-        let dth = (c0 * (three * s) + c1 * T::TWO) * s + c2;
-        let ddth = c0 * (T::from_f64(6.0) * s) + c1 * T::TWO;
-        let q = self.track.rotations()[i] * RotationVector::new(th).to_quat();
-        let jr = right_jacobian(th);
-        let wb = jr * dth;
-        let ab = jr * ddth + accel_term(th, dth);
-        Ok(Motion::from_body_per_u(q, wb, ab, T::ONE))
+        self.track.on_segments(t, Motion::at_rest, |i, _| {
+            let s = t - self.track.times()[i];
+            let [c0, c1, c2] = self.coeffs[i];
+            let three = T::from_f64(3.0);
+            let th = ((c0 * s + c1) * s + c2) * s;
+            let dth = (c0 * (three * s) + c1 * T::TWO) * s + c2;
+            let ddth = c0 * (T::from_f64(6.0) * s) + c1 * T::TWO;
+            let q = self.track.rotations()[i] * RotationVector::new(th).to_quat();
+            let jr = right_jacobian(th);
+            let wb = jr * dth;
+            let ab = jr * ddth + accel_term(th, dth);
+            Motion::from_body_per_u(q, wb, ab, T::ONE)
+        })
     }
 }
 

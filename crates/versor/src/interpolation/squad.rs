@@ -2,7 +2,7 @@
 
 use alloc::vec::Vec;
 
-use crate::interpolation::numdiff::{eval_segments, motion_segments};
+use crate::interpolation::numdiff::motion_segments;
 use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector};
 
 /// Spherical quadrangle interpolation (Shoemake 1987, "Animating rotation with quaternion
@@ -71,7 +71,8 @@ impl<T: Real> Squad<T> {
     /// # Errors
     /// [`Error::OutOfRange`] outside the keys' times, [`Error::NonFinite`] for a non-finite `t`.
     pub fn eval(&self, t: T) -> Result<Quat<T>, Error> {
-        eval_segments(&self.track, t, |i, u| self.segment_eval(i, u))
+        self.track
+            .on_segments(t, |q| q, |i, u| self.segment_eval(i, u))
     }
 
     /// The rotation with its angular velocity and acceleration at time `t` (numerical; see the

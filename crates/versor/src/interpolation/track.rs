@@ -138,6 +138,26 @@ impl<T: Real> KeyframeTrack<T> {
         Ok((i, (t - t0) / (t1 - t0)))
     }
 
+    /// The value at time `t` of a curve over this track defined per segment, the one plumbing
+    /// every curve shares: `seg(i, u)` at the segment `i` and local parameter `u` of `t` (see
+    /// [`segment`](Self::segment)), or `key(q_0)` on a one-key track, where every curve is its
+    /// one key (at rest).
+    ///
+    /// # Errors
+    /// As [`segment`](Self::segment).
+    pub(crate) fn on_segments<R>(
+        &self,
+        t: T,
+        key: impl FnOnce(Quat<T>) -> R,
+        seg: impl FnOnce(usize, T) -> R,
+    ) -> Result<R, Error> {
+        let (i, u) = self.segment(t)?;
+        if self.times.len() == 1 {
+            return Ok(key(self.rotations[0]));
+        }
+        Ok(seg(i, u))
+    }
+
     /// Piecewise slerp: on each segment, [`Quat::slerp`] between its two keys at the local
     /// parameter. Continuous, hits every key exactly, constant angular speed within a segment
     /// (the speed jumps at keys: use a spline for smooth motion).
@@ -145,11 +165,8 @@ impl<T: Real> KeyframeTrack<T> {
     /// # Errors
     /// As [`segment`](Self::segment): a time outside the keys' range, or non-finite.
     pub fn slerp(&self, t: T) -> Result<Quat<T>, Error> {
-        let (i, u) = self.segment(t)?;
-        if self.times.len() == 1 {
-            return Ok(self.rotations[0]);
-        }
-        Ok(self.rotations[i].slerp(self.rotations[i + 1], u))
+        let r = &self.rotations;
+        self.on_segments(t, |q| q, |i, u| r[i].slerp(r[i + 1], u))
     }
 }
 
@@ -162,15 +179,13 @@ impl<T: Real> KeyframeTrack<T> {
     /// # Errors
     /// As [`segment`](Self::segment).
     pub fn slerp_motion(&self, t: T) -> Result<Motion<T>, Error> {
-        let q = self.slerp(t)?;
-        if self.times.len() == 1 {
-            return Ok(Motion::at_rest(q));
-        }
-        let (i, _) = self.segment(t)?;
         let r = &self.rotations;
-        let w = RotationVector::from_quat(r[i].conjugate() * r[i + 1]).r;
-        let dt = self.times[i + 1] - self.times[i];
-        Ok(Motion::from_body_per_u(q, w, crate::Vec3::ZERO, dt))
+        self.on_segments(t, Motion::at_rest, |i, u| {
+            let q = r[i].slerp(r[i + 1], u);
+            let w = RotationVector::from_quat(r[i].conjugate() * r[i + 1]).r;
+            let dt = self.times[i + 1] - self.times[i];
+            Motion::from_body_per_u(q, w, crate::Vec3::ZERO, dt)
+        })
     }
 }
 
