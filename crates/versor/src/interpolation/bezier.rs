@@ -89,7 +89,10 @@ impl<T: Real> BezierSpline<T> {
         Self { track, controls }
     }
 
-    /// Catmull-Rom: Kochanek-Bartels with zero tension, continuity and bias.
+    /// Catmull-Rom tangents (Catmull & Rom 1974, "A class of local interpolating splines"):
+    /// [`kochanek_bartels`](Self::kochanek_bartels) with zero tension, continuity and bias, so
+    /// the tangent at an interior key is the mean `(d_in + d_out) / 2` of the rotation vectors
+    /// from and to its neighbours, scaled for uneven spacing. One key gives the constant curve.
     pub fn catmull_rom(track: KeyframeTrack<T>) -> Self {
         Self::kochanek_bartels(track, T::ZERO, T::ZERO, T::ZERO)
     }

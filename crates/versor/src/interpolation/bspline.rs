@@ -70,7 +70,9 @@ fn basis<T: Real>(u: T) -> [[T; 3]; 3] {
 }
 
 impl<T: Real> CumulativeBSpline<T> {
-    /// The spline with the keyframes as control points.
+    /// The spline with the keyframes as control points, plus the two phantom control points
+    /// `q_-1 = q_0 exp(-w_1)` and `q_n = q_n-1 exp(w_n-1)` that make it start at the first key
+    /// and end at the last (see the type's docs). One key gives the constant curve.
     pub fn new(track: KeyframeTrack<T>) -> Self {
         let q = track.rotations();
         let n = q.len();

@@ -34,7 +34,10 @@ pub struct Squad<T> {
 }
 
 impl<T: Real> Squad<T> {
-    /// Builds the inner quadrangle points `s_i` for the keyframes.
+    /// Builds the inner quadrangle points `s_i = q_i exp(-(log(q_i^-1 q_i+1) +
+    /// log(q_i^-1 q_i-1)) / 4)` (Shoemake 1987; see the type's docs) for the keyframes, with
+    /// `s = q` at the first and last key, each on the sheet of its key. Any track is valid: one
+    /// key gives the constant curve, two keys give slerp.
     pub fn new(track: KeyframeTrack<T>) -> Self {
         let q = track.rotations();
         let n = q.len();

@@ -70,7 +70,7 @@ impl<T: Real> Twist<T> {
         self.linear.is_finite() && self.angular.is_finite()
     }
 
-    /// The largest coordinate difference.
+    /// The largest coordinate difference `max_i |self_i - o_i|` over the six coordinates.
     #[inline]
     pub fn max_abs_diff(self, o: Self) -> T {
         self.linear
@@ -152,7 +152,9 @@ impl<T: Real> RigidTransform<T> {
     }
 
     /// Right plus (Sola et al. eq. 25): `self (+) tau = self Exp(tau)`, a perturbation in the
-    /// local (body) frame. The rotation is renormalised.
+    /// local (body) frame. The rotation is renormalised, so repeated updates do not drift from
+    /// unit length. Precision: that of [`exp`](Self::exp) and one composition; every finite
+    /// `tau` is valid (its rotation may exceed half a turn); non-finite input gives NaN.
     #[inline]
     pub fn plus(&self, tau: Twist<T>) -> Self {
         let x = *self * Self::exp(tau);
@@ -160,7 +162,10 @@ impl<T: Real> RigidTransform<T> {
     }
 
     /// Right minus (Sola et al. eq. 26): `self (-) other = Log(other^-1 self)`, the local twist
-    /// taking `other` to `self`.
+    /// taking `other` to `self` (`other.plus(self.minus(other))` is `self`), with an angular
+    /// part of length at most pi. At a relative half turn the angular part's sign is chosen by
+    /// [`Quat::log`](crate::Quat::log). Precision: that of [`log`](Self::log) and one
+    /// composition.
     #[inline]
     pub fn minus(&self, other: &Self) -> Twist<T> {
         (other.inverse() * *self).log()
@@ -190,7 +195,11 @@ impl<T: Real> RigidTransform<T> {
         ad
     }
 
-    /// `Ad_X tau = (R rho + t x (R theta), R theta)` (Sola et al. eq. 175).
+    /// The adjoint acting on a twist, `Ad_X tau = (R rho + t x (R theta), R theta)` (Sola et
+    /// al. eq. 175): the product of [`adjoint`](Self::adjoint) with `tau` without forming the
+    /// 6x6 matrix, so that `X Exp(tau) = Exp(Ad_X tau) X`. Two rotations and a cross product:
+    /// each coordinate within a few ulps of `|t| |theta| + |rho|`. Defined for every finite
+    /// input.
     #[inline]
     pub fn adjoint_apply(&self, tau: Twist<T>) -> Twist<T> {
         let rw = self.rotation.rotate(tau.angular);

@@ -339,14 +339,16 @@ impl<T: Real> Quat<T> {
     }
 
     /// The adjoint matrix of SO(3) at `self` (Sola et al. eq. 139): `Ad_R = R`, so that
-    /// `R Exp(theta) = Exp(Ad_R theta) R`.
+    /// `R Exp(theta) = Exp(Ad_R theta) R`. The rotation matrix of `self`
+    /// ([`Quat::to_rotation_matrix`], each element within a few ulps for a unit quaternion).
     #[inline]
     pub fn adjoint(self) -> Mat3<T> {
         self.to_rotation_matrix().to_mat3()
     }
 
     /// The composition `self * other` with its right Jacobians (Sola et al. eqs. 141, 142):
-    /// `(self * other, J_self, J_other)` with `J_self = R(other)^T` and `J_other = I`.
+    /// `(self * other, J_self, J_other)` with `J_self = R(other)^T` and `J_other = I`. Valid
+    /// for every pair of unit quaternions (no singular points); each element within a few ulps.
     pub fn compose_jacobians(self, other: Self) -> (Self, Mat3<T>, Mat3<T>) {
         (
             self * other,
@@ -356,14 +358,16 @@ impl<T: Real> Quat<T> {
     }
 
     /// The inverse `self^-1` (the conjugate, for a unit quaternion) with its right Jacobian
-    /// (Sola et al. eq. 140): `J = -R(self)`.
+    /// (Sola et al. eq. 140): `J = -R(self)`. Valid for every unit quaternion; the conjugate is
+    /// exact, the Jacobian within a few ulps.
     pub fn inverse_jacobian(self) -> (Self, Mat3<T>) {
         (self.conjugate(), -self.adjoint())
     }
 
     /// The group action `R v` with its right Jacobians (Sola et al. eqs. 136, 150, 151):
     /// `(R v, J_R, J_v)` with `J_R = -R [v]x` (the derivative with respect to a local rotation
-    /// perturbation of `self`) and `J_v = R`.
+    /// perturbation of `self`) and `J_v = R`. Valid everywhere; each element within a few ulps
+    /// of `|v|` (for `J_R` and `R v`) or of 1 (for `J_v`).
     pub fn rotate_jacobians(self, v: Vec3<T>) -> (Vec3<T>, Mat3<T>, Mat3<T>) {
         let r = self.adjoint();
         (r * v, -(r * Mat3::skew(v)), r)
@@ -416,19 +420,24 @@ impl<T: Real> RotationMatrix<T> {
         self.to_quat().log()
     }
 
-    /// Right plus (Sola et al. eq. 25): `self Exp(theta)`.
+    /// Right plus (Sola et al. eq. 25): `self Exp(theta)`, a perturbation in the local frame.
+    /// Precision: that of [`exp`](Self::exp) and one matrix product (not re-orthonormalised:
+    /// use [`Quat::plus`] for repeated updates). Every finite `theta` is valid.
     #[inline]
     pub fn plus(&self, theta: Vec3<T>) -> Self {
         *self * Self::exp(theta)
     }
 
-    /// Right minus (Sola et al. eq. 26): `Log(other^T self)`, `|result| <= pi`.
+    /// Right minus (Sola et al. eq. 26): `Log(other^T self)`, `|result| <= pi`, through
+    /// [`log`](Self::log), so accurate at relative half turns too, where the sign of the result
+    /// is that of [`Quat::log`]'s canonical quaternion.
     #[inline]
     pub fn minus(&self, other: &Self) -> Vec3<T> {
         (other.inverse() * *self).log()
     }
 
-    /// The adjoint (Sola et al. eq. 139): `Ad_R = R`.
+    /// The adjoint (Sola et al. eq. 139): `Ad_R = R`, so that `R Exp(theta) = Exp(R theta) R`.
+    /// Exact (a copy of the matrix).
     #[inline]
     pub fn adjoint(&self) -> Mat3<T> {
         self.to_mat3()

@@ -101,9 +101,9 @@ impl<T: Real> Vec3<T> {
     /// Each component `a b - c d` is computed by Kahan's difference of products with fused
     /// multiply-adds (`w = c d; e = fma(-c, d, w); f = fma(a, b, -w); f + e`), which is within
     /// 2 ulps of the exact value (Jeannerod, Louvet & Muller 2013, "Further analysis of Kahan's
-    /// algorithm for the accurate computation of 2x2 determinants", Math. Comp. 82). About
-    /// four times the cost of `cross`; use it where the direction of a tiny cross product
-    /// matters (the axis between nearly (anti)parallel vectors).
+    /// algorithm for the accurate computation of 2x2 determinants", Math. Comp. 82). Use it
+    /// where the direction of a tiny cross product matters (the axis between nearly
+    /// (anti)parallel vectors); elsewhere [`cross`](Self::cross) is enough.
     #[inline]
     pub fn cross_precise(self, o: Self) -> Self {
         #[inline]
@@ -120,7 +120,8 @@ impl<T: Real> Vec3<T> {
         )
     }
 
-    /// Squared Euclidean length `x^2 + y^2 + z^2`. Overflows to infinity for |v| > ~1e154 (f64).
+    /// Squared Euclidean length `x^2 + y^2 + z^2`, within about an ulp. Overflows to infinity
+    /// for `|v|` above about `1e154` (f64) or `1e19` (f32); [`length`](Self::length) rescales.
     #[inline]
     pub fn length_squared(self) -> T {
         self.dot(self)
@@ -187,7 +188,8 @@ impl<T: Real> Vec3<T> {
         self.try_normalize().unwrap_or(Self::splat(T::NAN))
     }
 
-    /// Whether `|length - 1| <= tol`.
+    /// Whether `|length - 1| <= tol`, tested without a square root as
+    /// `|length_squared - 1| <= 2 tol` (the same to first order in `tol`). False for NaN.
     #[inline]
     pub fn is_normalized(self, tol: T) -> bool {
         (self.length_squared() - T::ONE).abs() <= T::TWO * tol

@@ -94,13 +94,16 @@ impl<T: Real> Vec4<T> {
         Ok(self.xyz() / self.w)
     }
 
-    /// Dot product of all four coordinates.
+    /// Dot product of all four coordinates, `x1 x2 + y1 y2 + z1 z2 + w1 w2`.
     #[inline]
     pub fn dot(self, o: Self) -> T {
         self.x * o.x + self.y * o.y + self.z * o.z + self.w * o.w
     }
 
-    /// Euclidean length of all four coordinates.
+    /// Euclidean length of all four coordinates, `sqrt(x^2 + y^2 + z^2 + w^2)`, without
+    /// rescaling: within about an ulp, but it overflows to infinity above about `1e154` (f64)
+    /// or `1e19` (f32) and loses precision below about `1e-154` (f64) or `1e-19` (f32), where
+    /// the squares underflow ([`Vec3::length`](crate::Vec3::length) rescales).
     #[inline]
     pub fn length(self) -> T {
         self.dot(self).sqrt()
