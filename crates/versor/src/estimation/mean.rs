@@ -145,7 +145,7 @@ impl<T: Real> Quat<T> {
     /// The geodesic mean is unique and the iteration converges when the rotations lie within a
     /// geodesic ball of radius `pi / 2` (Hartley et al. 2013); for widely spread rotations it can
     /// stop at a local minimum or cycle (then `converged` is false). Each `R_i (-) R` is the
-    /// logarithm with `|.| <= pi`; at exactly a half turn its sign is arbitrary.
+    /// logarithm with `|.| <= pi`; at exactly a half turn its sign is that of [`Quat::log`].
     ///
     /// # Errors
     /// As [`chordal_mean`](Self::chordal_mean), and [`Error::NonFinite`] for a NaN tolerance.

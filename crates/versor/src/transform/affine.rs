@@ -147,8 +147,9 @@ impl<T: Real> Affine3<T> {
         self.linear * d
     }
 
-    /// The inverse `p = A^-1 (p' - t)`, i.e. `[A^-1, -A^-1 t]`: one 3x3 inverse and one
-    /// product, cheaper and more accurate than [`Mat4::inverse`].
+    /// The inverse `p = A^-1 (p' - t)`, i.e. `[A^-1, -A^-1 t]`: one 3x3 inverse
+    /// ([`Mat3::inverse`], with its precision) and one product, so the bottom row stays exactly
+    /// `[0, 0, 0, 1]`, which a general [`Mat4::inverse`] only reproduces to rounding.
     ///
     /// # Errors
     /// As [`Mat3::inverse`]: [`Error::NonFinite`] or [`Error::Singular`]; also

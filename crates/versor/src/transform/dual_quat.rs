@@ -44,20 +44,23 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// The unit dual quaternion of "rotate by the unit quaternion `r`, then translate by `t`":
-    /// `r + eps (t r) / 2`.
+    /// `r + eps (t r) / 2` (Kavan et al. 2008, sec. 2). `r` is used as given (not normalised);
+    /// the dual part is within a few ulps of `|t| / 2` per coefficient.
     #[inline]
     pub fn from_rotation_translation(r: Quat<T>, t: Vec3<T>) -> Self {
         Self::new(r, Quat::from_vector(t) * r * T::HALF)
     }
 
-    /// The unit dual quaternion of a rigid transform.
+    /// The unit dual quaternion of a rigid transform, as
+    /// [`from_rotation_translation`](Self::from_rotation_translation).
     #[inline]
     pub fn from_rigid(x: &RigidTransform<T>) -> Self {
         Self::from_rotation_translation(x.rotation, x.translation)
     }
 
-    /// The rigid transform of a unit dual quaternion: rotation `r`, translation
-    /// `t = 2 d r*` (vector part).
+    /// The rigid transform of a unit dual quaternion: rotation `r` (as stored, not
+    /// renormalised), translation `t = 2 d r*` (vector part, see
+    /// [`translation`](Self::translation)).
     #[inline]
     pub fn to_rigid(&self) -> RigidTransform<T> {
         RigidTransform::new(self.real, self.translation())
@@ -83,7 +86,8 @@ impl<T: Real> DualQuat<T> {
         Self::new(self.real.conjugate(), self.dual.conjugate())
     }
 
-    /// Transforms a point: `r p r* + t`.
+    /// Transforms a point: `r p r* + t`, with `t` from [`translation`](Self::translation); for
+    /// a unit dual quaternion within a few ulps of [`RigidTransform::transform_point`].
     #[inline]
     pub fn transform_point(&self, p: Vec3<T>) -> Vec3<T> {
         self.real.rotate(p) + self.translation()
