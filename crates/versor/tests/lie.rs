@@ -257,8 +257,6 @@ struct ExpJacobians {
 /// The Jacobian functions return `None` where the library has no closed form for that group
 /// (the suite then checks only the laws that follow from the adjoint).
 trait LieGroup {
-    /// The group's name, for failure messages.
-    const NAME: &'static str;
     /// The tangent dimension (degrees of freedom).
     const DOF: usize;
     /// Tolerance of `Log(Exp(v)) = v`, in units of `eps |v|` (relative to the tangent).
@@ -324,7 +322,6 @@ trait LieGroup {
 struct So3;
 
 impl LieGroup for So3 {
-    const NAME: &'static str = "SO(3)";
     const DOF: usize = 3;
     const ROUND_TRIP_ULPS: f64 = 8.0;
     type G<T: Real> = Quat<T>;
@@ -421,7 +418,6 @@ impl LieGroup for So3 {
 struct Se3;
 
 impl LieGroup for Se3 {
-    const NAME: &'static str = "SE(3)";
     const DOF: usize = 6;
     const ROUND_TRIP_ULPS: f64 = 4.0;
     type G<T: Real> = RigidTransform<T>;
@@ -669,27 +665,15 @@ fn exp_log_round_trip<G: LieGroup, T: Real>() {
         let back = G::to_vector(G::log(&G::exp(vt)));
         let want = G::to_vector(vt);
         let e = tol::<T>(G::ROUND_TRIP_ULPS) * want.norm().max(1e-300);
-        assert_close!(back, want, e, "{}: Log(Exp(v)) at {v:?}", G::NAME);
+        assert_close!(back, want, e, "Log(Exp(v)) at {v:?}");
     }
     for v in half_turns::<G, T>() {
         let x = G::exp(G::from_vector::<T>(&G::to_vector(v)));
         let log = G::from_vector::<f64>(&G::to_vector(G::log(&x)));
-        assert_close!(
-            G::angle(log),
-            PI,
-            tol::<T>(4.0),
-            "{}: |Log| at {v:?}",
-            G::NAME
-        );
+        assert_close!(G::angle(log), PI, tol::<T>(4.0), "|Log| at {v:?}");
         let back = G::exp(G::from_vector::<T>(&G::to_vector(log)));
         let e = tol::<T>(2.0) * (1.0 + G::to_vector(v).norm());
-        assert_close!(
-            G::matrix(&back),
-            G::matrix(&x),
-            e,
-            "{}: Exp(Log(X))",
-            G::NAME
-        );
+        assert_close!(G::matrix(&back), G::matrix(&x), e, "Exp(Log(X))");
     }
 }
 
@@ -701,13 +685,8 @@ fn exp_is_the_matrix_exponential<G: LieGroup, T: Real>() {
         let v64 = G::from_vector::<f64>(&G::to_vector(vt));
         let want = G::hat(v64).exp();
         let e = tol::<T>(8.0) * (1.0 + G::to_vector(v64).norm());
-        assert_close!(G::matrix(&G::exp(vt)), want, e, "{}: Exp at {v:?}", G::NAME);
-        assert_eq!(
-            G::to_vector(G::hat_vee(vt)),
-            G::to_vector(vt),
-            "{}",
-            G::NAME
-        );
+        assert_close!(G::matrix(&G::exp(vt)), want, e, "Exp at {v:?}");
+        assert_eq!(G::to_vector(G::hat_vee(vt)), G::to_vector(vt));
     }
 }
 
@@ -727,52 +706,28 @@ fn group_axioms<G: LieGroup, T: Real>() {
             G::cast::<f64, T>(&b),
             G::cast::<f64, T>(&c),
         );
-        let e = tol::<T>(32.0); // translations up to about 9 after two products
+        let e = tol::<T>(32.0); // 32 ulps: translations reach about 9 after two products
         let id = G::identity::<T>();
-        assert_eq!(
-            G::coords(&G::compose(&id, &at)),
-            G::coords(&at),
-            "{}",
-            G::NAME
-        );
-        assert_eq!(
-            G::coords(&G::compose(&at, &id)),
-            G::coords(&at),
-            "{}",
-            G::NAME
-        );
+        assert_eq!(G::coords(&G::compose(&id, &at)), G::coords(&at));
+        assert_eq!(G::coords(&G::compose(&at, &id)), G::coords(&at));
         let one = G::compose(&at, &G::inverse(&at));
-        assert_close!(G::matrix(&one), G::matrix(&id), e, "{}: a a^-1", G::NAME);
+        assert_close!(G::matrix(&one), G::matrix(&id), e, "a a^-1");
         let back = G::inverse(&G::inverse(&at));
-        assert_close!(
-            G::coords(&back),
-            G::coords(&at),
-            e,
-            "{}: (a^-1)^-1",
-            G::NAME
-        );
+        assert_close!(G::coords(&back), G::coords(&at), e, "(a^-1)^-1");
         let left = G::compose(&G::compose(&at, &bt), &ct);
         let right = G::compose(&at, &G::compose(&bt, &ct));
-        assert_close!(G::coords(&left), G::coords(&right), e, "{}: (ab)c", G::NAME);
+        assert_close!(G::coords(&left), G::coords(&right), e, "(ab)c");
         let inv = G::inverse(&G::compose(&at, &bt));
         let inv2 = G::compose(&G::inverse(&bt), &G::inverse(&at));
-        assert_close!(G::coords(&inv), G::coords(&inv2), e, "{}: (ab)^-1", G::NAME);
+        assert_close!(G::coords(&inv), G::coords(&inv2), e, "(ab)^-1");
         // The products and inverses in T against f64.
         let ab = G::coords(&G::compose(&a, &b));
-        assert_close!(
-            G::coords(&G::compose(&at, &bt)),
-            ab,
-            tol::<T>(8.0),
-            "{}",
-            G::NAME
-        );
+        assert_close!(G::coords(&G::compose(&at, &bt)), ab, tol::<T>(8.0));
         let ia = G::coords(&G::inverse(&a));
         assert_close!(
             G::coords(&G::inverse(&at)),
             ia,
-            tol::<T>(2.0) * ia.0.iter().fold(1.0, |m: f64, x| m.max(x.abs())),
-            "{}",
-            G::NAME
+            tol::<T>(2.0) * ia.0.iter().fold(1.0, |m: f64, x| m.max(x.abs()))
         );
         // One-parameter subgroups.
         let v = G::log(&at);
@@ -781,35 +736,17 @@ fn group_axioms<G: LieGroup, T: Real>() {
         let e = tol::<T>(4.0) * (1.0 + vv.norm());
         let minus = G::exp(G::from_vector::<T>(&neg(&vv)));
         let inv = G::inverse(&G::exp(v));
-        assert_close!(
-            G::matrix(&minus),
-            G::matrix(&inv),
-            e,
-            "{}: Exp(-v)",
-            G::NAME
-        );
+        assert_close!(G::matrix(&minus), G::matrix(&inv), e, "Exp(-v)");
         let sum = G::compose(&G::exp(scaled(0.3)), &G::exp(scaled(0.5)));
         let want = G::exp(scaled(0.8));
-        assert_close!(
-            G::matrix(&sum),
-            G::matrix(&want),
-            e,
-            "{}: Exp(s v) Exp(u v)",
-            G::NAME
-        );
+        assert_close!(G::matrix(&sum), G::matrix(&want), e, "Exp(s v) Exp(u v)");
         // The action: identity, homomorphism, inverse.
         let p = v3::<T>(direction(&mut r) * uniform(&mut r, 0.1, 5.0));
-        assert_eq!(G::act(&id, p), p, "{}", G::NAME);
+        assert_eq!(G::act(&id, p), p);
         let e = tol::<T>(2.0) * 16.0;
         let ab_p = G::act(&G::compose(&at, &bt), p);
-        assert_close!(ab_p, G::act(&at, G::act(&bt, p)), e, "{}: (ab) p", G::NAME);
-        assert_close!(
-            G::act(&G::inverse(&at), G::act(&at, p)),
-            p,
-            e,
-            "{}: a^-1 a p",
-            G::NAME
-        );
+        assert_close!(ab_p, G::act(&at, G::act(&bt, p)), e, "(ab) p");
+        assert_close!(G::act(&G::inverse(&at), G::act(&at, p)), p, e, "a^-1 a p");
     }
 }
 
@@ -822,21 +759,14 @@ fn plus_minus<G: LieGroup, T: Real>() {
         let a = G::cast::<f64, T>(&G::exp(G::tangent(direction(&mut r), direction(&mut r))));
         let e = tol::<T>(4.0) * (1.0 + G::to_vector(v).norm());
         let back = G::to_vector(G::minus(&G::plus(&a, vt), &a));
-        assert_close!(
-            back,
-            G::to_vector(vt),
-            e,
-            "{}: (X (+) v) (-) X at {v:?}",
-            G::NAME
-        );
+        assert_close!(back, G::to_vector(vt), e, "(X (+) v) (-) X at {v:?}");
         let y = G::cast::<f64, T>(&element::<G>(&mut r));
         let there = G::plus(&a, G::minus(&y, &a));
         assert_close!(
             G::matrix(&there),
             G::matrix(&y),
             tol::<T>(16.0),
-            "{}: X (+) (Y (-) X)",
-            G::NAME
+            "X (+) (Y (-) X)"
         );
     }
 }
@@ -847,12 +777,7 @@ fn plus_minus<G: LieGroup, T: Real>() {
 fn adjoint_laws<G: LieGroup, T: Real>() {
     let mut r = rng();
     let n = G::DOF;
-    assert_eq!(
-        G::adjoint(&G::identity::<T>()),
-        Matrix::identity(n),
-        "{}",
-        G::NAME
-    );
+    assert_eq!(G::adjoint(&G::identity::<T>()), Matrix::identity(n));
     for (v, h, ftol) in tangents::<G, T>(true) {
         let x = element::<G>(&mut r);
         let y = G::cast::<f64, T>(&element::<G>(&mut r));
@@ -864,26 +789,20 @@ fn adjoint_laws<G: LieGroup, T: Real>() {
         let conj = G::compose(&G::compose(&xt, &G::exp(vt)), &G::inverse(&xt));
         let moved = G::exp(G::from_vector::<T>(&ad.apply(&G::to_vector(vt))));
         let e = tol::<T>(8.0) * (1.0 + scale) * (1.0 + G::to_vector(v).norm());
-        assert_close!(
-            G::matrix(&moved),
-            G::matrix(&conj),
-            e,
-            "{}: Exp(Ad v) at {v:?}",
-            G::NAME
-        );
+        assert_close!(G::matrix(&moved), G::matrix(&conj), e, "Exp(Ad v) at {v:?}");
         // The derivative of the conjugation at the identity.
         let num = fd(n, h, |d| {
             let d = G::exp(G::from_vector::<f64>(d));
             G::to_vector(G::log(&G::compose(&G::compose(&x, &d), &G::inverse(&x))))
         });
         let e = jac_tol::<T>(ftol) * (1.0 + scale);
-        assert_close!(ad, num, e, "{}: Ad vs finite differences", G::NAME);
+        assert_close!(ad, num, e, "Ad vs finite differences");
         // Products and inverses.
         let e = tol::<T>(16.0) * (1.0 + scale) * (1.0 + scale);
         let xy = G::adjoint(&G::compose(&xt, &y));
-        assert_close!(xy, ad.mul(&G::adjoint(&y)), e, "{}: Ad_XY", G::NAME);
+        assert_close!(xy, ad.mul(&G::adjoint(&y)), e, "Ad_XY");
         let one = G::adjoint(&G::inverse(&xt)).mul(&ad);
-        assert_close!(one, Matrix::identity(n), e, "{}: Ad_X^-1 Ad_X", G::NAME);
+        assert_close!(one, Matrix::identity(n), e, "Ad_X^-1 Ad_X");
     }
 }
 
@@ -901,47 +820,29 @@ fn exp_jacobians<G: LieGroup, T: Real>() {
         let jt = jac_tol::<T>(ftol);
         let exp_at = |d: &Vector| G::exp(G::from_vector::<f64>(&add(&vv, d)));
         let num = fd(n, h, |d| G::to_vector(G::minus(&exp_at(d), &x)));
-        assert_close!(j.right, num, jt, "{}: Jr at {v:?}", G::NAME);
+        assert_close!(j.right, num, jt, "Jr at {v:?}");
         let num = fd(n, h, |d| {
             G::to_vector(G::log(&G::compose(&exp_at(d), &G::inverse(&x))))
         });
-        assert_close!(j.left, num, jt, "{}: Jl at {v:?}", G::NAME);
+        assert_close!(j.left, num, jt, "Jl at {v:?}");
         if G::angle(v) < PI {
             let num = fd(n, h, |d| {
                 G::to_vector(G::log(&G::compose(&x, &G::exp(G::from_vector::<f64>(d)))))
             });
-            assert_close!(j.right_inverse, num, jt, "{}: Jr^-1 at {v:?}", G::NAME);
+            assert_close!(j.right_inverse, num, jt, "Jr^-1 at {v:?}");
             let num = fd(n, h, |d| {
                 G::to_vector(G::log(&G::compose(&G::exp(G::from_vector::<f64>(d)), &x)))
             });
-            assert_close!(j.left_inverse, num, jt, "{}: Jl^-1 at {v:?}", G::NAME);
+            assert_close!(j.left_inverse, num, jt, "Jl^-1 at {v:?}");
             let i = Matrix::identity(n);
             let e = tol::<T>(32.0);
-            assert_close!(
-                j.right.mul(&j.right_inverse),
-                i,
-                e,
-                "{}: Jr Jr^-1 at {v:?}",
-                G::NAME
-            );
-            assert_close!(
-                j.left.mul(&j.left_inverse),
-                i,
-                e,
-                "{}: Jl Jl^-1 at {v:?}",
-                G::NAME
-            );
+            assert_close!(j.right.mul(&j.right_inverse), i, e, "Jr Jr^-1 at {v:?}");
+            assert_close!(j.left.mul(&j.left_inverse), i, e, "Jl Jl^-1 at {v:?}");
         }
         let minus = G::exp_jacobians(G::from_vector::<T>(&neg(&G::to_vector(vt)))).unwrap();
-        assert_close!(
-            minus.right,
-            j.left,
-            tol::<T>(4.0),
-            "{}: Jr(-v) at {v:?}",
-            G::NAME
-        );
+        assert_close!(minus.right, j.left, tol::<T>(4.0), "Jr(-v) at {v:?}");
         let moved = G::adjoint(&G::exp(vt)).mul(&j.right);
-        assert_close!(moved, j.left, tol::<T>(16.0), "{}: Ad Jr at {v:?}", G::NAME);
+        assert_close!(moved, j.left, tol::<T>(16.0), "Ad Jr at {v:?}");
     }
 }
 
@@ -984,81 +885,51 @@ fn operation_jacobians<G: LieGroup, T: Real>() {
         });
         // The laws of every group, through the adjoint.
         let ad_b_inv = G::adjoint(&G::inverse(&bt));
-        assert_close!(ad_b_inv, j_ab_a, jt(&j_ab_a), "{}: J_a(ab)", G::NAME);
-        assert_close!(
-            Matrix::identity(n),
-            j_ab_b,
-            jt(&j_ab_b),
-            "{}: J_b(ab)",
-            G::NAME
-        );
+        assert_close!(ad_b_inv, j_ab_a, jt(&j_ab_a), "J_a(ab)");
+        assert_close!(Matrix::identity(n), j_ab_b, jt(&j_ab_b), "J_b(ab)");
         let minus_ad = G::adjoint(&at).scale(-1.0);
-        assert_close!(minus_ad, j_inv, jt(&j_inv), "{}: J(a^-1)", G::NAME);
+        assert_close!(minus_ad, j_inv, jt(&j_inv), "J(a^-1)");
         let ad_exp_inv = G::adjoint(&G::inverse(&G::exp(vt)));
-        assert_close!(
-            ad_exp_inv,
-            j_plus_a,
-            jt(&j_plus_a),
-            "{}: J_a(a (+) v) {v:?}",
-            G::NAME
-        );
+        assert_close!(ad_exp_inv, j_plus_a, jt(&j_plus_a), "J_a(a (+) v) {v:?}");
         // The library's Jacobian functions.
         if let Some((c, ja, jb)) = G::compose_jacobians(&at, &bt) {
-            assert_close!(
-                G::coords(&c),
-                G::coords(&ab),
-                tol::<T>(8.0),
-                "{}: compose",
-                G::NAME
-            );
-            assert_close!(ja, j_ab_a, jt(&j_ab_a), "{}: compose/a", G::NAME);
-            assert_close!(jb, j_ab_b, jt(&j_ab_b), "{}: compose/b", G::NAME);
+            assert_close!(G::coords(&c), G::coords(&ab), tol::<T>(8.0), "compose");
+            assert_close!(ja, j_ab_a, jt(&j_ab_a), "compose/a");
+            assert_close!(jb, j_ab_b, jt(&j_ab_b), "compose/b");
         }
         if let Some((inv, ji)) = G::inverse_jacobian(&at) {
-            assert_close!(
-                G::coords(&inv),
-                G::coords(&ia),
-                tol::<T>(2.0),
-                "{}: inverse",
-                G::NAME
-            );
-            assert_close!(ji, j_inv, jt(&j_inv), "{}: inverse", G::NAME);
+            assert_close!(G::coords(&inv), G::coords(&ia), tol::<T>(2.0), "inverse");
+            assert_close!(ji, j_inv, jt(&j_inv), "inverse");
         }
         if let Some((w, ja, jp)) = G::act_jacobians(&at, v3::<T>(p)) {
-            assert_close!(
-                w.cast::<f64>(),
-                G::act(&a, p),
-                tol::<T>(32.0),
-                "{}: act",
-                G::NAME
-            );
+            assert_close!(w.cast::<f64>(), G::act(&a, p), tol::<T>(32.0), "act");
             let num = fd(n, h, |d| {
                 let q = G::act(&G::plus(&a, from(d)), p);
                 Vector(q.to_array().to_vec())
             });
-            assert_close!(ja, num, jt(&num), "{}: act/a", G::NAME);
+            assert_close!(ja, num, jt(&num), "act/a");
             let num = fd(3, h, |d| {
                 let q = G::act(&a, p + Vec3::new(d.0[0], d.0[1], d.0[2]));
                 Vector(q.to_array().to_vec())
             });
-            assert_close!(jp, num, jt(&num), "{}: act/p", G::NAME);
+            assert_close!(jp, num, jt(&num), "act/p");
         }
         if let Some((x, ja, jv)) = G::plus_jacobians(&at, vt) {
             let e = tol::<T>(16.0);
-            assert_close!(G::matrix(&x), G::matrix(&ap), e, "{}: plus {v:?}", G::NAME);
-            assert_close!(ja, j_plus_a, jt(&j_plus_a), "{}: plus/a {v:?}", G::NAME);
-            assert_close!(jv, j_plus_v, jt(&j_plus_v), "{}: plus/v {v:?}", G::NAME);
+            assert_close!(G::matrix(&x), G::matrix(&ap), e, "plus {v:?}");
+            assert_close!(ja, j_plus_a, jt(&j_plus_a), "plus/a {v:?}");
+            assert_close!(jv, j_plus_v, jt(&j_plus_v), "plus/v {v:?}");
         }
         if G::angle(v) < PI {
             // At y = a (+) v, so that y (-) a = v.
             let y = ap;
             if let Some((m, jy, ja)) = G::minus_jacobians(&G::cast::<f64, T>(&y), &at) {
                 let e = tol::<T>(4.0) * (1.0 + vv.norm());
-                assert_close!(G::to_vector(m), vv, e, "{}: minus value {v:?}", G::NAME);
+                assert_close!(G::to_vector(m), vv, e, "minus value {v:?}");
                 let num = fd(n, h, |d| G::to_vector(G::minus(&G::plus(&y, from(d)), &a)));
-                assert_close!(jy, num, jt(&num), "{}: minus/y {v:?}", G::NAME);
+                assert_close!(jy, num, jt(&num), "minus/y {v:?}");
                 let num = fd(n, h, |d| G::to_vector(G::minus(&y, &G::plus(&a, from(d)))));
-                assert_close!(ja, num, jt(&num), "{}: minus/x {v:?}", G::NAME);
+                assert_close!(ja, num, jt(&num), "minus/x {v:?}");
             }
         }
     }
