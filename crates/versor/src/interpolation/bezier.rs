@@ -4,7 +4,7 @@
 
 use alloc::vec::Vec;
 
-use crate::interpolation::numdiff::{eval_segments, motion_segments};
+use crate::interpolation::numdiff::motion_segments;
 use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector, Vec3};
 
 /// A C1 curve through every keyframe made of cubic spherical Bezier segments.
@@ -89,7 +89,10 @@ impl<T: Real> BezierSpline<T> {
         Self { track, controls }
     }
 
-    /// Catmull-Rom: Kochanek-Bartels with zero tension, continuity and bias.
+    /// Catmull-Rom tangents (Catmull & Rom 1974, "A class of local interpolating splines"):
+    /// [`kochanek_bartels`](Self::kochanek_bartels) with zero tension, continuity and bias, so
+    /// the tangent at an interior key is the mean `(d_in + d_out) / 2` of the rotation vectors
+    /// from and to its neighbours, scaled for uneven spacing. One key gives the constant curve.
     pub fn catmull_rom(track: KeyframeTrack<T>) -> Self {
         Self::kochanek_bartels(track, T::ZERO, T::ZERO, T::ZERO)
     }
@@ -185,7 +188,8 @@ impl<T: Real> BezierSpline<T> {
     /// # Errors
     /// [`Error::OutOfRange`] outside the keys' times, [`Error::NonFinite`] for a non-finite `t`.
     pub fn eval(&self, t: T) -> Result<Quat<T>, Error> {
-        eval_segments(&self.track, t, |i, u| self.segment_eval(i, u))
+        self.track
+            .on_segments(t, |q| q, |i, u| self.segment_eval(i, u))
     }
 
     /// The rotation with its angular velocity and acceleration at time `t` (numerical; see the

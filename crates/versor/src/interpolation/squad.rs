@@ -2,7 +2,7 @@
 
 use alloc::vec::Vec;
 
-use crate::interpolation::numdiff::{eval_segments, motion_segments};
+use crate::interpolation::numdiff::motion_segments;
 use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector};
 
 /// Spherical quadrangle interpolation (Shoemake 1987, "Animating rotation with quaternion
@@ -34,7 +34,10 @@ pub struct Squad<T> {
 }
 
 impl<T: Real> Squad<T> {
-    /// Builds the inner quadrangle points `s_i` for the keyframes.
+    /// Builds the inner quadrangle points `s_i = q_i exp(-(log(q_i^-1 q_i+1) +
+    /// log(q_i^-1 q_i-1)) / 4)` (Shoemake 1987; see the type's docs) for the keyframes, with
+    /// `s = q` at the first and last key, each on the sheet of its key. Any track is valid: one
+    /// key gives the constant curve, two keys give slerp.
     pub fn new(track: KeyframeTrack<T>) -> Self {
         let q = track.rotations();
         let n = q.len();
@@ -71,7 +74,8 @@ impl<T: Real> Squad<T> {
     /// # Errors
     /// [`Error::OutOfRange`] outside the keys' times, [`Error::NonFinite`] for a non-finite `t`.
     pub fn eval(&self, t: T) -> Result<Quat<T>, Error> {
-        eval_segments(&self.track, t, |i, u| self.segment_eval(i, u))
+        self.track
+            .on_segments(t, |q| q, |i, u| self.segment_eval(i, u))
     }
 
     /// The rotation with its angular velocity and acceleration at time `t` (numerical; see the

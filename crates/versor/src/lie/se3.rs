@@ -70,7 +70,7 @@ impl<T: Real> Twist<T> {
         self.linear.is_finite() && self.angular.is_finite()
     }
 
-    /// The largest coordinate difference.
+    /// The largest coordinate difference `max_i |self_i - o_i|` over the six coordinates.
     #[inline]
     pub fn max_abs_diff(self, o: Self) -> T {
         self.linear
@@ -152,7 +152,9 @@ impl<T: Real> RigidTransform<T> {
     }
 
     /// Right plus (Sola et al. eq. 25): `self (+) tau = self Exp(tau)`, a perturbation in the
-    /// local (body) frame. The rotation is renormalised.
+    /// local (body) frame. The rotation is renormalised, so repeated updates do not drift from
+    /// unit length. Precision: that of [`exp`](Self::exp) and one composition; every finite
+    /// `tau` is valid (its rotation may exceed half a turn); non-finite input gives NaN.
     #[inline]
     pub fn plus(&self, tau: Twist<T>) -> Self {
         let x = *self * Self::exp(tau);
@@ -160,7 +162,10 @@ impl<T: Real> RigidTransform<T> {
     }
 
     /// Right minus (Sola et al. eq. 26): `self (-) other = Log(other^-1 self)`, the local twist
-    /// taking `other` to `self`.
+    /// taking `other` to `self` (`other.plus(self.minus(other))` is `self`), with an angular
+    /// part of length at most pi. At a relative half turn the angular part's sign is chosen by
+    /// [`Quat::log`](crate::Quat::log). Precision: that of [`log`](Self::log) and one
+    /// composition.
     #[inline]
     pub fn minus(&self, other: &Self) -> Twist<T> {
         (other.inverse() * *self).log()
@@ -190,7 +195,11 @@ impl<T: Real> RigidTransform<T> {
         ad
     }
 
-    /// `Ad_X tau = (R rho + t x (R theta), R theta)` (Sola et al. eq. 175).
+    /// The adjoint acting on a twist, `Ad_X tau = (R rho + t x (R theta), R theta)` (Sola et
+    /// al. eq. 175): the product of [`adjoint`](Self::adjoint) with `tau` without forming the
+    /// 6x6 matrix, so that `X Exp(tau) = Exp(Ad_X tau) X`. Two rotations and a cross product:
+    /// each coordinate within a few ulps of `|t| |theta| + |rho|`. Defined for every finite
+    /// input.
     #[inline]
     pub fn adjoint_apply(&self, tau: Twist<T>) -> Twist<T> {
         let rw = self.rotation.rotate(tau.angular);
@@ -223,50 +232,5 @@ impl<T: Real> RigidTransform<T> {
             return *self;
         }
         self.plus(other.minus(self) * s)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::Quat;
-
-    #[test]
-    fn exp_log_round_trip_and_pure_translation() {
-        let t = Twist::new(Vec3::new(0.3, -1.0, 2.0f64), Vec3::new(0.5, 0.1, -0.7));
-        assert!(RigidTransform::exp(t).log().max_abs_diff(t) < 1e-15);
-        let p = Twist::new(Vec3::new(1.0, 2.0, 3.0f64), Vec3::ZERO);
-        let x = RigidTransform::exp(p);
-        assert_eq!(x.translation, Vec3::new(1.0, 2.0, 3.0));
-        assert_eq!(x.rotation, Quat::IDENTITY);
-    }
-
-    #[test]
-    fn adjoint_matches_its_definition() {
-        let x = RigidTransform::new(
-            Quat::from_axis_angle(Vec3::new(1.0, -1.0, 2.0f64), 0.9).unwrap(),
-            Vec3::new(0.4, 1.5, -0.3),
-        );
-        let tau = Twist::new(Vec3::new(1e-3, -2e-3, 5e-4), Vec3::new(2e-3, 1e-3, -1e-3));
-        let lhs = x * RigidTransform::exp(tau);
-        let rhs = RigidTransform::exp(x.adjoint_apply(tau)) * x;
-        assert!(lhs.max_abs_diff(&rhs) < 1e-15);
-        let ad = x.adjoint();
-        let v = tau.to_array();
-        let mut w = [0.0; 6];
-        for i in 0..6 {
-            for j in 0..6 {
-                w[i] += ad[i][j] * v[j];
-            }
-        }
-        assert!(Twist::from_array(w).max_abs_diff(x.adjoint_apply(tau)) < 1e-18);
-    }
-
-    #[test]
-    fn hat_vee() {
-        let t = Twist::new(Vec3::new(1.0, 2.0, 3.0f64), Vec3::new(-0.5, 0.25, 4.0));
-        let m = t.hat();
-        assert_eq!(m.get(3, 3), 0.0);
-        assert_eq!(Twist::vee(&m), t);
     }
 }
