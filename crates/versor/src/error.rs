@@ -64,6 +64,30 @@ pub enum Error {
     },
     /// Every weight is zero, so the weighted estimate is undefined.
     ZeroWeights,
+    /// An axis-convention code was neither a named alias nor three letters of one alphabet
+    /// (`R L U D F B` or `E W N S U D`) with each direction pair used once.
+    InvalidAxisCode,
+    /// A change of axis convention between a world code (`E W N S U D`) and a body code
+    /// (`R L U D F B`): relating north to forward needs a heading.
+    AlphabetMismatch,
+    /// A rotation between frames of opposite handedness was asked for (it would be a
+    /// reflection): a change of conventions where only one of world and body changes
+    /// handedness, or a look-at attitude of a left-handed body in a right-handed world.
+    HandednessMismatch,
+    /// A look-at direction is parallel to the up vector, so the attitude's roll is unknown.
+    ParallelUp,
+    /// A frame graph already has a frame of this name.
+    DuplicateFrame,
+    /// A frame graph has no frame of this name.
+    UnknownFrame,
+    /// Connecting two frames would close a loop in the frame tree.
+    FrameCycle,
+    /// A frame to be attached below a parent already has one.
+    FrameHasParent,
+    /// Two frames of a frame graph lie in different trees: no chain of transforms joins them.
+    DisconnectedFrames,
+    /// A frame needed an axis convention (to rename its axes) and has none.
+    MissingAxes,
 }
 
 impl fmt::Display for Error {
@@ -106,6 +130,26 @@ impl fmt::Display for Error {
             Error::EmptyInput => f.write_str("no input to estimate from"),
             Error::NegativeWeight { index } => write!(f, "weight {index} is negative"),
             Error::ZeroWeights => f.write_str("all weights are zero"),
+            Error::InvalidAxisCode => f.write_str(
+                "invalid axis code (three letters from R L U D F B or from E W N S U D, one of \
+                 each pair, or an alias such as ros, opencv, unity)",
+            ),
+            Error::AlphabetMismatch => f.write_str(
+                "cannot convert between a world code (E W N S U D) and a body code \
+                 (R L U D F B): that needs a heading",
+            ),
+            Error::HandednessMismatch => {
+                f.write_str("the frames have opposite handedness, so no rotation relates them")
+            }
+            Error::ParallelUp => f.write_str("the look direction is parallel to up"),
+            Error::DuplicateFrame => f.write_str("a frame of this name already exists"),
+            Error::UnknownFrame => f.write_str("no frame of this name"),
+            Error::FrameCycle => f.write_str("connecting these frames would close a loop"),
+            Error::FrameHasParent => f.write_str("the frame already has a parent"),
+            Error::DisconnectedFrames => {
+                f.write_str("the frames are in different trees (no path joins them)")
+            }
+            Error::MissingAxes => f.write_str("the frame has no axis convention"),
         }
     }
 }

@@ -132,6 +132,7 @@ mod batch;
 mod docs;
 mod error;
 mod estimation;
+mod frames;
 mod interop;
 mod interpolation;
 mod kernels;
@@ -149,6 +150,11 @@ pub use docs::{coming_from, guide};
 pub use batch::PAR_CHUNK;
 pub use error::Error;
 pub use estimation::{Alignment, KarcherMean, KarcherOptions, RigidAlignment};
+#[cfg(feature = "alloc")]
+pub use frames::FrameGraph;
+pub use frames::{
+    AxisAlphabet, AxisChange, AxisConvention, ConventionChange, Handedness, PoseConvention,
+};
 pub use interpolation::Motion;
 #[cfg(feature = "alloc")]
 pub use interpolation::{BezierSpline, CumulativeBSpline, KeyframeTrack, RotationSpline, Squad};
