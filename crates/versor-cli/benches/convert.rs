@@ -6,6 +6,7 @@ use std::io::Cursor;
 
 use criterion::{criterion_main, Criterion, Throughput};
 use versor_cli::convert::{convert_stream, Transform};
+use versor_cli::frames::FrameChange;
 use versor_cli::lines::for_each_line;
 use versor_cli::numbers::push_numbers;
 use versor_cli::rep::{Options, Rep};
@@ -52,6 +53,7 @@ fn bench(c: &mut Criterion) {
                 Rep::Quat,
                 opts,
                 Transform::Identity,
+                FrameChange::NONE,
                 &mut out,
             )
             .unwrap();
@@ -67,6 +69,7 @@ fn bench(c: &mut Criterion) {
                 Rep::Matrix,
                 opts,
                 Transform::Identity,
+                FrameChange::NONE,
                 &mut out,
             )
             .unwrap();

@@ -5,6 +5,7 @@ use std::io::{BufRead, Write};
 use versor::{Affine3, Mat4, Vec3};
 
 use crate::error::{CliError, Failure};
+use crate::frames::FrameChange;
 use crate::lines::{for_each_line, line_error};
 use crate::numbers::{parse_numbers, push_numbers};
 use crate::rep::{Options, Rep};
@@ -33,7 +34,9 @@ impl std::str::FromStr for Transformer {
     }
 }
 
-/// Reads `x y z` points, one per line, and writes each transformed point as `x y z`.
+/// Reads `x y z` points, one per line, and writes each transformed point as `x y z`. With
+/// axis conventions (`frames`), points are read in the input body convention and written in
+/// the output world convention.
 ///
 /// # Errors
 /// A bad transform (arguments), a line without exactly three numbers, a point mapped to
@@ -42,6 +45,7 @@ pub fn apply<R: BufRead, W: Write>(
     what: Transformer,
     values: &[String],
     opts: Options,
+    frames: FrameChange,
     input: R,
     out: &mut W,
 ) -> Result<(), Failure> {
@@ -89,7 +93,7 @@ pub fn apply<R: BufRead, W: Write>(
                     .project_point(p)
                     .map_err(|_| line_error(n, "the point maps to infinity (w = 0)"))?,
             };
-            push_numbers(&mut line, &q.to_array(), &mut ryu);
+            push_numbers(&mut line, &frames.world_point(q).to_array(), &mut ryu);
             line.push('\n');
         }
         out.write_all(line.as_bytes())?;

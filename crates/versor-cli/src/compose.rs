@@ -5,13 +5,15 @@ use std::io::{BufRead, Write};
 use versor::Quat;
 
 use crate::error::{CliError, Failure};
+use crate::frames::FrameChange;
 use crate::lines::for_each_line;
 use crate::numbers::{format_numbers, parse_numbers};
 use crate::rep::{Options, Rep};
 
 /// Writes the product `A B C ...` of the rotations given (as matrices and Hamilton quaternions
 /// multiply: the last one is applied first). Each argument is one rotation's numbers; with no
-/// arguments, one rotation per line of `input`, multiplied in line order.
+/// arguments, one rotation per line of `input`, multiplied in line order. The product is
+/// taken in the input axis conventions and then moved into the output ones (`frames`).
 ///
 /// # Errors
 /// A bad rotation (its argument number, or its line), no rotations at all, or a write error.
@@ -20,6 +22,7 @@ pub fn compose<R: BufRead, W: Write>(
     to: Rep,
     rotations: &[String],
     opts: Options,
+    frames: FrameChange,
     input: R,
     out: &mut W,
 ) -> Result<(), Failure> {
@@ -47,7 +50,7 @@ pub fn compose<R: BufRead, W: Write>(
         return Err(CliError::args("no rotations to compose").into());
     }
     let mut values = Vec::new();
-    to.write(product.normalize(), opts, &mut values);
+    to.write(frames.rotation(product.normalize()), opts, &mut values);
     writeln!(out, "{}", format_numbers(&values))?;
     Ok(())
 }

@@ -4,6 +4,7 @@
 use std::io::{BufRead, Write};
 
 use crate::error::Failure;
+use crate::frames::FrameChange;
 use crate::lines::for_each_line;
 use crate::numbers::{parse_numbers, push_numbers};
 use crate::rep::{Options, Rep};
@@ -17,7 +18,8 @@ pub enum Transform {
     Inverse,
 }
 
-/// Converts the rotation given as numbers on the command line and writes one line.
+/// Converts the rotation given as numbers on the command line and writes one line. The
+/// rotation is first moved into the output axis conventions (`frames`), then transformed.
 ///
 /// # Errors
 /// Bad numbers for `from` (located at the arguments), or a write error.
@@ -27,12 +29,13 @@ pub fn convert_values<W: Write>(
     to: Rep,
     opts: Options,
     transform: Transform,
+    frames: FrameChange,
     out: &mut W,
 ) -> Result<(), Failure> {
     let mut numbers = Vec::new();
     parse_numbers(&values.join(" "), &mut numbers)?;
     let mut scratch = Scratch::default();
-    convert_one(&numbers, from, to, opts, transform, &mut scratch)?;
+    convert_one(&numbers, from, to, opts, (transform, frames), &mut scratch)?;
     out.write_all(scratch.line.as_bytes())?;
     Ok(())
 }
@@ -48,6 +51,7 @@ pub fn convert_stream<R: BufRead, W: Write>(
     to: Rep,
     opts: Options,
     transform: Transform,
+    frames: FrameChange,
     out: &mut W,
 ) -> Result<(), Failure> {
     let mut scratch = Scratch::default();
@@ -55,7 +59,7 @@ pub fn convert_stream<R: BufRead, W: Write>(
         if numbers.is_empty() {
             out.write_all(b"\n")?;
         } else {
-            convert_one(numbers, from, to, opts, transform, &mut scratch)?;
+            convert_one(numbers, from, to, opts, (transform, frames), &mut scratch)?;
             out.write_all(scratch.line.as_bytes())?;
         }
         Ok(())
@@ -76,10 +80,10 @@ fn convert_one(
     from: Rep,
     to: Rep,
     opts: Options,
-    transform: Transform,
+    (transform, frames): (Transform, FrameChange),
     scratch: &mut Scratch,
 ) -> Result<(), Failure> {
-    let q = from.read(numbers, opts)?;
+    let q = frames.rotation(from.read(numbers, opts)?);
     let q = match transform {
         Transform::Identity => q,
         Transform::Inverse => q.conjugate(),

@@ -13,6 +13,7 @@ pub mod apply;
 pub mod compose;
 pub mod convert;
 pub mod error;
+pub mod frames;
 pub mod interpolate;
 pub mod lines;
 pub mod mean;

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use versor_cli::error::{Failure, Location};
+use versor_cli::frames::FrameFlags;
 use versor_cli::interpolate::Method;
 use versor_cli::plot::PlotMethod;
 use versor_cli::rep::{Options, Rep};
@@ -37,6 +38,8 @@ enum Command {
         values: Vec<String>,
         #[command(flatten)]
         opts: Options,
+        #[command(flatten)]
+        frames: FrameFlags,
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
@@ -55,6 +58,8 @@ enum Command {
         values: Vec<String>,
         #[command(flatten)]
         opts: Options,
+        #[command(flatten)]
+        frames: FrameFlags,
     },
     /// Print the product A B C ... of the rotations (the last is applied first, as with
     /// matrices). Each argument is one rotation (quote it or separate its numbers with
@@ -71,6 +76,8 @@ enum Command {
         rotations: Vec<String>,
         #[command(flatten)]
         opts: Options,
+        #[command(flatten)]
+        frames: FrameFlags,
     },
     /// Print the inverse rotation of VALUES, or of each line of standard input.
     #[command(allow_negative_numbers = true)]
@@ -85,6 +92,8 @@ enum Command {
         values: Vec<String>,
         #[command(flatten)]
         opts: Options,
+        #[command(flatten)]
+        frames: FrameFlags,
     },
     /// Rotate or transform points read from standard input (one `x y z` per line).
     ///
@@ -100,6 +109,18 @@ enum Command {
         values: Vec<String>,
         #[command(flatten)]
         opts: Options,
+        #[command(flatten)]
+        frames: FrameFlags,
+    },
+    /// List the axis conventions (codes and aliases, with their handedness), or draw the axes
+    /// of one CODE.
+    ///
+    /// A code names the physical direction of +x, +y, +z: three letters over R L U D F B
+    /// (right, left, up, down, forward, back) or E W N S U D (east, west, north, south, up,
+    /// down), one of each pair: FLU is x forward, y left, z up (ROS).
+    Frames {
+        /// A code or alias to draw (case-insensitive).
+        code: Option<String>,
     },
     /// Interpolate keyframes `time x y z w` from standard input (strictly increasing times) at
     /// the requested times; prints `time x y z w` per requested time (plus `wx wy wz`, the
@@ -174,19 +195,22 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             values,
             opts,
             json,
-        } => show::show(rep(&r)?, &values, opts, json, out),
+            frames,
+        } => show::show(rep(&r)?, &values, opts, json, frames.change()?, out),
         Command::Convert {
             from,
             to,
             values,
             opts,
+            frames,
         } => {
             let (from, to) = (rep(&from)?, rep(&to)?);
             let t = convert::Transform::Identity;
+            let frames = frames.change()?;
             if values.is_empty() {
-                convert::convert_stream(stdin, from, to, opts, t, out)
+                convert::convert_stream(stdin, from, to, opts, t, frames, out)
             } else {
-                convert::convert_values(&values, from, to, opts, t, out)
+                convert::convert_values(&values, from, to, opts, t, frames, out)
             }
         }
         Command::Compose {
@@ -194,32 +218,42 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             to,
             rotations,
             opts,
+            frames,
         } => {
             let f = rep(&from)?;
             let t = to.as_deref().map(rep).transpose()?.unwrap_or(f);
-            compose::compose(f, t, &rotations, opts, stdin, out)
+            compose::compose(f, t, &rotations, opts, frames.change()?, stdin, out)
         }
         Command::Inverse {
             from,
             to,
             values,
             opts,
+            frames,
         } => {
             let f = rep(&from)?;
             let t = to.as_deref().map(rep).transpose()?.unwrap_or(f);
             let inv = convert::Transform::Inverse;
+            let frames = frames.change()?;
             if values.is_empty() {
-                convert::convert_stream(stdin, f, t, opts, inv, out)
+                convert::convert_stream(stdin, f, t, opts, inv, frames, out)
             } else {
-                convert::convert_values(&values, f, t, opts, inv, out)
+                convert::convert_values(&values, f, t, opts, inv, frames, out)
             }
         }
-        Command::Apply { from, values, opts } => {
+        Command::Apply {
+            from,
+            values,
+            opts,
+            frames,
+        } => {
             let what = from
                 .parse::<apply::Transformer>()
                 .map_err(|e| Failure::Input(e.at(Location::Args)))?;
-            apply::apply(what, &values, opts, stdin, out)
+            apply::apply(what, &values, opts, frames.change()?, stdin, out)
         }
+        Command::Frames { code: None } => versor_cli::frames::list(out),
+        Command::Frames { code: Some(c) } => versor_cli::frames::draw(&c, out),
         Command::Interpolate {
             method,
             at,

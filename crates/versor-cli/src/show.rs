@@ -6,6 +6,7 @@ use serde_json::json;
 use versor::{EulerConvention, Frame, Quat};
 
 use crate::error::Failure;
+use crate::frames::FrameChange;
 use crate::numbers::{format_numbers, parse_numbers};
 use crate::rep::{Options, Rep};
 
@@ -36,7 +37,8 @@ fn collect(q: Quat<f64>, opts: Options) -> Shown {
     }
 }
 
-/// Prints the rotation given by `values` in `rep` in every representation.
+/// Prints the rotation given by `values` in `rep` in every representation, after moving it into
+/// the output axis conventions (`frames`).
 ///
 /// # Errors
 /// Bad input values (located at the arguments), or a write error.
@@ -45,11 +47,12 @@ pub fn show<W: Write>(
     values: &[String],
     opts: Options,
     as_json: bool,
+    frames: FrameChange,
     out: &mut W,
 ) -> Result<(), Failure> {
     let mut numbers = Vec::new();
     parse_numbers(&values.join(" "), &mut numbers)?;
-    let q = rep.read(&numbers, opts)?;
+    let q = frames.rotation(rep.read(&numbers, opts)?);
     let mut s = collect(q, opts);
     if as_json {
         // JSON writes -0.0 as "-0.0"; print zeros as the table does.

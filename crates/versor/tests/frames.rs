@@ -290,8 +290,8 @@ fn enu_to_ned() {
             .vector(Vec3::new(1.0, 2.0, 3.0)),
         Vec3::new(2.0, -1.0, 3.0)
     );
-    // ENU to NED is an improper change (a reflection through the plane x = y): a rotation
-    // about up becomes one about down, angle kept: R_z(a) in ENU is R_z(-a) in NED.
+    // ENU to NED is a half turn about the north-east diagonal (both are right-handed): up
+    // becomes down, so a turn by a about up is R_z(-a) in NED.
     let q = c.convert_quat(Quat::from_rotation_z(0.3));
     assert!(q.eq_rotation(Quat::from_rotation_z(-0.3), 1e-16));
 }
