@@ -204,13 +204,15 @@ pub fn draw<W: Write>(code: &str, out: &mut W) -> Result<(), Failure> {
         }
         let label = format!("{} ({letter})", ["x", "y", "z"][i]);
         let (ex, ey) = (ox + dx * (n + 1), oy + dy * (n + 1));
-        // Labels of strokes going left end at the stroke; the others start there.
+        // Labels of strokes going left end just before the stroke; the others start just
+        // after it (one blank between a horizontal stroke and its label).
+        let gap = i32::from(dy == 0);
         let start = if dx < 0 {
-            ex - label.len() as i32 + 1
+            ex - gap - label.len() as i32 + 1
         } else if dx == 0 {
             ex - 1
         } else {
-            ex
+            ex + gap
         };
         labels.push((start, ey, label));
     }

@@ -27,6 +27,10 @@
 //!   R_x(c)`), lower case extrinsic (`"xyz"`: `R = R_z(c) R_y(b) R_x(a)`). The lecture's
 //!   `R = R_z R_y R_x` is [`EulerConvention::INTRINSIC_ZYX`].
 //! - **Angles** are radians.
+//! - **Axis conventions** are not assumed: the numbers mean whatever axes you use. To move
+//!   rotations and poses between conventions (ROS `FLU`, OpenCV `RDF`, OpenGL `RUB`, Unity
+//!   `RUF`, `ENU`, `NED`, ...) use [`AxisConvention`] and [`ConventionChange`], exact signed
+//!   permutations; see [`axis_conventions`].
 //!
 //! ## The scalar layer
 //!
@@ -73,7 +77,8 @@
 //!
 //! - `std` (default): float functions from the standard library, and run-time CPU detection
 //!   for the batch loops.
-//! - `alloc` (default, implied by `std`): types that own heap memory ([`KeyframeTrack`]).
+//! - `alloc` (default, implied by `std`): types that own heap memory ([`KeyframeTrack`],
+//!   [`FrameGraph`]).
 //! - `glam`, `nalgebra`, `mint`: lossless `From` conversions (both ways) with those crates'
 //!   vectors, matrices, quaternions and transforms.
 //! - `serde`: human-readable serialization, validated on deserialize (a zero quaternion, a
@@ -92,6 +97,8 @@
 //!
 //! - [`guide`]: the lecture's topics in order, each with running code.
 //! - [`coming_from`]: the names you know from glam, nalgebra and scipy, and versor's.
+//! - [`axis_conventions`]: ROS, OpenCV, OpenGL, Unity, Unreal, glTF, ENU and NED axes, with
+//!   a picture of each, and exact conversions between them.
 //!
 //! ## A tour
 //!
@@ -144,7 +151,7 @@ mod scalar;
 mod testing;
 mod transform;
 
-pub use docs::{coming_from, guide};
+pub use docs::{axis_conventions, coming_from, guide};
 
 #[cfg(feature = "rayon")]
 pub use batch::PAR_CHUNK;
