@@ -249,7 +249,7 @@ impl AxisConvention {
         // An even permutation of (0, 1, 2) is a rotation of it.
         let even = (a + 1) % 3 == b && (b + 1) % 3 == c;
         let flips = self.dirs[0] % 2 + self.dirs[1] % 2 + self.dirs[2] % 2;
-        if even == (flips % 2 == 0) {
+        if even == flips.is_multiple_of(2) {
             1
         } else {
             -1
@@ -404,7 +404,7 @@ impl AxisChange {
         let [a, b, c] = self.src;
         let even = (a + 1) % 3 == b && (b + 1) % 3 == c;
         let flips = self.neg.iter().filter(|&&n| n).count();
-        if even == (flips % 2 == 0) {
+        if even == flips.is_multiple_of(2) {
             1
         } else {
             -1
