@@ -348,3 +348,30 @@ fn gltf_assets() {
     let tilt = Quat::from_rotation_x(0.4);
     assert_eq!(c.convert_quat(tilt), Quat::from_rotation_x(-0.4));
 }
+
+#[test]
+fn f32_is_exact_too() {
+    let mut s = Stream(32);
+    let all = AxisConvention::all(AxisAlphabet::Body);
+    for a in all {
+        for b in all {
+            let c = PoseConvention::same(a)
+                .change_to(PoseConvention::same(b))
+                .unwrap();
+            let q: Quat<f32> = s.quat().cast::<f32>().normalize().canonical();
+            let back = c.inverse().convert_quat(c.convert_quat(q));
+            assert_eq!(
+                back.to_array().map(f32::to_bits),
+                q.to_array().map(f32::to_bits)
+            );
+            let p = RigidTransform::new(q, s.vec3().cast::<f32>());
+            assert_eq!(c.inverse().convert_rigid(&c.convert_rigid(&p)), p);
+            let r = q.to_rotation_matrix();
+            assert_eq!(
+                c.inverse()
+                    .convert_rotation_matrix(&c.convert_rotation_matrix(&r)),
+                r
+            );
+        }
+    }
+}

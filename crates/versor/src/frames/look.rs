@@ -207,6 +207,37 @@ mod tests {
         assert!(view.max_abs_diff(&expected) < 1e-15, "{view:?}");
     }
 
+    /// glam's own `look_at_rh` (an OpenGL camera, `RUB`, in a right-handed world) and
+    /// `look_at_lh` (`RUF` in a left-handed world, as Unity and DirectX).
+    #[cfg(feature = "glam")]
+    #[test]
+    fn view_matrix_is_glams() {
+        use glam::{DMat4, DVec3};
+        let (eye, target, up) = ([1.0, 2.0, 3.0], [-0.5, 0.25, 0.1], [0.0, 1.0, 0.2]);
+        let g = |a: [f64; 3]| DVec3::from_array(a);
+        for (code, theirs) in [
+            (
+                AxisConvention::RUB,
+                DMat4::look_at_rh(g(eye), g(target), g(up).normalize()),
+            ),
+            (
+                AxisConvention::RUF,
+                DMat4::look_at_lh(g(eye), g(target), g(up).normalize()),
+            ),
+        ] {
+            let ours = PoseConvention::same(code)
+                .view_matrix(Vec3::from(eye), Vec3::from(target), Vec3::from(up))
+                .unwrap();
+            let rows = ours.to_rows_array();
+            let cols = theirs.to_cols_array_2d();
+            for i in 0..4 {
+                for j in 0..4 {
+                    assert!((rows[i][j] - cols[j][i]).abs() < 4e-16, "{code} ({i}, {j})");
+                }
+            }
+        }
+    }
+
     #[test]
     fn degenerate_inputs_are_named() {
         let p = PoseConvention::same(AxisConvention::FLU);
