@@ -98,7 +98,8 @@ enum Command {
     /// Rotate or transform points read from standard input (one `x y z` per line).
     ///
     /// The transform is a rotation in any REP, `affine` (12 numbers: the rows of [A | t]) or
-    /// `matrix4` (16 numbers, row-major, with the homogeneous divide).
+    /// `matrix4` (16 numbers, row-major, with the homogeneous divide). With --from-frame and
+    /// --to-frame, points are read in the input body axes and written in the output world axes.
     #[command(allow_negative_numbers = true)]
     Apply {
         /// The representation of the transform.
