@@ -379,8 +379,8 @@ impl AxisChange {
         Vec3::new(self.pick(0, a), self.pick(1, a), self.pick(2, a))
     }
 
-    /// Row `j` of `M` times the columns of a 3 x n row-major block: used by the matrix
-    /// conversions, each output row a signed copy of one input row.
+    /// Where output coordinate `j` comes from: `(src[j], negated)`. The matrix conversions
+    /// copy row `src[j]` (or column) of their input, negated or not.
     #[inline]
     pub(crate) fn row_source(&self, j: usize) -> (usize, bool) {
         (self.src[j] as usize, self.neg[j])
@@ -441,8 +441,8 @@ impl AxisChange {
         out
     }
 
-    /// First `other`, then `self`: `M_self M_other`.
-    pub fn then_after(&self, other: &Self) -> Self {
+    /// The composition "first `other`, then `self`": `M_self M_other`.
+    pub fn after(&self, other: &Self) -> Self {
         let mut out = Self::IDENTITY;
         for j in 0..3 {
             let (i, n) = self.row_source(j);
@@ -529,7 +529,15 @@ mod tests {
                 assert_eq!(m.matrix::<f64>(), expected, "{a} -> {b}");
                 assert_eq!(m.inverse(), b.change_to(a).unwrap());
                 assert_eq!(f64::from(m.determinant()), expected.determinant());
-                assert!(m.then_after(&m.inverse()).is_identity());
+                assert!(m.after(&m.inverse()).is_identity());
+                for c in [
+                    AxisConvention::FLU,
+                    AxisConvention::RUF,
+                    AxisConvention::LUF,
+                ] {
+                    let two_steps = b.change_to(c).unwrap().after(&m);
+                    assert_eq!(two_steps, a.change_to(c).unwrap(), "{a} -> {b} -> {c}");
+                }
             }
         }
         assert_eq!(

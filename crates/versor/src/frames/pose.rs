@@ -191,7 +191,7 @@ impl ConventionChange {
         let v = self.body.vector(q.vector());
         let v = if self.body.determinant() < 0 { -v } else { v };
         let q_b = Quat::from_parts(v, q.scalar());
-        let n = self.world.then_after(&self.body.inverse());
+        let n = self.world.after(&self.body.inverse());
         let out = if n.is_identity() {
             q_b
         } else if let Some(k) = half_turn_axis(&n) {
