@@ -29,6 +29,8 @@
 //!
 //! - [`guide`]: the lecture's topics in order, each with running code.
 //! - [`coming_from`]: the names you know from glam, nalgebra and scipy, and versor's.
+//! - [`axis_conventions`]: ROS, OpenCV, OpenGL, Unity, Unreal, glTF, ENU and NED axes, with
+//!   a picture of each, and exact conversions between them.
 //! - The types: [`Quat`], [`RotationMatrix`], [`EulerAngles`] with [`EulerConvention`],
 //!   [`RotationVector`], [`AxisAngle`] for rotations; [`Vec3`], [`Mat3`], [`Mat4`], [`Affine3`],
 //!   [`RigidTransform`], [`DualQuat`] for transforms; [`Quat::slerp`], [`Squad`],
@@ -56,6 +58,10 @@
 //!   R_x(c)`), lower case extrinsic (`"xyz"`: `R = R_z(c) R_y(b) R_x(a)`). The lecture's
 //!   `R = R_z R_y R_x` is [`EulerConvention::INTRINSIC_ZYX`].
 //! - **Angles** are radians.
+//! - **Axis conventions** are not assumed: the numbers mean whatever axes you use. To move
+//!   rotations and poses between conventions (ROS `FLU`, OpenCV `RDF`, OpenGL `RUB`, Unity
+//!   `RUF`, `ENU`, `NED`, ...) use [`AxisConvention`] and [`ConventionChange`], exact signed
+//!   permutations; see [`axis_conventions`].
 //!
 //! ## Layers
 //!
@@ -84,7 +90,8 @@
 //!
 //! - `std` (default): float functions from the standard library, and run-time CPU detection
 //!   for the batch loops.
-//! - `alloc` (default, implied by `std`): types that own heap memory ([`KeyframeTrack`]).
+//! - `alloc` (default, implied by `std`): types that own heap memory ([`KeyframeTrack`],
+//!   [`FrameGraph`]).
 //! - `glam`, `nalgebra`, `mint`: lossless `From` conversions (both ways) with those crates'
 //!   vectors, matrices, quaternions and transforms.
 //! - `serde`: human-readable serialization, validated on deserialize (a zero quaternion, a
@@ -138,6 +145,7 @@ mod batch;
 mod docs;
 mod error;
 mod estimation;
+mod frames;
 mod interop;
 mod interpolation;
 mod kernels;
@@ -149,12 +157,17 @@ mod scalar;
 mod testing;
 mod transform;
 
-pub use docs::{coming_from, guide};
+pub use docs::{axis_conventions, coming_from, guide};
 
 #[cfg(feature = "rayon")]
 pub use batch::PAR_CHUNK;
 pub use error::Error;
 pub use estimation::{Alignment, KarcherMean, KarcherOptions, RigidAlignment};
+#[cfg(feature = "alloc")]
+pub use frames::FrameGraph;
+pub use frames::{
+    AxisAlphabet, AxisChange, AxisConvention, ConventionChange, Handedness, PoseConvention,
+};
 pub use interpolation::Motion;
 #[cfg(feature = "alloc")]
 pub use interpolation::{BezierSpline, CumulativeBSpline, KeyframeTrack, RotationSpline, Squad};
