@@ -28,6 +28,7 @@
 //! [`PAR_CHUNK`] elements and process them on rayon's thread pool; the result is the same as
 //! that of the sequential function, bit for bit.
 
+use crate::kernels::backend::{prefetch_read, prefetch_write};
 use crate::{EulerAngles, EulerConvention, Mat3, Mat4, Quat, Real, RotationMatrix, Vec3};
 
 /// The chunk length (elements) of the `par_` functions: large enough that the work of a chunk
@@ -70,27 +71,6 @@ const BLOCK: usize = 64;
 /// How far ahead (in points) the loops prefetch: 1024 points, 12 or 24 KiB, about a
 /// microsecond of work at memory speed; measured best among 256, 1024 and 4096 on 10M points.
 const AHEAD: usize = 1024;
-
-/// Asks the CPU to bring the cache line holding `x` closer, for reading (`prefetcht0`); a
-/// hint, with no effect on results. Only on x86-64 with SSE (elsewhere, e.g. soft-float
-/// kernel targets, it does nothing).
-#[inline(always)]
-fn prefetch_read<T>(x: &T) {
-    #[cfg(all(target_arch = "x86_64", target_feature = "sse"))]
-    safe_arch::prefetch_t0(x);
-    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse")))]
-    let _ = x;
-}
-
-/// As [`prefetch_read`], for writing (`prefetchw`: the line arrives owned, so the store that
-/// follows does not wait for it).
-#[inline(always)]
-fn prefetch_write<T>(x: &T) {
-    #[cfg(all(target_arch = "x86_64", target_feature = "sse"))]
-    safe_arch::prefetch_et0(x);
-    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse")))]
-    let _ = x;
-}
 
 /// Calls `prefetch` on one element per cache line of the block of [`BLOCK`] elements that
 /// starts [`AHEAD`] elements after `start`, when that block is inside `s`.
@@ -200,7 +180,7 @@ fn rotate_each<T: Real>(rotations: &[Quat<T>], points: &mut [Vec3<T>]) {
 #[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
 fn compose_quats<T: Real>(a: &[Quat<T>], b: &[Quat<T>], out: &mut [Quat<T>]) {
     for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
-        *o = Quat::from_array(crate::scalar::scalar_quat_mul(a.to_array(), b.to_array()));
+        *o = Quat::from_array(T::quat_mul_portable(a.to_array(), b.to_array()));
     }
 }
 

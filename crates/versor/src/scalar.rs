@@ -18,179 +18,83 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, Sub, S
 ///
 /// `Sealed` is public but lives in a private module, so no other crate can implement it (and
 /// with it [`Real`]) or name its methods. Its methods are the hooks through which the generic
-/// code reaches the platform's fastest kernel for each precision: each has the portable scalar
-/// kernel as its default, and on `x86_64` `f32` overrides all of them and `f64` the 4x4 and
-/// 3x3 inverses with the SSE2 kernels of `simd.rs` (bit-identical to the scalar ones; see there).
-/// Arguments and results are plain arrays (a quaternion `[x, y, z, w]`, a matrix as its
-/// columns), so the hooks know nothing of the public types and cost nothing to call; the 4x4
-/// transpose and product borrow their columns and write the result through `out`, so that
-/// the `f32` kernels move whole columns (see `Mat4::cols_ref`).
+/// code reaches the kernels of each precision (`kernels::backend`, the fastest this target
+/// has, bit-identical on every target). Arguments and results are plain arrays (a quaternion
+/// `[x, y, z, w]`, a matrix as its columns), so the hooks know nothing of the public types and
+/// cost nothing to call; the 4x4 transpose and product borrow their columns and write the
+/// result through `out`, so that the kernels move whole columns (see `Mat4::cols_ref`).
 pub(crate) mod sealed {
-    use super::Real;
-    use crate::linear::mat4::scalar as mat4;
-
-    /// A 4x4 matrix as its four columns.
-    pub type Cols4<T> = [[T; 4]; 4];
+    use crate::kernels::Cols4;
 
     /// Implemented for `f32` and `f64` only; see the [module](self).
     pub trait Sealed: Sized {
         /// The Hamilton product `q p` of `[x, y, z, w]` quaternions (`Quat * Quat`).
-        #[inline(always)]
-        fn quat_mul(q: [Self; 4], p: [Self; 4]) -> [Self; 4]
-        where
-            Self: Real,
-        {
-            super::scalar_quat_mul(q, p)
-        }
+        fn quat_mul(q: [Self; 4], p: [Self; 4]) -> [Self; 4];
+        /// The same product by the portable kernel on every target, for loops over many
+        /// products, which the compiler vectorises across products.
+        fn quat_mul_portable(q: [Self; 4], p: [Self; 4]) -> [Self; 4];
         /// The transpose of `m`, written to `out` (`Mat4::transpose`).
-        #[inline(always)]
-        fn mat4_transpose(m: &Cols4<Self>, out: &mut Cols4<Self>)
-        where
-            Self: Real,
-        {
-            *out = mat4::transpose(*m)
-        }
+        fn mat4_transpose(m: &Cols4<Self>, out: &mut Cols4<Self>);
         /// Matrix times vector (`Mat4::mul_vec4`).
-        #[inline(always)]
-        fn mat4_mul_vec4(m: Cols4<Self>, v: [Self; 4]) -> [Self; 4]
-        where
-            Self: Real,
-        {
-            mat4::mul_vec4(m, v)
-        }
+        fn mat4_mul_vec4(m: Cols4<Self>, v: [Self; 4]) -> [Self; 4];
         /// The matrix product `a b`, written to `out` (`Mat4 * Mat4`).
-        #[inline(always)]
-        fn mat4_mul(a: &Cols4<Self>, b: &Cols4<Self>, out: &mut Cols4<Self>)
-        where
-            Self: Real,
-        {
-            *out = mat4::mul(*a, *b)
-        }
+        fn mat4_mul(a: &Cols4<Self>, b: &Cols4<Self>, out: &mut Cols4<Self>);
         /// The determinant (`Mat4::determinant`).
-        #[inline(always)]
-        fn mat4_determinant(m: Cols4<Self>) -> Self
-        where
-            Self: Real,
-        {
-            mat4::determinant(m)
-        }
-        /// The 4x4 inverse (`Mat4::inverse`): the kernel, and where its test refuses, the
-        /// slow path `mat4::inverse_slow` (its errors, or the equilibrated inverse).
-        #[inline(always)]
-        fn mat4_inverse(m: Cols4<Self>) -> Result<Cols4<Self>, crate::Error>
-        where
-            Self: Real,
-        {
-            match mat4::inverse(m) {
-                Some(inv) => Ok(inv),
-                None => crate::linear::mat4::inverse_slow(m),
-            }
-        }
+        fn mat4_determinant(m: Cols4<Self>) -> Self;
+        /// The 4x4 inverse (`Mat4::inverse`), with its errors.
+        fn mat4_inverse(m: Cols4<Self>) -> Result<Cols4<Self>, crate::Error>;
         /// Matrix product (`Mat3 * Mat3`), the matrices as columns.
-        #[inline(always)]
-        fn mat3_mul(a: [[Self; 3]; 3], b: [[Self; 3]; 3]) -> [[Self; 3]; 3]
-        where
-            Self: Real,
-        {
-            crate::linear::mat3::scalar_mul(a, b)
-        }
-        /// The 3x3 inverse (`Mat3::inverse`): the kernel, and where its quick test refuses,
-        /// the slow path `mat3::inverse_slow` (its errors, or the equilibrated inverse).
-        #[inline(always)]
-        fn mat3_inverse(m: [[Self; 3]; 3]) -> Result<[[Self; 3]; 3], crate::Error>
-        where
-            Self: Real,
-        {
-            match crate::linear::mat3::scalar_inverse(m) {
-                Some(inv) => Ok(inv),
-                None => crate::linear::mat3::inverse_slow(m),
+        fn mat3_mul(a: [[Self; 3]; 3], b: [[Self; 3]; 3]) -> [[Self; 3]; 3];
+        /// The 3x3 inverse (`Mat3::inverse`), with its errors.
+        fn mat3_inverse(m: [[Self; 3]; 3]) -> Result<[[Self; 3]; 3], crate::Error>;
+    }
+
+    /// The hooks of one precision, each the backend's kernel of that name.
+    macro_rules! hooks {
+        ($t:ident) => {
+            impl Sealed for $t {
+                #[inline(always)]
+                fn quat_mul(q: [$t; 4], p: [$t; 4]) -> [$t; 4] {
+                    crate::kernels::backend::$t::quat_mul(q, p)
+                }
+                #[inline(always)]
+                fn quat_mul_portable(q: [$t; 4], p: [$t; 4]) -> [$t; 4] {
+                    crate::kernels::portable::$t::quat_mul(q, p)
+                }
+                #[inline(always)]
+                fn mat4_transpose(m: &Cols4<$t>, out: &mut Cols4<$t>) {
+                    crate::kernels::backend::$t::mat4_transpose(m, out)
+                }
+                #[inline(always)]
+                fn mat4_mul_vec4(m: Cols4<$t>, v: [$t; 4]) -> [$t; 4] {
+                    crate::kernels::backend::$t::mat4_mul_vec4(m, v)
+                }
+                #[inline(always)]
+                fn mat4_mul(a: &Cols4<$t>, b: &Cols4<$t>, out: &mut Cols4<$t>) {
+                    crate::kernels::backend::$t::mat4_mul(a, b, out)
+                }
+                #[inline(always)]
+                fn mat4_determinant(m: Cols4<$t>) -> $t {
+                    crate::kernels::backend::$t::mat4_determinant(m)
+                }
+                #[inline(always)]
+                fn mat4_inverse(m: Cols4<$t>) -> Result<Cols4<$t>, crate::Error> {
+                    crate::kernels::backend::$t::mat4_inverse(m)
+                }
+                #[inline(always)]
+                fn mat3_mul(a: [[$t; 3]; 3], b: [[$t; 3]; 3]) -> [[$t; 3]; 3] {
+                    crate::kernels::backend::$t::mat3_mul(a, b)
+                }
+                #[inline(always)]
+                fn mat3_inverse(m: [[$t; 3]; 3]) -> Result<[[$t; 3]; 3], crate::Error> {
+                    crate::kernels::backend::$t::mat3_inverse(m)
+                }
             }
-        }
+        };
     }
 
-    /// `f32` takes the SSE2 kernels where the target has SSE2 (all of x86_64).
-    impl Sealed for f32 {
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn quat_mul(q: [f32; 4], p: [f32; 4]) -> [f32; 4] {
-            crate::kernels::sse2::quat_mul(q, p)
-        }
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat4_transpose(m: &Cols4<f32>, out: &mut Cols4<f32>) {
-            crate::kernels::sse2::mat4_transpose(m, out)
-        }
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat4_mul_vec4(m: Cols4<f32>, v: [f32; 4]) -> [f32; 4] {
-            crate::kernels::sse2::mat4_mul_vec4(m, v)
-        }
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat4_mul(a: &Cols4<f32>, b: &Cols4<f32>, out: &mut Cols4<f32>) {
-            crate::kernels::sse2::mat4_mul(a, b, out)
-        }
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat4_determinant(m: Cols4<f32>) -> f32 {
-            crate::kernels::sse2::mat4_determinant(m)
-        }
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat4_inverse(m: Cols4<f32>) -> Result<Cols4<f32>, crate::Error> {
-            crate::kernels::sse2::mat4_inverse(m)
-        }
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat3_mul(a: [[f32; 3]; 3], b: [[f32; 3]; 3]) -> [[f32; 3]; 3] {
-            crate::kernels::sse2::mat3_mul(a, b)
-        }
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
-            crate::kernels::sse2::mat3_inverse(m)
-        }
-    }
-
-    /// `f64` takes the SSE2 kernels of the 4x4 and 3x3 inverses (two lanes to a register;
-    /// the 3x3 one arranges its work around the division as the `f32` one does). Its other
-    /// operations stay scalar: the compiler vectorises those about as well (a hand-written
-    /// two-lane determinant measured slower than the compiler's code for the scalar one).
-    impl Sealed for f64 {
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat4_inverse(m: Cols4<f64>) -> Result<Cols4<f64>, crate::Error> {
-            match crate::kernels::sse2::mat4_inverse_f64(m) {
-                Some(inv) => Ok(inv),
-                None => crate::linear::mat4::inverse_slow(m),
-            }
-        }
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        #[inline(always)]
-        fn mat3_inverse(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
-            crate::kernels::sse2::mat3_inverse_f64(m)
-        }
-    }
-}
-
-/// The scalar Hamilton product `q p` of `[x, y, z, w]` quaternions, the default of the
-/// quaternion-product hook (see [`sealed`]):
-///
-/// ```text
-/// q p = (s_q z_p + s_p z_q + z_q x z_p,  s_q s_p - z_q . z_p)
-/// ```
-///
-/// written out per coefficient and summed left to right; the SSE2 kernel keeps this order.
-#[inline(always)]
-pub(crate) fn scalar_quat_mul<T: Real>(q: [T; 4], p: [T; 4]) -> [T; 4] {
-    let [qx, qy, qz, qw] = q;
-    let [px, py, pz, pw] = p;
-    [
-        qw * px + qx * pw + qy * pz - qz * py,
-        qw * py - qx * pz + qy * pw + qz * px,
-        qw * pz + qx * py - qy * px + qz * pw,
-        qw * pw - qx * px - qy * py - qz * pz,
-    ]
+    hooks!(f32);
+    hooks!(f64);
 }
 
 /// A floating-point scalar: `f32` or `f64`.

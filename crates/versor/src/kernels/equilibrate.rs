@@ -1,5 +1,5 @@
-//! Inverting badly scaled matrices: the fallback of [`Mat3::inverse`](crate::Mat3::inverse)
-//! and [`Mat4::inverse`](crate::Mat4::inverse) when the direct kernel cannot be trusted.
+//! Inverting badly scaled matrices: the fallback of the 3x3 and 4x4 inverse kernels
+//! (`Mat3::inverse`, `Mat4::inverse`) when the direct kernel's result cannot be used.
 //!
 //! The direct kernels form `adj(M) / det(M)`. Their intermediate products grow like the
 //! `n`-th power of the elements, so a matrix whose inverse is perfectly representable can
@@ -17,11 +17,13 @@
 //! times `s_j`, exact again unless the true inverse itself overflows or underflows. All of
 //! it runs in `f64`, also for `f32` matrices (converted exactly, the result rounded once).
 
+use super::float::Float;
+
 /// Whether `1 / det` can scale an adjugate without losing precision: `|det|` and `1 / |det|`
 /// both normal numbers (`MIN_POSITIVE <= |det| <= 1 / MIN_POSITIVE`). False for zero,
 /// subnormal, huge, infinite and NaN determinants.
 #[inline(always)]
-pub(crate) fn det_is_usable<T: crate::Real>(det: T) -> bool {
+pub(crate) fn det_is_usable<T: Float>(det: T) -> bool {
     let a = det.abs();
     a >= T::MIN_POSITIVE && a <= T::ONE / T::MIN_POSITIVE
 }
@@ -30,7 +32,7 @@ pub(crate) fn det_is_usable<T: crate::Real>(det: T) -> bool {
 /// unsigned range test of the bits without the sign (zero, subnormals, huge numbers,
 /// infinities and NaNs fall outside). Integer instructions, which leave the vector units to
 /// the kernels.
-// Used by the SSE2 kernels (`simd.rs`); tested on every target.
+// Used by the SSE2 kernels; tested on every target.
 #[cfg_attr(
     not(all(target_arch = "x86_64", target_feature = "sse2")),
     allow(dead_code)
@@ -43,7 +45,7 @@ pub(crate) fn det_bits_usable_f64(det: f64) -> bool {
 }
 
 /// [`det_bits_usable_f64`] for `f32`.
-// Used by the SSE2 kernels (`simd.rs`); tested on every target.
+// Used by the SSE2 kernels; tested on every target.
 #[cfg_attr(
     not(all(target_arch = "x86_64", target_feature = "sse2")),
     allow(dead_code)
@@ -63,7 +65,7 @@ pub(crate) fn det_bits_usable_f32(det: f32) -> bool {
 /// then covers both (it refuses a little more than [`det_is_usable`] within a factor 4 of
 /// the limits; the slow path settles those).
 #[inline(always)]
-pub(crate) fn det_guard<T: crate::Real>(det: T, inv_det: T) -> T {
+pub(crate) fn det_guard<T: Float>(det: T, inv_det: T) -> T {
     (det + inv_det) * T::from_f64(4.0)
 }
 
@@ -118,7 +120,7 @@ pub(crate) fn inverse<const N: usize>(
 /// [`Error::Singular`](crate::Error::Singular) if that fails or overflows `T`.
 #[cold]
 #[inline(never)]
-pub(crate) fn slow_inverse<T: crate::Real, const N: usize>(
+pub(crate) fn slow_inverse<T: Float, const N: usize>(
     cols: [[T; N]; N],
     exact: impl Fn([[T; N]; N]) -> Option<[[T; N]; N]>,
     exact64: impl Fn([[f64; N]; N]) -> Option<[[f64; N]; N]>,

@@ -2,7 +2,7 @@
 
 use core::ops::{Index, Mul};
 
-use crate::scalar::sealed::Cols4;
+use crate::kernels::Cols4;
 use crate::{Error, Mat3, Real, Shear, Vec3, Vec4};
 
 /// A 4x4 homogeneous matrix, stored column-major and applied to column vectors: `v' = M v`.
@@ -390,134 +390,6 @@ impl<T: Real> Index<(usize, usize)> for Mat4<T> {
     }
 }
 
-/// The portable scalar kernels of the 4x4 operations, on matrices given as their columns
-/// (`m[j][i]` is row `i`, column `j`). They are the defaults of the kernel hooks of the sealed
-/// scalar trait (`real.rs`): `f64` always runs them, `f32` where there is no SSE2 kernel. The
-/// SSE2 kernels (`simd.rs`) perform the same operations in the same order.
-pub(crate) mod scalar {
-    use super::Cols4;
-    use crate::Real;
-
-    /// The transpose.
-    #[inline(always)]
-    pub(crate) fn transpose<T: Real>(m: Cols4<T>) -> Cols4<T> {
-        let [a, b, c, d] = m;
-        [
-            [a[0], b[0], c[0], d[0]],
-            [a[1], b[1], c[1], d[1]],
-            [a[2], b[2], c[2], d[2]],
-            [a[3], b[3], c[3], d[3]],
-        ]
-    }
-
-    /// `M v = ((c0 v0 + c1 v1) + c2 v2) + c3 v3`, per element.
-    #[inline(always)]
-    pub(crate) fn mul_vec4<T: Real>(m: Cols4<T>, v: [T; 4]) -> [T; 4] {
-        let [a, b, c, d] = m;
-        let e = |i: usize| a[i] * v[0] + b[i] * v[1] + c[i] * v[2] + d[i] * v[3];
-        [e(0), e(1), e(2), e(3)]
-    }
-
-    /// The product: column `j` is `a b_j`.
-    #[inline(always)]
-    pub(crate) fn mul<T: Real>(a: Cols4<T>, b: Cols4<T>) -> Cols4<T> {
-        [
-            mul_vec4(a, b[0]),
-            mul_vec4(a, b[1]),
-            mul_vec4(a, b[2]),
-            mul_vec4(a, b[3]),
-        ]
-    }
-
-    /// The 2x2 minors of two columns `u, v`, rows `(0,1) (0,2) (0,3) (1,2) (1,3) (2,3)`:
-    /// `u_p v_q - u_q v_p`.
-    #[inline(always)]
-    fn minors<T: Real>(u: [T; 4], v: [T; 4]) -> [T; 6] {
-        [
-            u[0] * v[1] - u[1] * v[0],
-            u[0] * v[2] - u[2] * v[0],
-            u[0] * v[3] - u[3] * v[0],
-            u[1] * v[2] - u[2] * v[1],
-            u[1] * v[3] - u[3] * v[1],
-            u[2] * v[3] - u[3] * v[2],
-        ]
-    }
-
-    /// `((s0 k5 + s5 k0) - (s1 k4 + s4 k1)) + (s2 k3 + s3 k2)`: the Laplace expansion by
-    /// complementary minors of the first two columns.
-    #[inline(always)]
-    fn det_from_minors<T: Real>(s: &[T; 6], k: &[T; 6]) -> T {
-        ((s[0] * k[5] + s[5] * k[0]) - (s[1] * k[4] + s[4] * k[1])) + (s[2] * k[3] + s[3] * k[2])
-    }
-
-    /// The determinant (see `Mat4::determinant`).
-    #[inline(always)]
-    pub(crate) fn determinant<T: Real>(m: Cols4<T>) -> T {
-        let (s, k) = (minors(m[0], m[1]), minors(m[2], m[3]));
-        det_from_minors(&s, &k)
-    }
-
-    /// The inverse `adj(M) / det(M)` as columns, or `None` if an element of it is not finite
-    /// or the determinant is not usable
-    /// ([`det_is_usable`](crate::kernels::equilibrate::det_is_usable)).
-    #[inline(always)]
-    pub(crate) fn inverse<T: Real>(m: Cols4<T>) -> Option<Cols4<T>> {
-        let [a, b, c, d] = m;
-        let (s, k) = (minors(a, b), minors(c, d));
-        let det = det_from_minors(&s, &k);
-        // Rows of the adjugate; row i of adj(M) is orthogonal to every column j != i.
-        let rows = [
-            [
-                b[1] * k[5] - b[2] * k[4] + b[3] * k[3],
-                -(b[0] * k[5] - b[2] * k[2] + b[3] * k[1]),
-                b[0] * k[4] - b[1] * k[2] + b[3] * k[0],
-                -(b[0] * k[3] - b[1] * k[1] + b[2] * k[0]),
-            ],
-            [
-                -(a[1] * k[5] - a[2] * k[4] + a[3] * k[3]),
-                a[0] * k[5] - a[2] * k[2] + a[3] * k[1],
-                -(a[0] * k[4] - a[1] * k[2] + a[3] * k[0]),
-                a[0] * k[3] - a[1] * k[1] + a[2] * k[0],
-            ],
-            [
-                d[1] * s[5] - d[2] * s[4] + d[3] * s[3],
-                -(d[0] * s[5] - d[2] * s[2] + d[3] * s[1]),
-                d[0] * s[4] - d[1] * s[2] + d[3] * s[0],
-                -(d[0] * s[3] - d[1] * s[1] + d[2] * s[0]),
-            ],
-            [
-                -(c[1] * s[5] - c[2] * s[4] + c[3] * s[3]),
-                c[0] * s[5] - c[2] * s[2] + c[3] * s[1],
-                -(c[0] * s[4] - c[1] * s[2] + c[3] * s[0]),
-                c[0] * s[3] - c[1] * s[1] + c[2] * s[0],
-            ],
-        ];
-        let inv_det = T::ONE / det;
-        let col = |j: usize| {
-            [
-                rows[0][j] * inv_det,
-                rows[1][j] * inv_det,
-                rows[2][j] * inv_det,
-                rows[3][j] * inv_det,
-            ]
-        };
-        let inv = [col(0), col(1), col(2), col(3)];
-        let [u, v, w, x] = inv;
-        let finite =
-            |c: [T; 4]| c[0].is_finite() & c[1].is_finite() & c[2].is_finite() & c[3].is_finite();
-        (crate::kernels::equilibrate::det_is_usable(det)
-            && (finite(u) & finite(v) & finite(w) & finite(x)))
-        .then_some(inv)
-    }
-}
-
-/// [`Mat4::inverse`] when the direct kernel's quick test refused, off the fast path: see
-/// [`slow_inverse`](crate::kernels::equilibrate::slow_inverse) (with this size's exact kernel).
-#[inline]
-pub(crate) fn inverse_slow<T: Real>(cols: Cols4<T>) -> Result<Cols4<T>, Error> {
-    crate::kernels::equilibrate::slow_inverse(cols, scalar::inverse, scalar::inverse::<f64>)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -621,49 +493,6 @@ mod tests {
             Err(Error::PointAtInfinity)
         );
         assert!(!p.is_affine());
-    }
-
-    /// The f32 matrix of `sample()` and the f64 reference inverse.
-    fn sample_f32() -> (Cols4<f32>, Mat4<f64>) {
-        let m = sample();
-        let c = m.to_cols().map(|v| v.map(|e| e as f32));
-        let exact = Mat4::from_cols_arrays(c.map(|v| v.map(f64::from)));
-        (c, exact.inverse().unwrap())
-    }
-
-    /// The scalar kernels, called directly in f32 (on x86_64 the public methods take the SSE2
-    /// kernels, so this is the only place the f32 scalar path runs there): the inverse against
-    /// the f64 inverse of the same (rounded) matrix, the determinant against its f64 value, the
-    /// products and the transpose exactly against the generic f64 code.
-    #[test]
-    fn scalar_kernels_in_f32() {
-        let (c, reference) = sample_f32();
-        let inv = scalar::inverse(c).unwrap();
-        let inv64 = Mat4::from_cols_arrays(inv.map(|v| v.map(f64::from)));
-        assert!(inv64.max_abs_diff(&reference) < 32.0 * f32::EPSILON as f64);
-        let m64 = Mat4::from_cols_arrays(c.map(|v| v.map(f64::from)));
-        let d = f64::from(scalar::determinant(c));
-        assert!((d - m64.determinant()).abs() < 16.0 * f32::EPSILON as f64);
-        // Products of small integers are exact in both precisions.
-        let k: Cols4<f32> =
-            core::array::from_fn(|j| core::array::from_fn(|i| (i * 4 + j) as f32 - 7.0));
-        let k64 = Mat4::from_cols_arrays(k.map(|v| v.map(f64::from)));
-        let as64 = |a: Cols4<f32>| Mat4::from_cols_arrays(a.map(|v| v.map(f64::from)));
-        assert_eq!(as64(scalar::mul(k, k)), k64 * k64);
-        assert_eq!(as64(scalar::transpose(k)), k64.transpose());
-        let v = [1.0, -2.0, 3.0, 0.5];
-        assert_eq!(
-            scalar::mul_vec4(k, v).map(f64::from),
-            (k64 * Vec4::from_array(v.map(f64::from))).to_array()
-        );
-        // The failures: singular, non-finite.
-        let mut s = c;
-        s[1] = s[0];
-        assert_eq!(scalar::inverse(s), None);
-        assert_eq!(scalar::determinant(s), 0.0);
-        s = c;
-        s[2][3] = f32::NAN;
-        assert_eq!(scalar::inverse(s), None);
     }
 
     /// Like the Mat3 test: the inverse has huge but finite elements whose sum overflows (the
