@@ -13,16 +13,14 @@
 //!
 //! With the `std` feature (the default), the loops of one rotation or matrix over many points,
 //! of one rotation per point and of quaternion products are compiled several times, for the
-//! default target and for the x86-64 microarchitecture levels v2 (SSE4.2), v3 (AVX2 and FMA)
-//! and v4 (AVX-512), and the best one the CPU supports is chosen at run time (the
-//! `multiversion` crate, `targets = "simd"`: it detects the features once and caches the
-//! choice; the feature-checked calls are the macro's, versor writes no `unsafe`). AVX2 holds
-//! eight `f32` or four `f64` lanes and AVX-512 sixteen or eight, against SSE2's four and two:
-//! rotating 4096 points went from 2.4x to about 8x glam's loop in `f32` (`BENCHMARKS.md`). Rust never fuses a multiply and an add on its
-//! own, so every version computes the same operations in the same order and gives the same
-//! bits; the unit tests below compare them (the AVX2 one through a copy with only that
-//! clone, so that it runs on AVX-512 machines too). Without `std` there is no detection and
-//! the default target's code runs.
+//! default target and for wider vector units, and the best one the CPU supports is chosen at
+//! run time (the `multiversion` crate, `targets = "simd"`: it detects the features once and
+//! caches the choice; the feature-checked calls are the macro's, versor writes no `unsafe`).
+//! Wider registers process more points per instruction. Rust never fuses a multiply and an
+//! add on its own, so every version computes the same operations in the same order and gives
+//! the same bits; the unit tests below compare them (one clone through a copy with only that
+//! clone, so that it runs on machines that would pick a wider one). Without `std` there is no
+//! detection and the default target's code runs.
 //!
 //! With the `rayon` feature, the `par_` functions split long slices into chunks of
 //! [`PAR_CHUNK`] elements and process them on rayon's thread pool; the result is the same as
@@ -69,7 +67,7 @@ fn mul<T: Real>(m: &Mat3<T>, p: Vec3<T>) -> Vec3<T> {
 const BLOCK: usize = 64;
 
 /// How far ahead (in points) the loops prefetch: 1024 points, 12 or 24 KiB, about a
-/// microsecond of work at memory speed; measured best among 256, 1024 and 4096 on 10M points.
+/// microsecond of work at memory speed (the choice is explained in `BENCHMARKS.md`).
 const AHEAD: usize = 1024;
 
 /// Calls `prefetch` on one element per cache line of the block of [`BLOCK`] elements that
@@ -89,11 +87,8 @@ fn prefetch_block<E>(s: &[E], start: usize, prefetch: impl Fn(&E)) {
 
 /// `p <- m p` for every point, in blocks of [`BLOCK`] points, prefetching the block
 /// [`AHEAD`] points further on for writing. The loop over a block is plain: LLVM vectorises it
-/// over groups of points (with SSE2, four `f32` points per iteration, gathered and scattered
-/// by shuffles), which measured faster than writing the lanes out by hand. The prefetch is
-/// what lets one core approach memory speed on slices far larger than the caches (on 10M
-/// points it measured 1.6 ns per `f32` point without and 1.0-1.1 with, against 1.2 for a
-/// copy of the same bytes); it changes no result. This is the portable body;
+/// over groups of points. The prefetch is what lets one core approach memory speed on slices
+/// far larger than the caches; it changes no result. This is the body before dispatch;
 /// [`apply_in_place`] is the dispatched one.
 #[inline(always)]
 fn apply_in_place_portable<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
@@ -173,10 +168,10 @@ fn rotate_each<T: Real>(rotations: &[Quat<T>], points: &mut [Vec3<T>]) {
     }
 }
 
-/// `out[i] <- a[i] b[i]` (lengths already checked), by the scalar formula of the product
-/// rather than `Quat * Quat` (which for `f32` is an SSE2 kernel per product): the scalar form
-/// lets the compiler vectorise across products, eight or sixteen at a time in the AVX clones,
-/// and gives the same bits (the SSE2 kernel keeps the scalar order; `tests/batch.rs` checks).
+/// `out[i] <- a[i] b[i]` (lengths already checked), by the portable kernel of the product
+/// rather than `Quat * Quat` (which may be a vector kernel per product): the portable form
+/// lets the compiler vectorise across products, and gives the same bits (every kernel keeps
+/// its order; `tests/batch.rs` checks).
 #[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
 fn compose_quats<T: Real>(a: &[Quat<T>], b: &[Quat<T>], out: &mut [Quat<T>]) {
     for ((o, a), b) in out.iter_mut().zip(a).zip(b) {

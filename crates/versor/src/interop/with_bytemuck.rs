@@ -12,7 +12,7 @@
 //!
 //! The `unsafe impl` lines below assert the layout facts above (bytemuck's derive would
 //! expand to the same impls). The workspace lint is `unsafe_code = "deny"`; this module allows
-//! it, and so do the two layout casts of `Mat4` (`mat4.rs`, for the SSE2 kernels).
+//! it, and so do the two layout casts of `Mat4` (`linear/mat4.rs`, for the column kernels).
 #![allow(unsafe_code)]
 
 use bytemuck::{Pod, Zeroable};

@@ -236,8 +236,14 @@ impl<T: Real> Mat3<T> {
     ///
     /// Scale: when `det` or `1 / det` is not a normal number (elements so large or small that
     /// their cubes overflow or underflow, such as `1e13 I` in `f32`), the inverse is computed
-    /// instead from the matrix with each column scaled by a power of two (column equilibration,
-    /// in `f64`), so every finite matrix whose inverse is representable gets it.
+    /// instead from the matrix with each column scaled by a power of two (column equilibration
+    /// in `f64`, Higham 2002, "Accuracy and Stability of Numerical Algorithms", sec. 7.3), so
+    /// every finite matrix whose inverse is representable gets it. That separate path serves
+    /// only this domain, non-finite input and singular matrices.
+    ///
+    /// Precision: that of Cramer's rule, fine for well-conditioned matrices and degrading with
+    /// the condition number; bit-identical on every target (`det` summed
+    /// `(a_x r0_x + a_y r0_y) + a_z r0_z`, every kernel in this order).
     ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
@@ -259,9 +265,8 @@ impl<T: Real> Mat3<T> {
     pub fn inverse(&self) -> Result<Self, Error> {
         // The kernel's quick test covers every failure: a zero, subnormal or huge
         // determinant is refused there, and a NaN or infinite element reaches some element of
-        // the adjugate, so it leaves a non-finite element in the inverse. Only then is the
-        // cause looked for.
-        // The hook runs the kernel and, only when its test refuses, `inverse_slow`.
+        // the adjugate, so it leaves a non-finite element in the inverse. Only then does the
+        // kernel look for the cause, off the fast path.
         let inv = T::mat3_inverse(self.to_col_arrays())?;
         Ok(Self::from_col_arrays(inv))
     }
@@ -334,8 +339,8 @@ impl<T: Real> Mul for Mat3<T> {
     type Output = Self;
     /// The product `self * o`: first `o`, then `self`. Column `j` is `self * o.cols[j]`
     /// ([`mul_vec3`](Mat3::mul_vec3)), so element `(i, j)` is
-    /// `(s_i0 o_0j + s_i1 o_1j) + s_i2 o_2j`, summed in that order for both precisions (the
-    /// SSE2 kernel for `f32` performs the same operations).
+    /// `(s_i0 o_0j + s_i1 o_1j) + s_i2 o_2j`, summed in that order for both precisions and on
+    /// every target (bit-identical).
     #[inline]
     fn mul(self, o: Self) -> Self {
         Self::from_col_arrays(T::mat3_mul(self.to_col_arrays(), o.to_col_arrays()))
@@ -406,7 +411,7 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
 mod tests {
     use super::*;
 
-    /// `Mat3 * Mat3` (through the hook: the SSE2 kernel for `f32` on x86_64) is bit for bit
+    /// `Mat3 * Mat3` (through the hook: this target's kernel) is bit for bit
     /// the column-by-column `mul_vec3` it is documented as, at random inputs in both
     /// precisions, and sums each element in the order `(t0 + t1) + t2`.
     #[test]
@@ -519,7 +524,7 @@ mod tests {
             ]);
             assert_eq!(big.inverse(), Err(Error::Singular));
             // Products of two elements overflow (2^140) though the inverse is modest: the
-            // SSE2 kernel's spare lanes hold such products and must not cause a refusal.
+            // vector kernels' spare lanes hold such products and must not cause a refusal.
             let h = T::from_f64(2f64.powi(70));
             let m = Mat3::from_rows_array([
                 [T::ONE, h, T::ZERO],

@@ -198,13 +198,11 @@ impl<T: Real> Mat4<T> {
     /// The columns as arrays, borrowed where they are (no copy).
     ///
     /// With [`cols_mut`](Self::cols_mut) this is versor's only `unsafe` code outside the
-    /// `bytemuck` feature's `Pod` impls: a reference cast, so that the `f32` SSE2 kernels of
-    /// `Mat4::transpose` and `Mat4 * Mat4` read and write each column with one 16-byte load or
-    /// store. Through a copy (`to_cols`, arrays by value) LLVM's scalar replacement splits the
-    /// matrix into its sixteen fields, and the vectoriser rebuilt the transpose from eight
-    /// 8-byte loads and ten shuffles: 1.37x glam's time in `BENCHMARKS.md`, after four safe
-    /// formulations had compiled to the same loop; with the cast it is glam's instruction
-    /// sequence (26 instructions per call, like glam), and the product is 74 instead of 77.
+    /// `bytemuck` feature's `Pod` impls: a reference cast, so that the kernels of
+    /// `Mat4::transpose` and `Mat4 * Mat4` can read and write each column with one 16-byte load
+    /// or store. Through a copy (`to_cols`, arrays by value) LLVM's scalar replacement splits
+    /// the matrix into its sixteen fields, and no safe formulation kept the columns whole
+    /// (see the speed analysis in `BENCHMARKS.md`).
     #[inline(always)]
     #[allow(unsafe_code)]
     fn cols_ref(&self) -> &Cols4<T> {
@@ -242,8 +240,7 @@ impl<T: Real> Mat4<T> {
         )
     }
 
-    /// The transpose. Exact; an SSE2 kernel (eight shuffles, the columns read and written in
-    /// place) for `f32` on x86_64.
+    /// The transpose. Exact (the columns are read and written in place).
     #[inline]
     pub fn transpose(&self) -> Self {
         let mut t = Self::default();
@@ -262,8 +259,8 @@ impl<T: Real> Mat4<T> {
     ///
     /// summed in that order: a tree of depth three, so given the minors the rounding error of
     /// this sum is at most about `4 eps` times the sum of the six `|s_n k_m|` (each minor
-    /// carries its own error of at most about `2 eps (|a_p b_q| + |a_q b_p|)`). The scalar
-    /// code and the SSE2 kernel (`f32` on x86_64) give bit-identical results. A matrix with two equal
+    /// carries its own error of at most about `2 eps (|a_p b_q| + |a_q b_p|)`), bit-identical
+    /// on every target (every kernel keeps this order). A matrix with two equal
     /// columns among 0 and 1 (or 2 and 3) has every minor of that pair exactly zero, so its
     /// determinant is exactly zero.
     #[inline]
@@ -277,14 +274,16 @@ impl<T: Real> Mat4<T> {
     /// (Laplace expansion by complementary minors): each cofactor is a sum of three products
     /// of an element of `M` and a minor, `(e1 m1 - e2 m2) + e3 m3`, and each element of the
     /// result is the cofactor times `1 / det` (sign included). Accuracy is that of Cramer's
-    /// rule: fine for well-conditioned matrices, degrading with the condition number. On
-    /// x86_64 SSE2 kernels (`f32` four lanes, `f64` two lanes to a register) perform the same
-    /// operations in the same order, so the result is bit-identical to the scalar one.
+    /// rule: fine for well-conditioned matrices, degrading with the condition number. The
+    /// operations and their order are the same on every target, so is the result, bit for bit.
     ///
     /// Scale: when `det` or `1 / det` is not a normal number (elements whose fourth powers
-    /// overflow or underflow, such as `1e10 I` in `f32`, whose `1 / det` would be zero), the inverse is computed instead from
-    /// the matrix with each column scaled by a power of two (column equilibration, in `f64`),
-    /// so every finite matrix whose inverse is representable gets it.
+    /// overflow or underflow, such as `1e10 I` in `f32`, whose `1 / det` would be zero), the
+    /// inverse is computed instead from the matrix with each column scaled by a power of two
+    /// (column equilibration in `f64`, Higham 2002, "Accuracy and Stability of Numerical
+    /// Algorithms", sec. 7.3), so every finite matrix whose inverse is representable gets it.
+    /// That separate path serves only this domain, non-finite input and singular matrices;
+    /// the direct formula serves every other matrix.
     ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
@@ -305,13 +304,12 @@ impl<T: Real> Mat4<T> {
         // One quick test covers every failure (made inside the kernel): a zero, subnormal or
         // huge determinant is refused there, and a NaN or infinite element reaches some
         // element of the adjugate, so it leaves a non-finite element in the inverse. Only then
-        // is the cause looked for.
-        // The hook runs the kernel and, only when its test refuses, `inverse_slow`.
+        // does the kernel look for the cause, off the fast path.
         Ok(Self::from_cols_arrays(T::mat4_inverse(self.to_cols())?))
     }
 
     /// Matrix times homogeneous vector `M v = c0 v_x + c1 v_y + c2 v_z + c3 v_w`, summed left
-    /// to right (an SSE2 kernel with the same operations for `f32` on x86_64: bit-identical).
+    /// to right (bit-identical on every target).
     #[inline]
     pub fn mul_vec4(&self, v: Vec4<T>) -> Vec4<T> {
         Vec4::from_array(T::mat4_mul_vec4(self.to_cols(), v.to_array()))
@@ -359,10 +357,9 @@ impl<T: Real> Mat4<T> {
 impl<T: Real> Mul for Mat4<T> {
     type Output = Self;
     /// The product `self * o`: first `o`, then `self`.
-    #[inline]
     ///
-    /// Column `j` is `self * o.cols[j]` ([`Mat4::mul_vec4`]); an SSE2 kernel for `f32` on
-    /// x86_64, bit-identical to the scalar one.
+    /// Column `j` is `self * o.cols[j]` ([`Mat4::mul_vec4`]), bit-identical on every target.
+    #[inline]
     fn mul(self, o: Self) -> Self {
         let mut p = Self::default();
         T::mat4_mul(self.cols_ref(), o.cols_ref(), p.cols_mut());
@@ -496,7 +493,7 @@ mod tests {
     }
 
     /// Like the Mat3 test: the inverse has huge but finite elements whose sum overflows (the
-    /// SSE2 kernel's quick test fails, its exact test must accept); one more and it overflows.
+    /// kernel's quick test fails, its exact test must accept); one more and it overflows.
     #[test]
     fn inverse_with_huge_finite_elements() {
         fn check<T: Real>() {

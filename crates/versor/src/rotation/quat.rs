@@ -481,8 +481,8 @@ impl<T: Real> Mul for Quat<T> {
     /// Per coefficient (summed left to right):
     /// `x = qw px + qx pw + qy pz - qz py`, `y = qw py - qx pz + qy pw + qz px`,
     /// `z = qw pz + qx py - qy px + qz pw`, `w = qw pw - qx px - qy py - qz pz`.
-    /// For `f32` on x86_64 this runs as an SSE2 kernel with the same operations in the same
-    /// order, so the result is bit-identical on every platform.
+    /// Every target's kernel performs these operations in this order, so the result is
+    /// bit-identical on every platform.
     #[inline]
     fn mul(self, p: Self) -> Self {
         Self::from_array(T::quat_mul(self.to_array(), p.to_array()))
