@@ -9,7 +9,7 @@ use safe_arch::{
 };
 
 use crate::kernels::equilibrate::{det_bits_usable_f32, det_bits_usable_f64};
-use crate::kernels::portable::mat3_inverse_fallback;
+use crate::kernels::portable::mat3::mat3_inverse_fallback;
 
 /// The product `a b` of two 3x3 `f32` matrices given as columns; the SSE2 form of the
 /// portable `mat3_mul`, bit-identical to it.

@@ -12,7 +12,7 @@ use safe_arch::{
 
 use super::signs;
 use crate::kernels::equilibrate::det_guard;
-use crate::kernels::portable::mat4_inverse_fallback;
+use crate::kernels::portable::mat4::mat4_inverse_fallback;
 
 /// Loads the four columns of a matrix.
 #[inline(always)]

@@ -180,7 +180,7 @@ fn quat_mul_is_bit_identical() {
     let mut r = Rng(0x9E37_79B9_7F4A_7C15);
     for _ in 0..N {
         let (q, p) = (r.vec(), r.vec());
-        let (v, w) = (sse2::quat_mul(q, p), portable::quat_mul(q, p));
+        let (v, w) = (sse2::quat_mul(q, p), portable::f32::quat_mul(q, p));
         assert!(same4(v, w), "{q:?} * {p:?}: {v:?} != {w:?}");
     }
 }
@@ -192,14 +192,14 @@ fn mat4_products_and_transpose_are_bit_identical() {
         let (a, b, v) = (r.mat(), r.mat(), r.vec());
         let (mut t, mut u) = ([[0.0; 4]; 4], [[0.0; 4]; 4]);
         sse2::mat4_transpose(&a, &mut t);
-        portable::mat4_transpose(&a, &mut u);
+        portable::f32::mat4_transpose(&a, &mut u);
         assert!(same16(t, u));
         assert!(same4(
             sse2::mat4_mul_vec4(a, v),
-            portable::mat4_mul_vec4(a, v)
+            portable::f32::mat4_mul_vec4(a, v)
         ));
         sse2::mat4_mul(&a, &b, &mut t);
-        portable::mat4_mul(&a, &b, &mut u);
+        portable::f32::mat4_mul(&a, &b, &mut u);
         assert!(same16(t, u));
     }
 }
@@ -210,7 +210,7 @@ fn mat3_mul_is_bit_identical() {
     let m3 = |m4: [[f32; 4]; 4]| [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
     for _ in 0..N {
         let (a, b) = (m3(r.mat()), m3(r.mat()));
-        let (v, w) = (sse2::mat3_mul(a, b), portable::mat3_mul(a, b));
+        let (v, w) = (sse2::mat3_mul(a, b), portable::f32::mat3_mul(a, b));
         let ok = v
             .iter()
             .flatten()
@@ -226,7 +226,10 @@ fn mat4_determinant_and_inverse_are_bit_identical() {
     let mut tally = Tally::default();
     for _ in 0..N {
         let m = r.mat();
-        let (d, e) = (sse2::mat4_determinant(m), portable::mat4_determinant(m));
+        let (d, e) = (
+            sse2::mat4_determinant(m),
+            portable::f32::mat4_determinant(m),
+        );
         assert!(same(d, e), "{m:?}: {d} != {e}");
         // The portable kernel's test is exact; the SSE2 kernel's quick test may refuse a
         // finite result (a false alarm, settled by the fallback with the portable kernel),
@@ -234,7 +237,7 @@ fn mat4_determinant_and_inverse_are_bit_identical() {
         tally.add(
             &m,
             mat4::mat4_inverse_direct(m),
-            portable::mat4_inverse_direct(m),
+            portable::mat4::mat4_inverse_direct(m),
         );
     }
     // Both outcomes were exercised often, and false alarms are rare.
@@ -251,7 +254,7 @@ fn f64_inverse_is_bit_identical() {
         tally.add(
             &m,
             mat4::mat4_inverse_direct_f64(m),
-            portable::mat4_inverse_direct(m),
+            portable::mat4::mat4_inverse_direct(m),
         );
     }
     tally.check(N, 4, 20, 50);
@@ -266,7 +269,7 @@ fn mat3_f64_inverse_is_bit_identical() {
         let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
         // Against the exact test: false alarms allowed (and rare), false acceptances not;
         // when both accept, bit for bit the portable kernel's result.
-        let exact = portable::mat3_inverse_exact(m);
+        let exact = portable::mat3::mat3_inverse_exact(m);
         tally.add(&m, mat3::mat3_inverse_direct_f64(m), exact);
     }
     tally.check(N, 2, 20, 50);
@@ -281,10 +284,10 @@ fn mat3_inverse_is_bit_identical() {
         let m = [0, 1, 2].map(|j| [m4[j][0], m4[j][1], m4[j][2]]);
         // Against the exact test: false alarms of the quick tests allowed (and rare),
         // false acceptances not; the portable kernel's quick test alike.
-        let exact = portable::mat3_inverse_exact(m);
+        let exact = portable::mat3::mat3_inverse_exact(m);
         for quick in [
             mat3::mat3_inverse_direct(m),
-            portable::mat3_inverse_direct(m),
+            portable::mat3::mat3_inverse_direct(m),
         ] {
             tally.add(&m, quick, exact);
         }
