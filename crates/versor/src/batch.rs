@@ -50,18 +50,6 @@ fn rotate_matrix<T: Real>(q: Quat<T>) -> Mat3<T> {
     *q.to_rotation_matrix_unit().as_mat3()
 }
 
-/// `p <- m p` for one point (the products and sums of [`Mat3::mul_vec3`], in its order).
-#[inline(always)]
-fn mul<T: Real>(m: &Mat3<T>, p: Vec3<T>) -> Vec3<T> {
-    let [c0, c1, c2] = m.cols;
-    let Vec3 { x, y, z } = p;
-    Vec3::new(
-        c0.x * x + c1.x * y + c2.x * z,
-        c0.y * x + c1.y * y + c2.y * z,
-        c0.z * x + c1.z * y + c2.z * z,
-    )
-}
-
 /// Points per block of the prefetching loops: 64 points are 12 (`f32`) or 24 (`f64`) cache
 /// lines.
 const BLOCK: usize = 64;
@@ -96,12 +84,12 @@ fn apply_in_place_portable<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
     while start + BLOCK <= points.len() {
         prefetch_block(points, start, prefetch_write);
         for p in &mut points[start..start + BLOCK] {
-            *p = mul(m, *p);
+            *p = m.mul_vec3(*p);
         }
         start += BLOCK;
     }
     for p in &mut points[start..] {
-        *p = mul(m, *p);
+        *p = m.mul_vec3(*p);
     }
 }
 
@@ -125,12 +113,12 @@ fn apply_into_portable<T: Real>(m: &Mat3<T>, src: &[Vec3<T>], dst: &mut [Vec3<T>
         prefetch_block(dst, start, prefetch_write);
         let block = start..start + BLOCK;
         for (d, s) in dst[block.clone()].iter_mut().zip(&src[block]) {
-            *d = mul(m, *s);
+            *d = m.mul_vec3(*s);
         }
         start += BLOCK;
     }
     for (d, s) in dst[start..].iter_mut().zip(&src[start..]) {
-        *d = mul(m, *s);
+        *d = m.mul_vec3(*s);
     }
 }
 
@@ -143,14 +131,8 @@ fn apply_into<T: Real>(m: &Mat3<T>, src: &[Vec3<T>], dst: &mut [Vec3<T>]) {
 /// `p <- m p + t` for every point: the portable body of [`apply_affine_in_place`].
 #[inline(always)]
 fn apply_affine_in_place_portable<T: Real>(m: &Mat3<T>, t: Vec3<T>, points: &mut [Vec3<T>]) {
-    let [c0, c1, c2] = m.cols;
     for p in points {
-        let Vec3 { x, y, z } = *p;
-        *p = Vec3::new(
-            c0.x * x + c1.x * y + c2.x * z + t.x,
-            c0.y * x + c1.y * y + c2.y * z + t.y,
-            c0.z * x + c1.z * y + c2.z * z + t.z,
-        );
+        *p = m.mul_vec3(*p) + t;
     }
 }
 
@@ -440,7 +422,7 @@ mod tests {
             let mut portable = points.clone();
             apply_in_place_portable(&m, &mut portable);
             for (p, q) in portable.iter().zip(&points) {
-                assert_eq!(*p, mul(&m, *q));
+                assert_eq!(*p, m.mul_vec3(*q));
             }
             let mut dispatched = points.clone();
             apply_in_place(&m, &mut dispatched);
