@@ -7,7 +7,7 @@
 //! the portable backend's modules of the same names.
 //!
 //! The intrinsics come from [`safe_arch`], whose wrappers are safe functions (the workspace
-//! denies `unsafe_code`). A `[f32; 4]` becomes an [`m128`](safe_arch::m128) with
+//! denies `unsafe_code`). A `[f32; 4]` becomes an [`m128`] with
 //! `m128::from_array` and back with `to_array`; matrices are arrays of columns. The 4x4
 //! transpose and product take the columns by reference instead and move them with
 //! `load_unaligned_m128` and `store_unaligned_m128`, one 16-byte access each (arrays by value
