@@ -236,8 +236,14 @@ impl<T: Real> Mat3<T> {
     ///
     /// Scale: when `det` or `1 / det` is not a normal number (elements so large or small that
     /// their cubes overflow or underflow, such as `1e13 I` in `f32`), the inverse is computed
-    /// instead from the matrix with each column scaled by a power of two (column equilibration,
-    /// in `f64`), so every finite matrix whose inverse is representable gets it.
+    /// instead from the matrix with each column scaled by a power of two (column equilibration
+    /// in `f64`, Higham 2002, "Accuracy and Stability of Numerical Algorithms", sec. 7.3), so
+    /// every finite matrix whose inverse is representable gets it. That separate path serves
+    /// only this domain, non-finite input and singular matrices.
+    ///
+    /// Precision: that of Cramer's rule, fine for well-conditioned matrices and degrading with
+    /// the condition number; bit-identical on every target (`det` summed
+    /// `(a_x r0_x + a_y r0_y) + a_z r0_z`, every kernel in this order).
     ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
@@ -259,9 +265,8 @@ impl<T: Real> Mat3<T> {
     pub fn inverse(&self) -> Result<Self, Error> {
         // The kernel's quick test covers every failure: a zero, subnormal or huge
         // determinant is refused there, and a NaN or infinite element reaches some element of
-        // the adjugate, so it leaves a non-finite element in the inverse. Only then is the
-        // cause looked for.
-        // The hook runs the kernel and, only when its test refuses, `inverse_slow`.
+        // the adjugate, so it leaves a non-finite element in the inverse. Only then does the
+        // kernel look for the cause, off the fast path.
         let inv = T::mat3_inverse(self.to_col_arrays())?;
         Ok(Self::from_col_arrays(inv))
     }
@@ -334,8 +339,8 @@ impl<T: Real> Mul for Mat3<T> {
     type Output = Self;
     /// The product `self * o`: first `o`, then `self`. Column `j` is `self * o.cols[j]`
     /// ([`mul_vec3`](Mat3::mul_vec3)), so element `(i, j)` is
-    /// `(s_i0 o_0j + s_i1 o_1j) + s_i2 o_2j`, summed in that order for both precisions (the
-    /// SSE2 kernel for `f32` performs the same operations).
+    /// `(s_i0 o_0j + s_i1 o_1j) + s_i2 o_2j`, summed in that order for both precisions and on
+    /// every target (bit-identical).
     #[inline]
     fn mul(self, o: Self) -> Self {
         Self::from_col_arrays(T::mat3_mul(self.to_col_arrays(), o.to_col_arrays()))
@@ -402,88 +407,11 @@ impl<T: Real> Index<(usize, usize)> for Mat3<T> {
     }
 }
 
-/// The product `a b` of two matrices given as columns: the hook's default kernel, used for
-/// `f64` and for `f32` where there is no SSE2 kernel (`simd::mat3_mul` performs the same
-/// operations). Column `j` is `(a_0 b_j0 + a_1 b_j1) + a_2 b_j2` (`a_k` column `k` of `a`),
-/// summed left to right as in [`Mat3::mul_vec3`].
-#[inline(always)]
-pub(crate) fn scalar_mul<T: Real>(a: [[T; 3]; 3], b: [[T; 3]; 3]) -> [[T; 3]; 3] {
-    let col = |v: [T; 3]| [0, 1, 2].map(|i| a[0][i] * v[0] + a[1][i] * v[1] + a[2][i] * v[2]);
-    [col(b[0]), col(b[1]), col(b[2])]
-}
-
-/// [`Mat3::inverse`] when the direct kernel's quick test refused, off the fast path: see
-/// [`slow_inverse`](crate::kernels::equilibrate::slow_inverse) (with this size's exact kernel).
-#[inline]
-pub(crate) fn inverse_slow<T: Real>(cols: [[T; 3]; 3]) -> Result<[[T; 3]; 3], Error> {
-    crate::kernels::equilibrate::slow_inverse(
-        cols,
-        scalar_inverse_exact,
-        scalar_inverse_exact::<f64>,
-    )
-}
-
-/// The 3x3 inverse of a matrix given as columns: the hook's default kernel, used for `f64` and
-/// for `f32` where there is no SSE2 kernel (`simd::mat3_inverse` performs the same operations).
-///
-/// With columns `a, b, c`: rows `r0 = b x c`, `r1 = c x a`, `r2 = a x b` of the adjugate,
-/// `det = a . r0` (summed left to right), `s = 1 / det`, and element `(i, j)` of the result
-/// `r_i[j] * s`. `Some` only when the quick test finds every element finite and `det` usable
-/// (not zero, subnormal, or so large that `1 / det` is: see
-/// [`det_guard`](crate::kernels::equilibrate::det_guard)); `None` otherwise, also when
-/// the quick test fails on finite elements (its sum overflowing), which
-/// [`scalar_inverse_exact`] then settles off the fast path.
-#[inline(always)]
-pub(crate) fn scalar_inverse<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
-    let (det, s, [u, v, w]) = adjugate_over_det(m);
-    // The quick test is the sum of the elements: finite when every element is (unless the sum
-    // overflows), never finite when one is not (an infinity or NaN propagates). It is grouped
-    // as the elements lie in memory, four (f32) or two (f64) to a register. The determinant's
-    // guard term joins the sum, so one test also refuses an unusable determinant.
-    let (p0, p1, p2, p3) = (u[0] + v[1], u[1] + v[2], u[2] + w[0], v[0] + w[1]);
-    let guard = crate::kernels::equilibrate::det_guard(det, s);
-    (((((p0 + p2) + (p1 + p3)) + w[2]) + guard).is_finite()).then_some([u, v, w])
-}
-
-/// [`scalar_inverse`] with the exact test: `Some` whenever `det` is usable and every element
-/// of the result is finite.
-#[inline]
-pub(crate) fn scalar_inverse_exact<T: Real>(m: [[T; 3]; 3]) -> Option<[[T; 3]; 3]> {
-    let (det, _, inv) = adjugate_over_det(m);
-    (crate::kernels::equilibrate::det_is_usable(det) && inv.iter().flatten().all(|x| x.is_finite()))
-        .then_some(inv)
-}
-
-/// `(det, 1 / det, adj(M) / det)` for [`scalar_inverse`], the result as columns.
-#[inline(always)]
-fn adjugate_over_det<T: Real>(m: [[T; 3]; 3]) -> (T, T, [[T; 3]; 3]) {
-    let (a, b, c) = (
-        Vec3::from_array(m[0]),
-        Vec3::from_array(m[1]),
-        Vec3::from_array(m[2]),
-    );
-    let r0 = b.cross(c);
-    let r1 = c.cross(a);
-    let r2 = a.cross(b);
-    let det = a.dot(r0);
-    let s = T::ONE / det;
-    // The adjugate's rows scaled, written straight into columns of the result.
-    (
-        det,
-        s,
-        [
-            [r0.x * s, r1.x * s, r2.x * s],
-            [r0.y * s, r1.y * s, r2.y * s],
-            [r0.z * s, r1.z * s, r2.z * s],
-        ],
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// `Mat3 * Mat3` (through the hook: the SSE2 kernel for `f32` on x86_64) is bit for bit
+    /// `Mat3 * Mat3` (through the hook: this target's kernel) is bit for bit
     /// the column-by-column `mul_vec3` it is documented as, at random inputs in both
     /// precisions, and sums each element in the order `(t0 + t1) + t2`.
     #[test]
@@ -596,7 +524,7 @@ mod tests {
             ]);
             assert_eq!(big.inverse(), Err(Error::Singular));
             // Products of two elements overflow (2^140) though the inverse is modest: the
-            // SSE2 kernel's spare lanes hold such products and must not cause a refusal.
+            // vector kernels' spare lanes hold such products and must not cause a refusal.
             let h = T::from_f64(2f64.powi(70));
             let m = Mat3::from_rows_array([
                 [T::ONE, h, T::ZERO],

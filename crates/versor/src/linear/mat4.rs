@@ -2,7 +2,7 @@
 
 use core::ops::{Index, Mul};
 
-use crate::scalar::sealed::Cols4;
+use crate::kernels::Cols4;
 use crate::{Error, Mat3, Real, Shear, Vec3, Vec4};
 
 /// A 4x4 homogeneous matrix, stored column-major and applied to column vectors: `v' = M v`.
@@ -198,13 +198,11 @@ impl<T: Real> Mat4<T> {
     /// The columns as arrays, borrowed where they are (no copy).
     ///
     /// With [`cols_mut`](Self::cols_mut) this is versor's only `unsafe` code outside the
-    /// `bytemuck` feature's `Pod` impls: a reference cast, so that the `f32` SSE2 kernels of
-    /// `Mat4::transpose` and `Mat4 * Mat4` read and write each column with one 16-byte load or
-    /// store. Through a copy (`to_cols`, arrays by value) LLVM's scalar replacement splits the
-    /// matrix into its sixteen fields, and the vectoriser rebuilt the transpose from eight
-    /// 8-byte loads and ten shuffles: 1.37x glam's time in `BENCHMARKS.md`, after four safe
-    /// formulations had compiled to the same loop; with the cast it is glam's instruction
-    /// sequence (26 instructions per call, like glam), and the product is 74 instead of 77.
+    /// `bytemuck` feature's `Pod` impls: a reference cast, so that the kernels of
+    /// `Mat4::transpose` and `Mat4 * Mat4` can read and write each column with one 16-byte load
+    /// or store. Through a copy (`to_cols`, arrays by value) LLVM's scalar replacement splits
+    /// the matrix into its sixteen fields, and no safe formulation kept the columns whole
+    /// (see the speed analysis in `BENCHMARKS.md`).
     #[inline(always)]
     #[allow(unsafe_code)]
     fn cols_ref(&self) -> &Cols4<T> {
@@ -242,8 +240,7 @@ impl<T: Real> Mat4<T> {
         )
     }
 
-    /// The transpose. Exact; an SSE2 kernel (eight shuffles, the columns read and written in
-    /// place) for `f32` on x86_64.
+    /// The transpose. Exact (the columns are read and written in place).
     #[inline]
     pub fn transpose(&self) -> Self {
         let mut t = Self::default();
@@ -262,8 +259,8 @@ impl<T: Real> Mat4<T> {
     ///
     /// summed in that order: a tree of depth three, so given the minors the rounding error of
     /// this sum is at most about `4 eps` times the sum of the six `|s_n k_m|` (each minor
-    /// carries its own error of at most about `2 eps (|a_p b_q| + |a_q b_p|)`). The scalar
-    /// code and the SSE2 kernel (`f32` on x86_64) give bit-identical results. A matrix with two equal
+    /// carries its own error of at most about `2 eps (|a_p b_q| + |a_q b_p|)`), bit-identical
+    /// on every target (every kernel keeps this order). A matrix with two equal
     /// columns among 0 and 1 (or 2 and 3) has every minor of that pair exactly zero, so its
     /// determinant is exactly zero.
     #[inline]
@@ -277,14 +274,16 @@ impl<T: Real> Mat4<T> {
     /// (Laplace expansion by complementary minors): each cofactor is a sum of three products
     /// of an element of `M` and a minor, `(e1 m1 - e2 m2) + e3 m3`, and each element of the
     /// result is the cofactor times `1 / det` (sign included). Accuracy is that of Cramer's
-    /// rule: fine for well-conditioned matrices, degrading with the condition number. On
-    /// x86_64 SSE2 kernels (`f32` four lanes, `f64` two lanes to a register) perform the same
-    /// operations in the same order, so the result is bit-identical to the scalar one.
+    /// rule: fine for well-conditioned matrices, degrading with the condition number. The
+    /// operations and their order are the same on every target, so is the result, bit for bit.
     ///
     /// Scale: when `det` or `1 / det` is not a normal number (elements whose fourth powers
-    /// overflow or underflow, such as `1e10 I` in `f32`, whose `1 / det` would be zero), the inverse is computed instead from
-    /// the matrix with each column scaled by a power of two (column equilibration, in `f64`),
-    /// so every finite matrix whose inverse is representable gets it.
+    /// overflow or underflow, such as `1e10 I` in `f32`, whose `1 / det` would be zero), the
+    /// inverse is computed instead from the matrix with each column scaled by a power of two
+    /// (column equilibration in `f64`, Higham 2002, "Accuracy and Stability of Numerical
+    /// Algorithms", sec. 7.3), so every finite matrix whose inverse is representable gets it.
+    /// That separate path serves only this domain, non-finite input and singular matrices;
+    /// the direct formula serves every other matrix.
     ///
     /// # Errors
     /// [`Error::NonFinite`] if an element is NaN or infinite; [`Error::Singular`] if the
@@ -305,13 +304,12 @@ impl<T: Real> Mat4<T> {
         // One quick test covers every failure (made inside the kernel): a zero, subnormal or
         // huge determinant is refused there, and a NaN or infinite element reaches some
         // element of the adjugate, so it leaves a non-finite element in the inverse. Only then
-        // is the cause looked for.
-        // The hook runs the kernel and, only when its test refuses, `inverse_slow`.
+        // does the kernel look for the cause, off the fast path.
         Ok(Self::from_cols_arrays(T::mat4_inverse(self.to_cols())?))
     }
 
     /// Matrix times homogeneous vector `M v = c0 v_x + c1 v_y + c2 v_z + c3 v_w`, summed left
-    /// to right (an SSE2 kernel with the same operations for `f32` on x86_64: bit-identical).
+    /// to right (bit-identical on every target).
     #[inline]
     pub fn mul_vec4(&self, v: Vec4<T>) -> Vec4<T> {
         Vec4::from_array(T::mat4_mul_vec4(self.to_cols(), v.to_array()))
@@ -359,10 +357,9 @@ impl<T: Real> Mat4<T> {
 impl<T: Real> Mul for Mat4<T> {
     type Output = Self;
     /// The product `self * o`: first `o`, then `self`.
-    #[inline]
     ///
-    /// Column `j` is `self * o.cols[j]` ([`Mat4::mul_vec4`]); an SSE2 kernel for `f32` on
-    /// x86_64, bit-identical to the scalar one.
+    /// Column `j` is `self * o.cols[j]` ([`Mat4::mul_vec4`]), bit-identical on every target.
+    #[inline]
     fn mul(self, o: Self) -> Self {
         let mut p = Self::default();
         T::mat4_mul(self.cols_ref(), o.cols_ref(), p.cols_mut());
@@ -388,134 +385,6 @@ impl<T: Real> Index<(usize, usize)> for Mat4<T> {
     fn index(&self, (i, j): (usize, usize)) -> &T {
         &self.cols[j][i]
     }
-}
-
-/// The portable scalar kernels of the 4x4 operations, on matrices given as their columns
-/// (`m[j][i]` is row `i`, column `j`). They are the defaults of the kernel hooks of the sealed
-/// scalar trait (`real.rs`): `f64` always runs them, `f32` where there is no SSE2 kernel. The
-/// SSE2 kernels (`simd.rs`) perform the same operations in the same order.
-pub(crate) mod scalar {
-    use super::Cols4;
-    use crate::Real;
-
-    /// The transpose.
-    #[inline(always)]
-    pub(crate) fn transpose<T: Real>(m: Cols4<T>) -> Cols4<T> {
-        let [a, b, c, d] = m;
-        [
-            [a[0], b[0], c[0], d[0]],
-            [a[1], b[1], c[1], d[1]],
-            [a[2], b[2], c[2], d[2]],
-            [a[3], b[3], c[3], d[3]],
-        ]
-    }
-
-    /// `M v = ((c0 v0 + c1 v1) + c2 v2) + c3 v3`, per element.
-    #[inline(always)]
-    pub(crate) fn mul_vec4<T: Real>(m: Cols4<T>, v: [T; 4]) -> [T; 4] {
-        let [a, b, c, d] = m;
-        let e = |i: usize| a[i] * v[0] + b[i] * v[1] + c[i] * v[2] + d[i] * v[3];
-        [e(0), e(1), e(2), e(3)]
-    }
-
-    /// The product: column `j` is `a b_j`.
-    #[inline(always)]
-    pub(crate) fn mul<T: Real>(a: Cols4<T>, b: Cols4<T>) -> Cols4<T> {
-        [
-            mul_vec4(a, b[0]),
-            mul_vec4(a, b[1]),
-            mul_vec4(a, b[2]),
-            mul_vec4(a, b[3]),
-        ]
-    }
-
-    /// The 2x2 minors of two columns `u, v`, rows `(0,1) (0,2) (0,3) (1,2) (1,3) (2,3)`:
-    /// `u_p v_q - u_q v_p`.
-    #[inline(always)]
-    fn minors<T: Real>(u: [T; 4], v: [T; 4]) -> [T; 6] {
-        [
-            u[0] * v[1] - u[1] * v[0],
-            u[0] * v[2] - u[2] * v[0],
-            u[0] * v[3] - u[3] * v[0],
-            u[1] * v[2] - u[2] * v[1],
-            u[1] * v[3] - u[3] * v[1],
-            u[2] * v[3] - u[3] * v[2],
-        ]
-    }
-
-    /// `((s0 k5 + s5 k0) - (s1 k4 + s4 k1)) + (s2 k3 + s3 k2)`: the Laplace expansion by
-    /// complementary minors of the first two columns.
-    #[inline(always)]
-    fn det_from_minors<T: Real>(s: &[T; 6], k: &[T; 6]) -> T {
-        ((s[0] * k[5] + s[5] * k[0]) - (s[1] * k[4] + s[4] * k[1])) + (s[2] * k[3] + s[3] * k[2])
-    }
-
-    /// The determinant (see `Mat4::determinant`).
-    #[inline(always)]
-    pub(crate) fn determinant<T: Real>(m: Cols4<T>) -> T {
-        let (s, k) = (minors(m[0], m[1]), minors(m[2], m[3]));
-        det_from_minors(&s, &k)
-    }
-
-    /// The inverse `adj(M) / det(M)` as columns, or `None` if an element of it is not finite
-    /// or the determinant is not usable
-    /// ([`det_is_usable`](crate::kernels::equilibrate::det_is_usable)).
-    #[inline(always)]
-    pub(crate) fn inverse<T: Real>(m: Cols4<T>) -> Option<Cols4<T>> {
-        let [a, b, c, d] = m;
-        let (s, k) = (minors(a, b), minors(c, d));
-        let det = det_from_minors(&s, &k);
-        // Rows of the adjugate; row i of adj(M) is orthogonal to every column j != i.
-        let rows = [
-            [
-                b[1] * k[5] - b[2] * k[4] + b[3] * k[3],
-                -(b[0] * k[5] - b[2] * k[2] + b[3] * k[1]),
-                b[0] * k[4] - b[1] * k[2] + b[3] * k[0],
-                -(b[0] * k[3] - b[1] * k[1] + b[2] * k[0]),
-            ],
-            [
-                -(a[1] * k[5] - a[2] * k[4] + a[3] * k[3]),
-                a[0] * k[5] - a[2] * k[2] + a[3] * k[1],
-                -(a[0] * k[4] - a[1] * k[2] + a[3] * k[0]),
-                a[0] * k[3] - a[1] * k[1] + a[2] * k[0],
-            ],
-            [
-                d[1] * s[5] - d[2] * s[4] + d[3] * s[3],
-                -(d[0] * s[5] - d[2] * s[2] + d[3] * s[1]),
-                d[0] * s[4] - d[1] * s[2] + d[3] * s[0],
-                -(d[0] * s[3] - d[1] * s[1] + d[2] * s[0]),
-            ],
-            [
-                -(c[1] * s[5] - c[2] * s[4] + c[3] * s[3]),
-                c[0] * s[5] - c[2] * s[2] + c[3] * s[1],
-                -(c[0] * s[4] - c[1] * s[2] + c[3] * s[0]),
-                c[0] * s[3] - c[1] * s[1] + c[2] * s[0],
-            ],
-        ];
-        let inv_det = T::ONE / det;
-        let col = |j: usize| {
-            [
-                rows[0][j] * inv_det,
-                rows[1][j] * inv_det,
-                rows[2][j] * inv_det,
-                rows[3][j] * inv_det,
-            ]
-        };
-        let inv = [col(0), col(1), col(2), col(3)];
-        let [u, v, w, x] = inv;
-        let finite =
-            |c: [T; 4]| c[0].is_finite() & c[1].is_finite() & c[2].is_finite() & c[3].is_finite();
-        (crate::kernels::equilibrate::det_is_usable(det)
-            && (finite(u) & finite(v) & finite(w) & finite(x)))
-        .then_some(inv)
-    }
-}
-
-/// [`Mat4::inverse`] when the direct kernel's quick test refused, off the fast path: see
-/// [`slow_inverse`](crate::kernels::equilibrate::slow_inverse) (with this size's exact kernel).
-#[inline]
-pub(crate) fn inverse_slow<T: Real>(cols: Cols4<T>) -> Result<Cols4<T>, Error> {
-    crate::kernels::equilibrate::slow_inverse(cols, scalar::inverse, scalar::inverse::<f64>)
 }
 
 #[cfg(test)]
@@ -623,51 +492,8 @@ mod tests {
         assert!(!p.is_affine());
     }
 
-    /// The f32 matrix of `sample()` and the f64 reference inverse.
-    fn sample_f32() -> (Cols4<f32>, Mat4<f64>) {
-        let m = sample();
-        let c = m.to_cols().map(|v| v.map(|e| e as f32));
-        let exact = Mat4::from_cols_arrays(c.map(|v| v.map(f64::from)));
-        (c, exact.inverse().unwrap())
-    }
-
-    /// The scalar kernels, called directly in f32 (on x86_64 the public methods take the SSE2
-    /// kernels, so this is the only place the f32 scalar path runs there): the inverse against
-    /// the f64 inverse of the same (rounded) matrix, the determinant against its f64 value, the
-    /// products and the transpose exactly against the generic f64 code.
-    #[test]
-    fn scalar_kernels_in_f32() {
-        let (c, reference) = sample_f32();
-        let inv = scalar::inverse(c).unwrap();
-        let inv64 = Mat4::from_cols_arrays(inv.map(|v| v.map(f64::from)));
-        assert!(inv64.max_abs_diff(&reference) < 32.0 * f32::EPSILON as f64);
-        let m64 = Mat4::from_cols_arrays(c.map(|v| v.map(f64::from)));
-        let d = f64::from(scalar::determinant(c));
-        assert!((d - m64.determinant()).abs() < 16.0 * f32::EPSILON as f64);
-        // Products of small integers are exact in both precisions.
-        let k: Cols4<f32> =
-            core::array::from_fn(|j| core::array::from_fn(|i| (i * 4 + j) as f32 - 7.0));
-        let k64 = Mat4::from_cols_arrays(k.map(|v| v.map(f64::from)));
-        let as64 = |a: Cols4<f32>| Mat4::from_cols_arrays(a.map(|v| v.map(f64::from)));
-        assert_eq!(as64(scalar::mul(k, k)), k64 * k64);
-        assert_eq!(as64(scalar::transpose(k)), k64.transpose());
-        let v = [1.0, -2.0, 3.0, 0.5];
-        assert_eq!(
-            scalar::mul_vec4(k, v).map(f64::from),
-            (k64 * Vec4::from_array(v.map(f64::from))).to_array()
-        );
-        // The failures: singular, non-finite.
-        let mut s = c;
-        s[1] = s[0];
-        assert_eq!(scalar::inverse(s), None);
-        assert_eq!(scalar::determinant(s), 0.0);
-        s = c;
-        s[2][3] = f32::NAN;
-        assert_eq!(scalar::inverse(s), None);
-    }
-
     /// Like the Mat3 test: the inverse has huge but finite elements whose sum overflows (the
-    /// SSE2 kernel's quick test fails, its exact test must accept); one more and it overflows.
+    /// kernel's quick test fails, its exact test must accept); one more and it overflows.
     #[test]
     fn inverse_with_huge_finite_elements() {
         fn check<T: Real>() {
