@@ -211,10 +211,8 @@ impl<T: Real> RotationMatrix<T> {
     /// ten sums and differences. The sign is chosen so that `w >= 0` ([`Quat::canonical`]),
     /// folded into the scale: `q = p (+-1 / |p|)`, the sign that of `p.w` (in the `w` case
     /// `p.w > 1`, nothing to choose); only a tie `p.w == 0` (a half turn) takes `canonical`'s
-    /// rule, out of line. The case is chosen by branches, as glam and nalgebra do: LLVM made
-    /// branches of selects anyway, and with one path per case each computes only its own
-    /// candidate and sign (65 -> 58 instructions per call in f32, 67 -> 63 in f64, and about
-    /// 1.6 -> 1.3 times glam's time in f32 and 1.6 -> 1.2 in f64, on random matrices).
+    /// rule, out of line. The case is chosen by branches, as glam and nalgebra do, so each case
+    /// computes only its own candidate and sign.
     #[inline]
     pub fn to_quat(&self) -> Quat<T> {
         let m = &self.m;

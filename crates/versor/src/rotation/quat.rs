@@ -363,27 +363,25 @@ impl<T: Real> Quat<T> {
     /// checked constructors never produce one.
     #[inline]
     pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
-        self.rotation_matrix_scaled::<false>(T::TWO / self.length_squared())
+        self.rotation_matrix_scaled(T::TWO / self.length_squared(), ScaledFactor::Second)
     }
 
     /// The matrix of [`to_rotation_matrix`](Self::to_rotation_matrix) with `s` in place of
     /// `2 / |q|^2`: with `(xs, ys, zs) = (x s, y s, z s)`, the squares are `xx = xs x` (and
     /// so on), `w` times a component is `xs w`, and the diagonal is `1 - (yy + zz)`.
     ///
-    /// The cross products `xy, xz, yz` are `x ys, x zs, y zs`; with `EXACT_SCALE` (only for
-    /// `s = 2`, where scaling is exact) they are `xs y, xs z, ys z`, the same values (both are
-    /// `2xy` rounded once, unless `2|x|` overflows, when the diagonal is already infinite),
-    /// which LLVM's vectoriser packs into fewer shuffles (`f64` 52 instructions against 54,
-    /// `f32` 54 against 55, in the `mat3 from quat` benchmark). For other `s` the two round
-    /// differently, so `to_rotation_matrix` keeps `x ys`.
+    /// The cross products `xy, xz, yz` are `x ys, x zs, y zs` ([`ScaledFactor::Second`]); for
+    /// `s = 2`, where scaling is exact, they may be `xs y, xs z, ys z`
+    /// ([`ScaledFactor::FirstExact`]), the same values (both are `2xy` rounded once, unless
+    /// `2|x|` overflows, when the diagonal is already infinite), which the compiler's
+    /// vectoriser packs into fewer shuffles. For other `s` the two round differently.
     #[inline(always)]
-    fn rotation_matrix_scaled<const EXACT_SCALE: bool>(self, s: T) -> RotationMatrix<T> {
+    fn rotation_matrix_scaled(self, s: T, scaled: ScaledFactor) -> RotationMatrix<T> {
         let Self { x, y, z, w } = self;
         let (xs, ys, zs) = (x * s, y * s, z * s);
-        let (xy, xz, yz) = if EXACT_SCALE {
-            (xs * y, xs * z, ys * z)
-        } else {
-            (x * ys, x * zs, y * zs)
+        let (xy, xz, yz) = match scaled {
+            ScaledFactor::FirstExact => (xs * y, xs * z, ys * z),
+            ScaledFactor::Second => (x * ys, x * zs, y * zs),
         };
         let (xx, yy, zz) = (xs * x, ys * y, zs * z);
         let (wx, wy, wz) = (xs * w, ys * w, zs * w);
@@ -418,7 +416,7 @@ impl<T: Real> Quat<T> {
     #[inline]
     pub fn to_rotation_matrix_unit(self) -> RotationMatrix<T> {
         // x * 2 is exact, the same bits as x + x.
-        self.rotation_matrix_scaled::<true>(T::TWO)
+        self.rotation_matrix_scaled(T::TWO, ScaledFactor::FirstExact)
     }
 
     /// The unit quaternion of a rotation matrix; see [`RotationMatrix::to_quat`].
@@ -537,6 +535,17 @@ impl<T: Real> From<RotationMatrix<T>> for Quat<T> {
     fn from(r: RotationMatrix<T>) -> Self {
         r.to_quat()
     }
+}
+
+/// Which factor of the cross products `xy, xz, yz` carries the scale `s` in
+/// `Quat::rotation_matrix_scaled` (a plain parameter the compiler folds at each call).
+#[derive(Clone, Copy)]
+enum ScaledFactor {
+    /// `x (y s)`: right for any scale.
+    Second,
+    /// `(x s) y`: the same value as [`Second`](Self::Second) only where scaling by `s` is
+    /// exact (`s = 2`).
+    FirstExact,
 }
 
 #[cfg(test)]
@@ -707,7 +716,7 @@ mod tests {
                 };
                 assert_eq!(
                     bits(q.to_rotation_matrix_unit()),
-                    bits(q.rotation_matrix_scaled::<false>(2.0)),
+                    bits(q.rotation_matrix_scaled(2.0, ScaledFactor::Second)),
                     "{q:?}"
                 );
                 let q32 = q.cast::<f32>();
@@ -716,7 +725,7 @@ mod tests {
                 };
                 assert_eq!(
                     bits(q32.to_rotation_matrix_unit()),
-                    bits(q32.rotation_matrix_scaled::<false>(2.0)),
+                    bits(q32.rotation_matrix_scaled(2.0, ScaledFactor::Second)),
                     "{q32:?}"
                 );
             }
