@@ -3,6 +3,7 @@
 
 use alloc::vec::Vec;
 
+use crate::kernels::trig::poly::horner;
 use crate::{Error, KeyframeTrack, Mat3, Motion, Quat, Real, RotationVector, Vec3};
 
 /// Below this rotation angle the coefficients of the acceleration's quadratic term use their
@@ -67,8 +68,10 @@ fn small<T: Real>(x: T) -> bool {
     x < T::from_f64(SERIES_BELOW)
 }
 
+/// `c[0] + c[1] x2 + c[2] x2^2 + c[3] x2^3` by Horner's rule ([`horner`]), the coefficients
+/// rounded to `T`.
 fn poly<T: Real>(x2: T, c: [f64; 4]) -> T {
-    T::from_f64(c[0]) + x2 * (T::from_f64(c[1]) + x2 * (T::from_f64(c[2]) + x2 * T::from_f64(c[3])))
+    horner(x2, c.map(T::from_f64))
 }
 
 /// `J_r(v)`: rotation-vector rate to body angular rate ([`RotationVector::right_jacobian`]).

@@ -16,10 +16,10 @@ pub(crate) mod sse2;
 pub(crate) mod trig;
 
 /// The backend of this target: `sse2` on `x86_64`, `portable` elsewhere.
-#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-#[allow(unused_imports)]
-pub(crate) use sse2 as backend;
-/// The backend of this target: `sse2` on `x86_64`, `portable` elsewhere.
 #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
 #[allow(unused_imports)]
 pub(crate) use portable as backend;
+/// The backend of this target: `sse2` on `x86_64`, `portable` elsewhere.
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+#[allow(unused_imports)]
+pub(crate) use sse2 as backend;

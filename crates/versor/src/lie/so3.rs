@@ -25,6 +25,7 @@
 //! their series, thresholds (`eps^(1/4)` and 1 radian) and error bounds are documented on
 //! `RotationVector::jacobian_series_threshold`, and tested on both sides of each threshold.
 
+use crate::kernels::trig::poly::horner;
 use crate::{Mat3, Quat, Real, RotationMatrix, RotationVector, Vec3};
 
 /// Taylor coefficients of `c(theta) = (theta - sin theta) / theta^3` in `theta^2`:
@@ -55,14 +56,10 @@ const D_SERIES: [f64; 10] = [
     174_611.0 / 802_857_662_698_291_200_000.0,
 ];
 
-/// `sum_k coeffs[k] x^k` by Horner's rule.
+/// `sum_k coeffs[k] x^k` by Horner's rule ([`horner`]), the coefficients rounded to `T`.
 #[inline]
-fn poly<T: Real>(x: T, coeffs: &[f64]) -> T {
-    let mut acc = T::ZERO;
-    for &c in coeffs.iter().rev() {
-        acc = acc * x + T::from_f64(c);
-    }
-    acc
+fn poly<T: Real, const N: usize>(x: T, coeffs: &[f64; N]) -> T {
+    horner(x, coeffs.map(T::from_f64))
 }
 
 /// `sin(theta/2) / theta`, with the series `1/2 - theta^2/48` below `eps^(1/4)`.

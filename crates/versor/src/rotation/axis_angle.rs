@@ -1,6 +1,6 @@
 //! [`AxisAngle`]: a unit axis and an angle in [0, pi].
 
-use crate::kernels::trig;
+use crate::kernels::trig::{self, Precision};
 use crate::{Error, Quat, Real, RotationMatrix, Vec3};
 
 /// A rotation by `angle` radians about the unit vector `axis` (right-hand rule), kept in the
@@ -90,7 +90,7 @@ impl<T: Real> AxisAngle<T> {
     /// The axis and angle of the unit quaternion `q / |q|`.
     ///
     /// With the canonical `q` (`w >= 0`): `angle = 2 atan2(|z|, w)` (accurate everywhere,
-    /// including near pi; versor's `atan2` kernel from `trig.rs`, evaluated in `f64` and
+    /// including near pi; versor's `atan2` kernel from `kernels/trig`, evaluated in `f64` and
     /// rounded once) and `axis = z / |z|`. The identity gives axis x, angle 0. A zero or
     /// non-finite quaternion gives a NaN axis and angle (use [`Quat::try_normalize`] first to
     /// get an error instead).
@@ -101,7 +101,11 @@ impl<T: Real> AxisAngle<T> {
             Ok(axis) => Self {
                 axis,
                 angle: T::from_f64(
-                    2.0 * trig::atan2_nonneg_wide::<T>(v.length().to_f64(), q.w.to_f64()),
+                    2.0 * trig::atan2_nonnegative(
+                        v.length().to_f64(),
+                        q.w.to_f64(),
+                        Precision::for_epsilon(T::EPSILON.to_f64()),
+                    ),
                 ),
             },
             Err(Error::ZeroNorm) => Self::IDENTITY,

@@ -3,7 +3,8 @@
 use core::fmt;
 use core::str::FromStr;
 
-use crate::kernels::trig;
+use crate::kernels::backend::euler::outer_angles;
+use crate::kernels::trig::{self, Precision};
 use crate::{Error, Quat, Real, RotationMatrix};
 
 /// How close (in machine epsilons, radians) the middle angle must come to a lock value for
@@ -460,15 +461,15 @@ impl<T: Real> Quat<T> {
     /// individually meaningless split between them), unlike methods that snap to lock within
     /// 1e-7 (scipy). The rotation of the returned angles matches `q` to a few ulps everywhere.
     ///
-    /// The three `atan2` are versor's polynomial kernel (`trig.rs`: about an ulp in `f64`,
-    /// worst measured 1.34 ulp; in `f32` evaluated in `f64` and rounded once), with the library
-    /// function for zero by zero and non-finite operands. `q` is not normalised first (the
-    /// angles are polar angles of pairs of its components, which scaling does not change)
+    /// The three `atan2` are versor's polynomial kernel (`kernels/trig`: about an ulp in
+    /// `f64`, worst measured 1.34 ulp; in `f32` evaluated in `f64` and rounded once), with the
+    /// library function for zero by zero and non-finite operands. `q` is not normalised first
+    /// (the angles are polar angles of pairs of its components, which scaling does not change)
     /// unless `|q|^2` is outside [1e-30, 1e30], where the squares could underflow or overflow.
-    /// The common case (`|q|^2` in that range, away from lock) takes a fast path with the
-    /// same values bit for bit: the polar angles of `C` and `S` in the two lanes of one SSE2
-    /// kernel, no calls; the rest (lock, tiny, huge, zero or non-finite `q`) the general
-    /// path, out of line.
+    /// The polar angles of `C` and `S` are evaluated together (two lanes of one kernel); near
+    /// gimbal lock and for a zero or non-finite `q` the angles come from
+    /// `euler_angles_at_lock`, out of line, which snaps onto the lock and falls back to the
+    /// library `atan2` for the operands the polynomial does not take.
     ///
     /// Ranges: first and third angles in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or
     /// [0, pi] (proper).
@@ -482,10 +483,80 @@ impl<T: Real> Quat<T> {
     /// snapped: their angles reproduce the rotation exactly. A zero or non-finite quaternion
     /// gives NaN angles.
     pub fn to_euler(self, convention: EulerConvention) -> EulerAngles<T> {
-        match euler_angles_fast::<T>(self, convention) {
-            Some(angles) => EulerAngles::new(convention, angles.map(T::from_f64)),
-            None => euler_slow(self, convention),
-        }
+        let precision = Precision::for_epsilon(T::EPSILON.to_f64());
+        let snap = LOCK_SNAP_ULPS * T::EPSILON.to_f64();
+        let plan = plan(convention);
+        let q = [self.x, self.y, self.z, self.w].map(T::to_f64);
+        let q = if (1e-30..=1e30).contains(&Quat::from_array(q).length_squared()) {
+            q
+        } else {
+            normalized(q)
+        };
+        let [cx, cy, sx, sy] = half_angle_vectors(q, plan);
+        // |C|^2 + |S|^2 is |q|^2 (proper) or 2 |q|^2 (Tait-Bryan), with |q|^2 in [1e-30,
+        // 1e30] (or NaN), so the plain norms cannot overflow, and where one underflows it is
+        // below 1e-150 (1e-15 in f32) and only its tiny angle is affected.
+        let (c2, s2) = (cx * cx + cy * cy, sx * sx + sy * sy);
+        let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
+        // The lengths are within the in-range kernel's domain (or NaN, which the lock path
+        // below takes over).
+        let middle =
+            2.0 * trig::atan2_of_roots_in_range(s_len, c_len, s2, c2, precision) - plan.offset;
+        // The polar angles of C and S, or None for operands the polynomial does not take (a
+        // zero, tiny or NaN C or S: at lock, or a degenerate q).
+        let polar = trig::atan2_pair([cy, sy], [cx, sx], precision);
+        let distance_to_lock = {
+            let (d_lo, d_hi) = (
+                (middle - plan.locks[0]).abs(),
+                (middle - plan.locks[1]).abs(),
+            );
+            if d_lo < d_hi {
+                d_lo
+            } else {
+                d_hi
+            }
+        };
+        let angles = match polar {
+            Some([h_c, h_s]) if distance_to_lock > snap => {
+                // Half sum and half difference of the outer angles (intrinsic order);
+                // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
+                let (half_sum, half_diff) = if plan.flags & PROPER != 0 {
+                    (h_c, h_s)
+                } else {
+                    (h_s, h_c)
+                };
+                let [first, third] = outer_angles(half_sum, half_diff, plan.third_sign);
+                if plan.flags & EXTRINSIC != 0 {
+                    [third, middle, first]
+                } else {
+                    [first, middle, third]
+                }
+            }
+            _ => euler_angles_at_lock(q, plan, snap, precision),
+        };
+        EulerAngles::new(convention, angles.map(T::from_f64))
+    }
+}
+
+/// `q / |q|`, out of line (`to_euler`'s rescaling of tiny and huge quaternions; a zero or
+/// non-finite `q` becomes NaN).
+#[cold]
+#[inline(never)]
+fn normalized(q: [f64; 4]) -> [f64; 4] {
+    Quat::from_array(q).normalize().to_array()
+}
+
+/// The two 2-vectors of Bernardes and Viollet for `q = [x, y, z, w]` in the convention of
+/// `plan`: `[C_x, C_y, S_x, S_y]` with `C = (w - q_j, q_i - e q_k)`, `S = (w + q_j, q_i + e
+/// q_k)` (Tait-Bryan) or `C = (w, q_i)`, `S = (q_j, e q_k)` (proper).
+#[inline(always)]
+fn half_angle_vectors(q: [f64; 4], plan: &Plan) -> [f64; 4] {
+    let [i, j, k] = plan.axes.map(|a| a as usize & 3);
+    let (w, qi, qj, qk) = (q[3], q[i], q[j], q[k] * plan.sign);
+    if plan.flags & PROPER != 0 {
+        [w, qi, qj, qk]
+    } else {
+        [w - qj, qi - qk, w + qj, qi + qk]
     }
 }
 
@@ -501,78 +572,30 @@ fn wrap_sum(x: f64) -> f64 {
     x - f64::from_bits((TAU.to_bits() & up) | ((-TAU).to_bits() & down))
 }
 
-/// [`Quat::to_euler`] by the general path, out of line: the quaternion converted to `f64`
-/// and [`euler_angles`]. Taken where the fast path ([`euler_angles_fast`]) declines: near
-/// gimbal lock, for a zero, tiny, huge or non-finite quaternion.
+/// [`Quat::to_euler`]'s angles of `q` (`|q|^2` in [1e-30, 1e30], or NaN) where the middle
+/// angle is within `snap` of a lock value, or where `C` or `S` is zero, tiny or NaN (the
+/// operands the two-lane `atan2` does not take): the middle angle snapped onto the lock,
+/// the third angle set to zero and the whole rotation about the locked axis given to the
+/// first; elsewhere (a NaN `q`, or `snap` exceeded after all) the angles of the formula, with
+/// the library `atan2` for special operands. Out of line: rare for the inputs of
+/// animation and sensors.
 #[cold]
 #[inline(never)]
-fn euler_slow<T: Real>(q: Quat<T>, convention: EulerConvention) -> EulerAngles<T> {
-    let q = Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
-    let angles = euler_angles::<T>(q, convention, snap_distance::<T>());
-    EulerAngles::new(convention, angles.map(T::from_f64))
-}
-
-/// Where [`Quat::to_euler`] snaps to lock: [`LOCK_SNAP_ULPS`] epsilons of the caller's
-/// precision `T`, radians.
-#[inline(always)]
-fn snap_distance<T: Real>() -> f64 {
-    LOCK_SNAP_ULPS * T::EPSILON.to_f64()
-}
-
-/// The general body of [`Quat::to_euler`], in `f64` for both precisions (an `f32` quaternion
-/// is converted exactly and each angle rounded once at the end): the Bernardes-Viollet angles
-/// of `q` in `convention`, snapping to lock within `snap` radians, with the scalar `atan2`
-/// kernel for the caller's precision `T` ([`trig::atan2_wide`], the library function for
-/// special operands), normalising `q` first where its squares could underflow or overflow.
-/// [`euler_angles_fast`] gives the same values where it accepts the quaternion.
-fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64) -> [f64; 3] {
-    let atan2 = trig::atan2_wide::<T>;
-    let extrinsic = matches!(convention.frame, Frame::Extrinsic);
-    let [a0, a1, a2] = convention.axes;
-    // Work in the intrinsic form (i, j, k); for extrinsic that is the reversed sequence.
-    let (i, j, k_given) = if extrinsic {
-        (a2.index(), a1.index(), a0.index())
-    } else {
-        (a0.index(), a1.index(), a2.index())
-    };
-    let proper = i == k_given;
-    let k = if proper { 3 - i - j } else { k_given };
-    // Sign of the permutation (i, j, k): +1 for cyclic order xyz, yzx, zxy.
-    let e = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
-    // The angles below are polar angles (atan2 of pairs), which do not change when q is
-    // scaled, so q is normalised only where its squares could overflow or underflow, and
-    // to turn a zero or non-finite q into NaN.
-    let n2 = q_in.length_squared();
-    let q = if (1e-30..=1e30).contains(&n2) {
-        q_in
-    } else {
-        q_in.normalize()
-    };
-    let c4 = [q.x, q.y, q.z];
-    let (w, qi, qj, qk) = (q.w, c4[i], c4[j], c4[k] * e);
-    let (cx, cy, sx, sy) = if proper {
-        (w, qi, qj, qk)
-    } else {
-        (w - qj, qi - qk, w + qj, qi + qk)
-    };
-    // |C|^2 + |S|^2 is |q|^2 (proper) or 2 |q|^2 (Tait-Bryan), with |q|^2 in [1e-30, 1e30],
-    // so the plain norms cannot overflow, and where one underflows it is below 1e-150
-    // (1e-15 in f32) and only its tiny angle is affected.
+fn euler_angles_at_lock(q: [f64; 4], plan: &Plan, snap: f64, precision: Precision) -> [f64; 3] {
+    let proper = plan.flags & PROPER != 0;
+    let extrinsic = plan.flags & EXTRINSIC != 0;
+    let [cx, cy, sx, sy] = half_angle_vectors(q, plan);
     let (c2, s2) = (cx * cx + cy * cy, sx * sx + sy * sy);
     let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
-    // The kernel's interval is chosen on the squares, beside the square roots.
-    let mut middle = 2.0 * trig::atan2_sqrt_wide::<T>(s_len, c_len, s2, c2);
-    let h_c = atan2(cy, cx);
-    let h_s = atan2(sy, sx);
+    let mut middle = 2.0 * trig::atan2_of_roots(s_len, c_len, s2, c2, precision) - plan.offset;
+    let h_c = trig::atan2(cy, cx, precision);
+    let h_s = trig::atan2(sy, sx, precision);
     // Half sum and half difference of the outer angles (intrinsic order).
     let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
-    if !proper {
-        middle -= core::f64::consts::FRAC_PI_2;
-    }
     // Recognise the lock at the rounding level of the quaternion itself (an exactly
     // singular matrix such as R_y(pi/2) reaches here with |S| ~ 1e-16, not 0), and snap
     // the middle angle onto it: that moves the rotation by at most LOCK_SNAP.
-    let [lo, hi] = convention.lock_angles::<f64>();
+    let [lo, hi] = plan.locks;
     if (middle - lo).abs() <= snap {
         middle = lo;
     } else if (middle - hi).abs() <= snap {
@@ -598,14 +621,14 @@ fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64
     } else {
         (half_sum + half_diff, half_sum - half_diff)
     };
-    // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
     let third = if locked && !extrinsic {
         // The user's third angle at lock: exactly +0, not the -0 the sign could make.
         0.0
     } else if proper {
         third
     } else {
-        third * e
+        // Tait-Bryan: q_k entered multiplied by e, so the third angle carries the sign e.
+        third * plan.sign
     };
     let (first, third) = (wrap_sum(first), wrap_sum(third));
     if extrinsic {
@@ -615,7 +638,7 @@ fn euler_angles<T: Real>(q_in: Quat<f64>, convention: EulerConvention, snap: f64
     }
 }
 
-/// What [`euler_angles`] needs to know of a convention, precomputed for all of them
+/// What [`Quat::to_euler`] needs to know of a convention, precomputed for all of them
 /// ([`PLANS`]) so that the dispatch on the convention is one table load: the intrinsic axes
 /// `(i, j, k)` (for an extrinsic sequence those of its reversed, intrinsic dual; for a proper
 /// one `k` is the third axis, not `i`), the lock values, and the signs as bit masks.
@@ -626,6 +649,9 @@ struct Plan {
     /// What is subtracted from `2 atan2(|S|, |C|)`: `pi/2` (Tait-Bryan) or `+0` (proper,
     /// where `x - 0 = x` for every `x`).
     offset: f64,
+    /// The sign `e` of the permutation `(i, j, k)`: `1.0` for the cyclic orders `xyz`, `yzx`,
+    /// `zxy`, else `-1.0`.
+    sign: f64,
     /// The sign bit (`-0.0`) where the third angle's `hs - hd` is negated (Tait-Bryan with
     /// `e = -1`), else `+0.0`.
     third_sign: f64,
@@ -649,6 +675,7 @@ const PLANS: [Plan; 64] = {
     let mut t = [Plan {
         locks: [0.0; 2],
         offset: 0.0,
+        sign: 1.0,
         third_sign: 0.0,
         axes: [0; 3],
         flags: 0,
@@ -671,6 +698,7 @@ const PLANS: [Plan; 64] = {
         t[n] = Plan {
             locks,
             offset,
+            sign: if cyclic { 1.0 } else { -1.0 },
             third_sign: if proper || cyclic { 0.0 } else { -0.0 },
             axes: [i as u8, j as u8, k as u8],
             flags: (proper as u8) * PROPER + (cyclic as u8) * CYCLIC + (ext as u8) * EXTRINSIC,
@@ -686,101 +714,6 @@ fn plan(convention: EulerConvention) -> &'static Plan {
     let [a, b, c] = convention.axes.map(Axis::index);
     let ext = matches!(convention.frame, Frame::Extrinsic) as usize;
     &PLANS[(9 * a + 3 * b + c + 27 * ext) & 63]
-}
-
-/// The fast path of [`Quat::to_euler`]: [`euler_angles`]'s values (bit for bit) where the
-/// quaternion is away from gimbal lock and `|q|^2` is in `[1e-30, 1e30]` (so neither
-/// normalisation nor special operands arise), else `None` (the caller then takes the general
-/// path, [`euler_slow`], out of line). There is no call on this path, so the compiler need
-/// not keep values in callee-saved registers across one (the change that introduced this
-/// path, together with the table dispatch and the two-lane outer angles, took the `f32`
-/// benchmark from about 46 to 35 ns per call, where the in-line fallbacks had left it
-/// barely faster than the three scalar `atan2` despite 104 fewer instructions).
-///
-/// The same operations as [`euler_angles`], arranged differently: the convention's axes, lock
-/// values and signs come from one table entry ([`plan`]); the quaternion's components are
-/// picked in `T` and converted after (the four components as an array with `w` last, indexed
-/// `& 3`: no bounds checks); the middle angle by [`trig::atan2_sqrt_trusted_wide`] (its
-/// operands are lengths of vectors whose squares sum to `|q|^2` or `2 |q|^2`, within its
-/// range) and the polar angles of `C` and `S` by one two-lane kernel
-/// ([`trig::atan2_2_checked_wide`]), which declines only for a zero or tiny `C` or `S`, that
-/// is at lock; the outer angles and their wrapping in two lanes ([`outer_angles`]).
-#[inline(always)]
-fn euler_angles_fast<T: Real>(q: Quat<T>, convention: EulerConvention) -> Option<[f64; 3]> {
-    let plan = plan(convention);
-    let [i, j, k] = plan.axes.map(|a| a as usize & 3);
-    let proper = plan.flags & PROPER != 0;
-    // |q|^2 as euler_angles forms it, so that both take the same decision.
-    let q64 = Quat::new(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
-    if !(1e-30..=1e30).contains(&q64.length_squared()) {
-        return None;
-    }
-    let c4 = [q.x, q.y, q.z, q.w];
-    let (w, qi, qj, qk) = (q64.w, c4[i].to_f64(), c4[j].to_f64(), c4[k].to_f64());
-    // q_k enters multiplied by e.
-    let qk = if plan.flags & CYCLIC != 0 { qk } else { -qk };
-    // C = (w - q_j, q_i - e q_k), S = (w + q_j, q_i + e q_k) (the differences as sums with
-    // a negated operand, the same values), or C = (w, q_i), S = (q_j, e q_k).
-    let (cx, cy, sx, sy) = if proper {
-        (w, qi, qj, qk)
-    } else {
-        (w + -qj, qi + -qk, w + qj, qi + qk)
-    };
-    let (c2, s2) = (cx * cx + cy * cy, sx * sx + sy * sy);
-    let (c_len, s_len) = (c2.sqrt(), s2.sqrt());
-    let middle = 2.0 * trig::atan2_sqrt_trusted_wide::<T>(s_len, c_len, s2, c2) - plan.offset;
-    let [h_c, h_s] = trig::atan2_2_checked_wide::<T>([cy, sy], [cx, sx])?;
-    // The lock test of euler_angles: the distance to the nearer lock value (a NaN middle
-    // angle is no lock; it cannot arise here).
-    let (d_lo, d_hi) = (
-        (middle - plan.locks[0]).abs(),
-        (middle - plan.locks[1]).abs(),
-    );
-    if (if d_lo < d_hi { d_lo } else { d_hi }) <= snap_distance::<T>() {
-        return None;
-    }
-    // Half sum and half difference of the outer angles (intrinsic order); Tait-Bryan: q_k
-    // entered multiplied by e, so the third angle carries the sign e.
-    let (half_sum, half_diff) = if proper { (h_c, h_s) } else { (h_s, h_c) };
-    let [first, third] = outer_angles(half_sum, half_diff, plan.third_sign);
-    Some(if plan.flags & EXTRINSIC != 0 {
-        [third, middle, first]
-    } else {
-        [first, middle, third]
-    })
-}
-
-/// `[wrap(hs + hd), wrap(s (hs - hd))]`, [`wrap_sum`] on each, with `s` the sign bit of
-/// `sign` (`+0.0` or `-0.0`): the outer angles from the half sum and half difference, in the
-/// two lanes of one SSE2 register on x86_64 (the same IEEE operations, so the same values as
-/// the scalar code of other targets: `hs - hd` as `hs + (-hd)`, the sign applied as a flip
-/// of the sign bit, as negation is).
-#[inline(always)]
-fn outer_angles(hs: f64, hd: f64, sign: f64) -> [f64; 2] {
-    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-    {
-        use core::f64::consts::{PI, TAU};
-        use safe_arch::{
-            add_m128d, bitand_m128d, bitor_m128d, bitxor_m128d, cmp_gt_mask_m128d,
-            cmp_lt_mask_m128d, set_m128d, set_splat_m128d, sub_m128d,
-        };
-        // Lane 0 (low): hs + hd; lane 1: hs - hd with the sign bit of `sign` flipped in.
-        let sum = add_m128d(set_splat_m128d(hs), set_m128d(-hd, hd));
-        let v = bitxor_m128d(sum, set_m128d(sign, 0.0));
-        let up = cmp_gt_mask_m128d(v, set_splat_m128d(PI));
-        let down = cmp_lt_mask_m128d(v, set_splat_m128d(-PI));
-        let shift = bitor_m128d(
-            bitand_m128d(up, set_splat_m128d(TAU)),
-            bitand_m128d(down, set_splat_m128d(-TAU)),
-        );
-        sub_m128d(v, shift).to_array()
-    }
-    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-    {
-        let third = hs - hd;
-        let third = f64::from_bits(third.to_bits() ^ sign.to_bits());
-        [wrap_sum(hs + hd), wrap_sum(third)]
-    }
 }
 
 impl<T: Real> RotationMatrix<T> {
@@ -893,9 +826,18 @@ mod tests {
         }
     }
 
-    /// `to_euler` by the general path alone.
+    /// `to_euler` by the lock path alone (which takes every quaternion: away from lock it
+    /// computes the plain formula, with the scalar `atan2` kernel).
     fn reference_euler<T: Real>(q: Quat<T>, conv: EulerConvention) -> [T; 3] {
-        euler_slow(q, conv).angles
+        let precision = Precision::for_epsilon(T::EPSILON.to_f64());
+        let snap = LOCK_SNAP_ULPS * T::EPSILON.to_f64();
+        let q = [q.x, q.y, q.z, q.w].map(T::to_f64);
+        let q = if (1e-30..=1e30).contains(&Quat::from_array(q).length_squared()) {
+            q
+        } else {
+            normalized(q)
+        };
+        euler_angles_at_lock(q, plan(conv), snap, precision).map(T::from_f64)
     }
 
     /// Quaternions for the comparison: random ones (unit and not), ones at and near every
@@ -946,9 +888,9 @@ mod tests {
 
     #[test]
     fn same_bits_as_the_reference() {
-        // The fast path against the general one (euler_slow), bit for bit, in both
-        // precisions, at every scale (those with |q|^2 outside [1e-30, 1e30], and near its
-        // ends, take the general path, the others should not change a bit either).
+        // to_euler (the two-lane polar angles away from lock) against the lock path's scalar
+        // formula, bit for bit, in both precisions, at every scale (|q|^2 outside [1e-30,
+        // 1e30], and near its ends, are normalised first).
         let same = |a: [f64; 3], b: [f64; 3]| {
             (0..3).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
         };
@@ -962,8 +904,9 @@ mod tests {
                     1.0, 1e-200, 1e-20, 0.9e-15, 1.1e-15, 0.9e15, 1.1e15, 1e20, 1e200,
                 ] {
                     let q = q * scale;
-                    fast += euler_angles_fast::<f64>(q, conv).is_some() as usize;
-                    let (got, want) = (q.to_euler(conv).angles, reference_euler(q, conv));
+                    let e = q.to_euler(conv);
+                    fast += (!e.is_gimbal_locked() && e.angles[0].is_finite()) as usize;
+                    let (got, want) = (e.angles, reference_euler(q, conv));
                     assert!(same(got, want), "{conv} {q:?} {got:?} {want:?}");
                     let q32 = Quat::new(q.x as f32, q.y as f32, q.z as f32, q.w as f32);
                     let (got, want) = (q32.to_euler(conv).angles, reference_euler(q32, conv));
@@ -971,7 +914,7 @@ mod tests {
                 }
             }
         }
-        // Most of the cases take the fast path.
+        // Most of the cases are away from lock.
         assert!(fast > 24 * 600, "{fast}");
     }
 }

@@ -1,6 +1,6 @@
 //! [`RotationVector`]: the exponential map, `r = theta * axis`.
 
-use crate::kernels::trig;
+use crate::kernels::trig::{self, Precision};
 use crate::{Mat3, Quat, Real, RotationMatrix, Vec3};
 
 /// A rotation vector (exponential coordinates, angular displacement vector): the rotation by
@@ -74,7 +74,7 @@ impl<T: Real> RotationVector<T> {
     ///
     /// Evaluated in `f64` for both precisions (an `f32` vector is converted exactly and each
     /// coefficient rounded once; the angle is `f32`'s [`angle`](Self::angle)). For `theta/2 <= pi/2` (the pi-ball and a little beyond) the
-    /// sine and cosine are versor's polynomial kernel (`trig.rs`, about an ulp in `f64`, one
+    /// sine and cosine are versor's polynomial kernel (`kernels/trig`, about an ulp in `f64`, one
     /// evaluation for both), the library `sin_cos` beyond; in `f64` `1 / theta` is computed
     /// beside them, off the critical path, and multiplied in (one more rounding than a
     /// division); for `f32` results `sin(theta/2) / (theta/2)` comes from the sine polynomial
@@ -86,12 +86,13 @@ impl<T: Real> RotationVector<T> {
         // f32 norm, so that the sign of w near a half turn (|r| within f32 rounding of pi)
         // is the one the f32 angle implies, as consistent with f32 arithmetic elsewhere.
         let theta = self.angle().to_f64();
-        let (k, c) = if trig::is_f32::<T>() {
+        let precision = Precision::for_epsilon(T::EPSILON.to_f64());
+        let (k, c) = if precision == Precision::F32 {
             // sin(theta/2) / theta straight from the polynomial, no division, no series.
             let (sinc, c) = trig::sinc_cos_for_f32(0.5 * theta);
             (0.5 * sinc, c)
         } else {
-            let (s, c) = trig::sin_cos_wide::<T>(0.5 * theta);
+            let (s, c) = trig::sin_cos(0.5 * theta, precision);
             let inv = 1.0 / theta;
             let k = if theta < RotationVector::<f64>::series_threshold() {
                 0.5 - theta * theta / 48.0
@@ -124,7 +125,7 @@ impl<T: Real> RotationVector<T> {
     /// The canonical sign is applied to the factor (`r = z k sign(w)` with `k` computed from
     /// `|w|`), without a branch; only `w = 0` (a half turn, where the canonical form looks at
     /// the other components) takes a separate path. The `atan2` is versor's kernel
-    /// (`trig.rs`: about an ulp in `f64`, worst measured 1.34 ulp), and `1 / |z|` is computed
+    /// (`kernels/trig`: about an ulp in `f64`, worst measured 1.34 ulp), and `1 / |z|` is computed
     /// beside it, off the critical path (one more rounding than a division).
     #[inline]
     pub fn from_quat(q: Quat<T>) -> Self {
@@ -137,15 +138,17 @@ impl<T: Real> RotationVector<T> {
         }
         let s2 = v.length_squared();
         let aw = w.abs();
+        let precision = Precision::for_epsilon(T::EPSILON.to_f64());
         // s = |z|, and squares of s and |w| in the same ratio for the atan2 kernel's interval
         // choice (neither underflowing where the ratio matters).
-        let (s, s2, w2) = if trig::is_f32::<T>() || (f64::MIN_POSITIVE..=f64::MAX).contains(&s2) {
-            (s2.sqrt(), s2, aw * aw)
-        } else {
-            let s = v.length();
-            let sc = 1.0 / s.max(aw);
-            (s, (s * sc) * (s * sc), (aw * sc) * (aw * sc))
-        };
+        let (s, s2, w2) =
+            if precision == Precision::F32 || (f64::MIN_POSITIVE..=f64::MAX).contains(&s2) {
+                (s2.sqrt(), s2, aw * aw)
+            } else {
+                let s = v.length();
+                let sc = 1.0 / s.max(aw);
+                (s, (s * sc) * (s * sc), (aw * sc) * (aw * sc))
+            };
         if !(s.is_finite() && aw.is_finite()) {
             return Self::new(Vec3::splat(T::NAN));
         }
@@ -154,7 +157,7 @@ impl<T: Real> RotationVector<T> {
             let u = s / aw;
             2.0 / aw * (1.0 - u * u / 3.0)
         } else {
-            trig::atan2_sqrt_wide::<T>(s, aw, s2, w2) * inv
+            trig::atan2_of_roots(s, aw, s2, w2, precision) * inv
         };
         let r = v * k.copysign(w);
         Self::new(Vec3::new(

@@ -35,6 +35,10 @@ use safe_arch::{
 
 use crate::kernels::equilibrate::det_guard;
 
+pub(crate) mod euler;
+pub(crate) mod f64x2;
+pub(crate) mod slerp;
+
 /// The `shufps` immediate selecting lanes `[a[i0], a[i1], b[i2], b[i3]]` from `(a, b)`.
 const fn sel(i0: i32, i1: i32, i2: i32, i3: i32) -> i32 {
     i0 | (i1 << 2) | (i2 << 4) | (i3 << 6)

@@ -3,7 +3,7 @@
 extern crate std;
 use super::coefficients::{ATAN_EIGHTHS, PI_DD};
 use super::*;
-use std::{println, vec::Vec};
+use std::vec::Vec;
 
 use crate::testing::dd::{add, div, mul, neg, quick, two_sum, Dd};
 
@@ -130,16 +130,13 @@ fn worst_atan2(f32_kernel: bool) -> f64 {
             let (y, x) = (y as f32, x as f32);
             (atan2_f32(y, x) as f64, y as f64, x as f64)
         } else {
-            (atan2_f64(y, x), y, x)
+            (atan2(y, x, Precision::F64), y, x)
         };
         if (x == 0.0 && y == 0.0) || !(x.is_finite() && y.is_finite()) {
             continue;
         }
         let e = ulps(got, atan2_ref(y, x), f32_kernel);
         assert!(!e.is_nan(), "{y} {x}");
-        if e > worst {
-            println!("atan2({y:e}, {x:e}) = {got:e}: {e} ulps");
-        }
         worst = worst.max(e);
     }
     worst
@@ -164,9 +161,6 @@ fn worst_sin(f32_kernel: bool) -> f64 {
             (sin_f64(x), x)
         };
         let e = ulps(got, sin_ref(x), f32_kernel);
-        if e > worst {
-            println!("sin({x:e}) = {got:e}: {e} ulps");
-        }
         worst = worst.max(e);
     }
     worst
@@ -190,7 +184,6 @@ fn reference_is_right() {
 fn atan2_f64_within_an_ulp() {
     let w = worst_atan2(false);
     assert!(w <= 1.4, "atan2_f64 worst {w} ulps");
-    println!("atan2_f64 worst {w} ulps");
 }
 
 #[test]
@@ -205,19 +198,22 @@ fn atan2_on_squares_within_an_ulp() {
             continue;
         }
         let want = atan2_ref(y, x);
-        w64 = w64.max(ulps(atan2_sqrt_wide::<f64>(y, x, y2, x2), want, false));
-        let got = atan2_sqrt_wide::<f32>(y, x, y2, x2) as f32 as f64;
+        w64 = w64.max(ulps(
+            atan2_of_roots(y, x, y2, x2, Precision::F64),
+            want,
+            false,
+        ));
+        let got = atan2_of_roots(y, x, y2, x2, Precision::F32) as f32 as f64;
         w32 = w32.max(ulps(got, want, true));
         if y <= x {
-            let o = atan2_first_octant_wide::<f64>(y, x, y2, x2);
+            let o = atan2_first_octant_of_roots(y, x, y2, x2, Precision::F64);
             w64 = w64.max(ulps(o, want, false));
         }
     }
-    println!("atan2 on squares worst {w64} ulps (f64), {w32} (f32)");
     assert!(w64 <= 1.4 && w32 <= 0.501, "{w64} {w32}");
-    assert!(atan2_sqrt_wide::<f64>(f64::NAN, 1.0, f64::NAN, 1.0).is_nan());
+    assert!(atan2_of_roots(f64::NAN, 1.0, f64::NAN, 1.0, Precision::F64).is_nan());
     assert_eq!(
-        atan2_sqrt_wide::<f64>(1.0, 0.0, 1.0, 0.0),
+        atan2_of_roots(1.0, 0.0, 1.0, 0.0, Precision::F64),
         core::f64::consts::FRAC_PI_2
     );
 }
@@ -226,21 +222,18 @@ fn atan2_on_squares_within_an_ulp() {
 fn atan2_f32_correctly_rounded_but_for_ties() {
     let w = worst_atan2(true);
     assert!(w <= 0.501, "atan2_f32 worst {w} ulps");
-    println!("atan2_f32 worst {w} ulps");
 }
 
 #[test]
 fn sin_f64_within_an_ulp() {
     let w = worst_sin(false);
     assert!(w <= 0.8, "sin_f64 worst {w} ulps");
-    println!("sin_f64 worst {w} ulps");
 }
 
 #[test]
 fn sin_f32_correctly_rounded_but_for_ties() {
     let w = worst_sin(true);
     assert!(w <= 0.501, "sin_f32 worst {w} ulps");
-    println!("sin_f32 worst {w} ulps");
 }
 
 /// `cos(x)` for `|x| <= 1.6` in double-double: 24 Taylor terms.
@@ -256,11 +249,11 @@ fn cos_ref(x: f64) -> Dd {
     sum
 }
 
-/// The worst errors (ulps) of `sin_cos_wide` for `T`: `(sine, cosine)`, over `[0, 1.5708]`
+/// The worst errors (ulps) of `sin_cos` to `precision`: `(sine, cosine)`, over `[0, 1.5708]`
 /// with extra samples near both ends.
-fn worst_sin_cos<T: Real>() -> (f64, f64) {
+fn worst_sin_cos(precision: Precision) -> (f64, f64) {
     let mut g = Lcg(0x5c);
-    let f32_ulp = is_f32::<T>();
+    let f32_ulp = precision == Precision::F32;
     let (mut ws, mut wc) = (0.0f64, 0.0f64);
     for k in 0..samples() {
         let mut x = match k % 3 {
@@ -271,7 +264,7 @@ fn worst_sin_cos<T: Real>() -> (f64, f64) {
         if k % 7 == 3 {
             x = -x;
         }
-        let (s, c) = sin_cos_wide::<T>(x);
+        let (s, c) = sin_cos(x, precision);
         let (s, c) = if f32_ulp {
             (s as f32 as f64, c as f32 as f64)
         } else {
@@ -279,9 +272,6 @@ fn worst_sin_cos<T: Real>() -> (f64, f64) {
         };
         let es = ulps(s, sin_ref(x), f32_ulp);
         let ec = ulps(c, cos_ref(x), f32_ulp);
-        if es > ws || ec > wc {
-            println!("sin_cos({x:e}) = ({s:e}, {c:e}): {es}, {ec} ulps");
-        }
         ws = ws.max(es);
         wc = wc.max(ec);
     }
@@ -290,11 +280,9 @@ fn worst_sin_cos<T: Real>() -> (f64, f64) {
 
 #[test]
 fn sin_cos_within_an_ulp() {
-    let (s, c) = worst_sin_cos::<f64>();
-    println!("sin_cos f64 worst {s}, {c} ulps");
+    let (s, c) = worst_sin_cos(Precision::F64);
     assert!(s <= 0.8 && c <= 0.8, "sin_cos f64 worst {s}, {c} ulps");
-    let (s, c) = worst_sin_cos::<f32>();
-    println!("sin_cos for f32 worst {s}, {c} ulps");
+    let (s, c) = worst_sin_cos(Precision::F32);
     assert!(s <= 0.501 && c <= 0.501, "sin_cos f32 worst {s}, {c} ulps");
     // sin(x) / x and cos(x) for f32 results, by the polynomial without the division.
     let mut g = Lcg(11);
@@ -309,7 +297,6 @@ fn sin_cos_within_an_ulp() {
         ws = ws.max(ulps((sinc * x) as f32 as f64, sin_ref(x), true));
         wc = wc.max(ulps(c as f32 as f64, cos_ref(x), true));
     }
-    println!("sinc_cos_for_f32 worst {ws}, {wc} ulps");
     assert!(
         ws <= 0.501 && wc <= 0.501,
         "sinc_cos_for_f32 worst {ws}, {wc} ulps"
@@ -322,11 +309,11 @@ fn sin_cos_within_an_ulp() {
     let mut g = Lcg(3);
     for _ in 0..10_000 {
         let x = (g.unit() - 0.5) * 2.0 * SIN_RANGE;
-        assert_eq!(sin_cos_wide::<f64>(x).0.to_bits(), sin_f64(x).to_bits());
+        assert_eq!(sin_cos(x, Precision::F64).0.to_bits(), sin_f64(x).to_bits());
     }
     // Beyond pi/2, infinities and NaN: the library.
     for x in [2.0, -3.0, 1e300, f64::INFINITY, f64::NAN] {
-        let (s, c) = sin_cos_wide::<f64>(x);
+        let (s, c) = sin_cos(x, Precision::F64);
         let (ls, lc) = x.sin_cos();
         assert!(
             s.to_bits() == ls.to_bits() && c.to_bits() == lc.to_bits(),
@@ -400,9 +387,6 @@ fn worst_slerp_weights_f32() -> f64 {
             let got = w[l];
             let d = add((got, 0.0), neg(want));
             let e = ((d.0 + d.1) / want.0).abs();
-            if e > worst {
-                println!("n2 {n2:e} x2 {x2:e} t {t:e} lane {l}: {got:e} rel {e:e}");
-            }
             worst = worst.max(e);
         }
     }
@@ -412,15 +396,15 @@ fn worst_slerp_weights_f32() -> f64 {
 /// [`slerp_weight_factors_f32`] as written in its documentation, without the exact
 /// scalings (`2 alpha` in the constant, `4 w^2` for the sine polynomial).
 fn slerp_weight_factors_plain(n2: f64, x2: f64, t: f64) -> [f64; 4] {
-    let (u, v) = (F2::splat(n2), F2::splat(x2));
+    let (u, v) = (F64x2::splat(n2), F64x2::splat(x2));
     let (uu, uv, vv) = (u * u, u * v, v * v);
-    let c = |k: usize| F2::load(&ATAN_PQ_F32[k]);
+    let c = |k: usize| F64x2::load(&ATAN_PQ_F32[k]);
     let pq = (c(0) * vv + c(1) * uv) * vv + ((c(2) * vv + c(3) * uv) + c(4) * uu) * uu;
     let [p, q] = pq.to_array();
-    let alpha = F2::new(2.0 - 2.0 * t, 2.0 * t);
-    let k = (alpha * F2::splat(2.0 * p)).div(F2::splat(x2 * q));
-    let z = k * (k * F2::splat(0.25 * (n2 * x2)));
-    let s = poly::<F2, 6>(z, &SINC_F32);
+    let alpha = F64x2::new(2.0 - 2.0 * t, 2.0 * t);
+    let k = (alpha * F64x2::splat(2.0 * p)).div(F64x2::splat(x2 * q));
+    let z = k * (k * F64x2::splat(0.25 * (n2 * x2)));
+    let s = poly(z, &SINC_F32);
     let ([k0, k1], [s0, s1]) = (k.to_array(), s.to_array());
     [k0, k1, s0, s1]
 }
@@ -450,20 +434,7 @@ fn slerp_weights_for_f32_within_1e_10() {
     // Measured: 2.62e-11 (the sine polynomial's 2.46e-11 and the rational atan's 1.66e-12
     // of the half angle, near the largest angles), well below the f32 half ulp of 3e-8.
     let w = worst_slerp_weights_f32();
-    println!("worst relative error {w:e}");
     assert!(w <= 1e-10, "{w:e}");
-}
-
-#[test]
-fn sorted_pair_as_the_comparisons() {
-    let vals = [0.0, -0.0, 1.0, 2.0, -1.0, 1e-300, f64::INFINITY, f64::NAN];
-    for a in vals {
-        for b in vals {
-            let want = [if b < a { b } else { a }, if b < a { a } else { b }];
-            let got = sorted_pair(a, b);
-            assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{a} {b}");
-        }
-    }
 }
 
 #[test]
@@ -485,18 +456,18 @@ fn two_lanes_give_the_scalar_bits() {
     ]);
     for p in xs.chunks(2) {
         let (a, b) = (p[0], p[p.len() - 1]);
-        let two = sin_kernel_f64(F2::new(a, b)).to_array();
+        let two = sin_kernel_f64(F64x2::new(a, b)).to_array();
         let one = [sin_kernel_f64::<f64>(a), sin_kernel_f64::<f64>(b)];
         assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{a} {b}");
-        let two = sin2_wide::<f32>([a, b]);
+        let two = sin_pair([a, b], Precision::F32);
         let one = [
             sin_poly::<f64, 5>(a, &SIN_F32),
             sin_poly::<f64, 5>(b, &SIN_F32),
         ];
         assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{a} {b}");
-        let two = sin_poly(F2::new(a, b), &SIN_F32)
+        let two = sin_poly(F64x2::new(a, b), &SIN_F32)
             .abs()
-            .copysign(F2::new(-1.0, 1.0));
+            .copysign(F64x2::new(-1.0, 1.0));
         let one = [-sin_poly::<f64, 5>(a, &SIN_F32).abs(), one[1].abs()];
         assert_eq!(two.to_array().map(f64::to_bits), one.map(f64::to_bits));
     }
@@ -526,7 +497,7 @@ fn special_values_as_the_library() {
     };
     for y in specials {
         for x in specials {
-            let (got, want) = (atan2_f64(y, x), y.atan2(x));
+            let (got, want) = (atan2(y, x, Precision::F64), y.atan2(x));
             assert!(same(got, want), "atan2({y}, {x}) = {got}, library {want}");
             let (y32, x32) = (y as f32, x as f32);
             let (got, want) = (atan2_f32(y32, x32) as f64, y32.atan2(x32) as f64);
@@ -555,7 +526,7 @@ fn special_values_as_the_library() {
 
 #[test]
 fn two_lane_atan2_gives_the_scalar_bits() {
-    // atan2_2_checked_wide against atan2_wide lane by lane, bit for bit, in both
+    // atan2_pair against atan2 lane by lane, bit for bit, in both
     // strengths: the accuracy operands (every sign, each threshold, tiny to huge), each
     // pair with its neighbour in the other lane, and every pair of special operands in
     // either lane with an ordinary or a special partner. It declines (None) exactly
@@ -566,8 +537,11 @@ fn two_lane_atan2_gives_the_scalar_bits() {
     let mut declined = 0usize;
     let mut check = |y: [f64; 2], x: [f64; 2]| {
         let both = takes(y[0], x[0]) && takes(y[1], x[1]);
-        let one = [atan2_wide::<f64>(y[0], x[0]), atan2_wide::<f64>(y[1], x[1])];
-        match atan2_2_checked_wide::<f64>(y, x) {
+        let one = [
+            atan2(y[0], x[0], Precision::F64),
+            atan2(y[1], x[1], Precision::F64),
+        ];
+        match atan2_pair(y, x, Precision::F64) {
             Some(two) => {
                 assert!(both, "{y:?} {x:?}");
                 assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{y:?} {x:?}");
@@ -577,8 +551,11 @@ fn two_lane_atan2_gives_the_scalar_bits() {
                 declined += 1;
             }
         }
-        let one = [atan2_wide::<f32>(y[0], x[0]), atan2_wide::<f32>(y[1], x[1])];
-        match atan2_2_checked_wide::<f32>(y, x) {
+        let one = [
+            atan2(y[0], x[0], Precision::F32),
+            atan2(y[1], x[1], Precision::F32),
+        ];
+        match atan2_pair(y, x, Precision::F32) {
             Some(two) => {
                 assert!(both, "{y:?} {x:?}");
                 assert_eq!(two.map(f64::to_bits), one.map(f64::to_bits), "{y:?} {x:?}");
@@ -623,16 +600,16 @@ fn two_lane_atan2_gives_the_scalar_bits() {
     }
     assert!(declined > 1000, "{declined}");
     // And the values themselves: the quadrants and axes.
-    let r = atan2_2_checked_wide::<f64>([1.0, -0.0], [-1.0, -1.0]).unwrap();
+    let r = atan2_pair([1.0, -0.0], [-1.0, -1.0], Precision::F64).unwrap();
     assert_eq!(r[0], 3.0 * core::f64::consts::FRAC_PI_4);
     assert_eq!(r[1].to_bits(), (-core::f64::consts::PI).to_bits());
-    let r = atan2_2_checked_wide::<f64>([1.0, 2.0], [0.0, -0.0]).unwrap();
+    let r = atan2_pair([1.0, 2.0], [0.0, -0.0], Precision::F64).unwrap();
     assert_eq!(r, [core::f64::consts::FRAC_PI_2; 2]);
 }
 
 #[test]
-fn trusted_sqrt_atan2_gives_the_checked_bits() {
-    // atan2_sqrt_trusted_wide against atan2_sqrt_wide on the operands it is for: the
+fn atan2_of_roots_in_range_gives_the_checked_bits() {
+    // atan2_of_roots_in_range against atan2_of_roots on the operands it is for: the
     // lengths of two vectors (random, near each threshold of the ratio, one tiny, at
     // the ends of |q|^2 in [1e-30, 1e30]) and their squares.
     let mut g = Lcg(0x7357);
@@ -661,10 +638,16 @@ fn trusted_sqrt_atan2_gives_the_checked_bits() {
         let (x2, y2) = (a * a + b * b, c * c + d * d);
         let (x, y) = (x2.sqrt(), y2.sqrt());
         for (y, x, y2, x2) in [(y, x, y2, x2), (x, y, x2, y2)] {
-            let want = atan2_sqrt_wide::<f64>(y, x, y2, x2).to_bits();
-            assert_eq!(atan2_sqrt_trusted_wide::<f64>(y, x, y2, x2).to_bits(), want);
-            let want = atan2_sqrt_wide::<f32>(y, x, y2, x2).to_bits();
-            assert_eq!(atan2_sqrt_trusted_wide::<f32>(y, x, y2, x2).to_bits(), want);
+            let want = atan2_of_roots(y, x, y2, x2, Precision::F64).to_bits();
+            assert_eq!(
+                atan2_of_roots_in_range(y, x, y2, x2, Precision::F64).to_bits(),
+                want
+            );
+            let want = atan2_of_roots(y, x, y2, x2, Precision::F32).to_bits();
+            assert_eq!(
+                atan2_of_roots_in_range(y, x, y2, x2, Precision::F32).to_bits(),
+                want
+            );
         }
     }
 }
@@ -680,7 +663,7 @@ fn a_wrong_coefficient_is_caught() {
         if x == 0.0 && y == 0.0 {
             continue;
         }
-        let a = atan2_poly::<8, true, false, false, false>(y, x, (0.0, 0.0), &bad);
+        let a = atan2_reduced(y, x, Operands::Signed, &bad, FinalSum::TwoSum);
         worst = worst.max(ulps(a, atan2_ref(y, x), false));
     }
     assert!(worst > 1.4, "{worst}");
