@@ -52,7 +52,9 @@ impl<T: Real> Quat<T> {
         let [d2, m2] = chord_squares(a, b);
         let [n2, x2] = sorted_pair(d2, m2);
         if !(t > T::ZERO && t < T::ONE && interior_chords(n2, x2, precision)) {
-            return self.slerp_beyond_interior(other, t);
+            let [ax, ay, az, aw] = self.to_array();
+            let [bx, by, bz, bw] = other.to_array();
+            return slerp_beyond_interior(ax, ay, az, aw, bx, by, bz, bw, t);
         }
         match precision {
             Precision::F32 => {
@@ -74,16 +76,6 @@ impl<T: Real> Quat<T> {
                 from_f64(combine(a, b, sa, sb, inv_s))
             }
         }
-    }
-
-    /// [`slerp`](Self::slerp) for the inputs outside its interior domain: `t` at or beyond the
-    /// ends of `[0, 1]` (the endpoints exactly, extrapolation, whose sines need the library
-    /// beyond `pi/2`), identical or antipodal inputs, chords whose squares underflow or
-    /// overflow, non-finite input. Out of line, so that `slerp` itself stays small.
-    #[cold]
-    #[inline(never)]
-    fn slerp_beyond_interior(self, other: Self, t: T) -> Self {
-        self.slerp_arc(other, t, Arc::Shorter)
     }
 
     /// [`slerp`](Self::slerp) that reports bad input instead of returning NaN.
@@ -213,6 +205,29 @@ impl<T: Real> Quat<T> {
             Precision::F64 => combine(a64, b64, sa, sb, inv_s),
         })
     }
+}
+
+/// [`Quat::slerp`] for the inputs outside its interior domain: `t` at or beyond the ends of
+/// `[0, 1]` (the endpoints exactly, extrapolation, whose sines need the library beyond
+/// `pi/2`), identical or antipodal inputs, chords whose squares underflow or overflow,
+/// non-finite input. Out of line, so that `slerp` itself stays small, and with the
+/// coefficients as scalars, which are passed in registers (a quaternion would be passed
+/// through memory, stored by `slerp` on its path to the interior formula as well).
+#[cold]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn slerp_beyond_interior<T: Real>(
+    ax: T,
+    ay: T,
+    az: T,
+    aw: T,
+    bx: T,
+    by: T,
+    bz: T,
+    bw: T,
+    t: T,
+) -> Quat<T> {
+    Quat::new(ax, ay, az, aw).slerp_arc(Quat::new(bx, by, bz, bw), t, Arc::Shorter)
 }
 
 /// Which of the two arcs between the rotations [`Quat::slerp_arc`] follows.

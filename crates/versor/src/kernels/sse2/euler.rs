@@ -23,3 +23,42 @@ pub(crate) fn outer_angles(hs: f64, hd: f64, sign: f64) -> [f64; 2] {
     );
     sub_m128d(v, shift).to_array()
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::kernels::portable::euler as portable;
+    use crate::testing::rng::uniform;
+
+    /// The lanes against the portable scalar code, bit for bit (NaN as NaN), with both
+    /// signs, the wrap boundaries `+-pi` and NaN.
+    #[test]
+    fn same_bits_as_the_portable_kernel() {
+        let mut next = uniform(43);
+        let edges = [PI, -PI, 0.0, -0.0, PI / 2.0, f64::NAN];
+        for k in 0..20_000 {
+            let (hs, hd) = if k % 8 == 0 {
+                (edges[k / 8 % 6], edges[k / 48 % 6])
+            } else {
+                (PI * next(), PI * next())
+            };
+            for sign in [0.0, -0.0] {
+                // The same bits, or NaN in both (the sign of a NaN is not specified: the
+                // compiler may turn `hs + (-hd)` into `hs - hd`).
+                let (s, p) = (
+                    super::outer_angles(hs, hd, sign),
+                    portable::outer_angles(hs, hd, sign),
+                );
+                for l in 0..2 {
+                    assert!(
+                        s[l].to_bits() == p[l].to_bits() || (s[l].is_nan() && p[l].is_nan()),
+                        "{hs} {hd} {sign}: {s:?} {p:?}"
+                    );
+                }
+            }
+        }
+        let [a, b] = super::outer_angles(3.0, 1.0, -0.0);
+        assert_eq!([a, b], [4.0 - TAU, -2.0]);
+    }
+
+    use core::f64::consts::{PI, TAU};
+}

@@ -170,3 +170,87 @@ pub(crate) fn first_octant_interval_code(n2: f64, d2: f64, t2: [f64; 3]) -> usiz
     let high = cmp_lt_mask_m128d_s(mul_m128d(d, m128d::from_array([t2[2], 0.0])), n);
     (move_mask_m128d(low) + move_mask_m128d(high)) as usize & 7
 }
+
+#[cfg(test)]
+mod tests {
+    use super::F64x2;
+    use crate::kernels::portable::f64x2 as portable;
+    use crate::testing::rng::uniform;
+
+    /// Every lane operation against the portable array, bit for bit, over ordinary values,
+    /// signed zeros, infinities and NaN in either lane.
+    #[test]
+    fn same_bits_as_the_portable_lanes() {
+        let mut next = uniform(47);
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -2.5,
+            1e-310,
+            f64::INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for k in 0..20_000 {
+            let mut v = || {
+                if k % 4 == 0 {
+                    specials[(next().to_bits() % 8) as usize]
+                } else {
+                    next() * 10.0
+                }
+            };
+            let (a, b, c, d) = (v(), v(), v(), v());
+            let (x, y) = (F64x2::new(a, b), F64x2::new(c, d));
+            let (px, py) = (portable::F64x2::new(a, b), portable::F64x2::new(c, d));
+            let same = |s: F64x2, p: portable::F64x2| {
+                assert_eq!(
+                    s.to_array().map(f64::to_bits),
+                    p.to_array().map(f64::to_bits),
+                    "{a} {b} {c} {d}"
+                )
+            };
+            same(x.add(y), px.add(py));
+            same(x.sub(y), px.sub(py));
+            same(x.mul(y), px.mul(py));
+            same(x.div(y), px.div(py));
+            same(x.abs(), px.abs());
+            same(x.copysign(y), px.copysign(py));
+            same(x.gt_mask(c), px.gt_mask(c));
+            same(x.lt_mask(y), px.lt_mask(py));
+            same(x.nle_mask(y), px.nle_mask(py));
+            same(x.min_or_second(y), px.min_or_second(py));
+            same(x.max_or_second(y), px.max_or_second(py));
+            same(x.or(y), px.or(py));
+            same(x.and(y), px.and(py));
+            same(x.xor(y), px.xor(py));
+            same(F64x2::low_lanes(x, y), portable::F64x2::low_lanes(px, py));
+            same(F64x2::high_lanes(x, y), portable::F64x2::high_lanes(px, py));
+            let m = x.lt_mask(y);
+            same(
+                F64x2::select(m, x, y),
+                portable::F64x2::select(px.lt_mask(py), px, py),
+            );
+            assert_eq!(x.sign_bits(), px.sign_bits());
+            // Nested threshold masks, as the two-lane atan2 makes them.
+            let t = [0.2165, 0.4375, 0.75];
+            let (n, dd) = (F64x2::new(a.abs(), c.abs()), F64x2::new(1.0, 1.0));
+            let (pn, pd) = (
+                portable::F64x2::new(a.abs(), c.abs()),
+                portable::F64x2::new(1.0, 1.0),
+            );
+            let masks = t.map(|t| F64x2::splat(t).mul(dd).lt_mask(n));
+            let pmasks = t.map(|t| portable::F64x2::splat(t).mul(pd).lt_mask(pn));
+            assert_eq!(
+                F64x2::atan2_table_index(masks, m, y),
+                portable::F64x2::atan2_table_index(pmasks, px.lt_mask(py), py)
+            );
+            let (n2, d2) = (a * a, a * a + c * c);
+            let t2 = t.map(|t| t * t);
+            assert_eq!(
+                super::first_octant_interval_code(n2, d2, t2),
+                portable::first_octant_interval_code(n2, d2, t2)
+            );
+        }
+    }
+}

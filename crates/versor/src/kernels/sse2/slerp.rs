@@ -86,3 +86,65 @@ pub(crate) fn combine(a: [f64; 4], b: [f64; 4], sa: f64, sb: f64, inv_s: f64) ->
     let [z, w] = half([a[2], a[3]], [b[2], b[3]]);
     [x, y, z, w]
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::kernels::portable::slerp as portable;
+    use crate::testing::rng::uniform;
+
+    fn bits(q: [f64; 4]) -> [u64; 4] {
+        q.map(f64::to_bits)
+    }
+
+    /// Every function against the portable one, bit for bit: random quaternions over many
+    /// scales, signed zeros, infinities and NaN.
+    #[test]
+    fn same_bits_as_the_portable_kernels() {
+        let mut next = uniform(41);
+        let specials = [0.0, -0.0, 1.0, -1.0, 1e-300, f64::INFINITY, f64::NAN];
+        for k in 0..20_000 {
+            let scale = 1e3f64.powf(3.0 * next());
+            let mut q = || [next(), next(), next(), next()].map(|c| c * scale);
+            let (mut a, mut b) = (q(), q());
+            if k % 10 == 0 {
+                a[k / 10 % 4] = specials[k / 40 % specials.len()];
+                b[(k / 10 + 1) % 4] = specials[(k / 40 + 3) % specials.len()];
+            }
+            let a32 = a.map(|c| c as f32);
+            assert_eq!(bits(super::widen(a32)), bits(portable::widen(a32)));
+            let [d2, m2] = super::chord_squares(a, b);
+            assert_eq!(
+                [d2, m2].map(f64::to_bits),
+                portable::chord_squares(a, b).map(f64::to_bits)
+            );
+            for (x, y) in [(d2, m2), (m2, d2), (a[0], b[1]), (d2, d2)] {
+                assert_eq!(
+                    super::sorted_pair(x, y).map(f64::to_bits),
+                    portable::sorted_pair(x, y).map(f64::to_bits),
+                    "{x} {y}"
+                );
+                assert_eq!(
+                    bits(super::negate_if_less(b, x, y)),
+                    bits(portable::negate_if_less(b, x, y))
+                );
+            }
+            let (sa, sb, s) = (next(), next(), 1.0 / (next() + 2.0));
+            assert_eq!(
+                bits(super::combine(a, b, sa, sb, s)),
+                bits(portable::combine(a, b, sa, sb, s))
+            );
+        }
+        // The sorting of signed zeros and NaN, as the comparisons.
+        let vals = [0.0, -0.0, 1.0, 2.0, -1.0, 1e-300, f64::INFINITY, f64::NAN];
+        for a in vals {
+            for b in vals {
+                let want = [if b < a { b } else { a }, if b < a { a } else { b }];
+                assert_eq!(
+                    super::sorted_pair(a, b).map(f64::to_bits),
+                    want.map(f64::to_bits),
+                    "{a} {b}"
+                );
+            }
+        }
+    }
+}

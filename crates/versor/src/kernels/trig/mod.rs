@@ -245,7 +245,7 @@ impl Lanes for F64x2 {
 /// `sum c[k] z^k` ([`estrin`]) with the `f64` coefficients `c` in every lane.
 #[inline(always)]
 fn poly<V: Lanes, const N: usize>(z: V, c: &[f64; N]) -> V {
-    estrin(z, c.map(V::splat))
+    estrin::<V, N>(z, |k| V::splat(c[k]))
 }
 
 /// What the two-argument `atan2` kernel may assume of its operands (a constant at every call,
@@ -754,7 +754,7 @@ fn sin_pair_first_quadrant_f64(ax: F64x2) -> F64x2 {
     let hz = F64x2::splat(0.5) * z;
     let w = F64x2::splat(1.0).sub(hz);
     let c = &SIN_COS_LANES[big.sign_bits() as usize & 3];
-    let q = estrin(z, core::array::from_fn::<_, 7, _>(|k| F64x2::load(&c[k])));
+    let q = estrin::<F64x2, 7>(z, |k| F64x2::load(&c[k]));
     let a = F64x2::select(big, w, v);
     let b = (F64x2::splat(1.0).sub(w)).sub(hz).and(big);
     let m = F64x2::select(big, z, v);

@@ -21,22 +21,23 @@ pub(crate) fn horner<V: Copy + Add<Output = V> + Mul<Output = V>, const N: usize
     acc
 }
 
-/// `sum c[k] z^k` by Estrin's scheme (Knuth, TAOCP vol. 2, sec. 4.6.4): pairs `c[k] + c[k+1]
-/// z`, then pairs of pairs with `z^2`, then with `z^4`: the same terms as Horner's rule in
-/// about half the dependent steps, which is what bounds a kernel's latency. For
-/// `1 <= N <= 12`.
+/// `sum c(k) z^k` for `k < N` by Estrin's scheme (Knuth, TAOCP vol. 2, sec. 4.6.4): pairs
+/// `c(k) + c(k+1) z`, then pairs of pairs with `z^2`, then with `z^4`: the same terms as
+/// Horner's rule in about half the dependent steps, which is what bounds a kernel's latency.
+/// The coefficients come from `c` (a constant splatted into lanes, or loaded per lane), each
+/// where it is used. For `1 <= N <= 12`.
 #[inline(always)]
 pub(crate) fn estrin<V: Copy + Add<Output = V> + Mul<Output = V>, const N: usize>(
     z: V,
-    c: [V; N],
+    c: impl Fn(usize) -> V,
 ) -> V {
     let z2 = z * z;
     let z4 = z2 * z2;
     let pair = |k: usize| {
         if k + 1 < N {
-            c[k] + c[k + 1] * z
+            c(k) + c(k + 1) * z
         } else {
-            c[k]
+            c(k)
         }
     };
     let quad = |k: usize| {
