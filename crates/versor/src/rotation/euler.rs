@@ -304,9 +304,9 @@ impl<T: Real> EulerAngles<T> {
         };
         let half = T::HALF;
         // Only the order of evaluation is chosen here (the same operations, the same values):
-        // the products of the first two pairs are written before the third `sin_cos`. In `f64`
-        // each `sin_cos` is a library call that clobbers every vector register, and with this
-        // order LLVM spills and reloads around the calls in fewer instructions.
+        // the products of the first two pairs are written before the third `sin_cos`, so that
+        // fewer values are live across that library call (which clobbers every vector
+        // register).
         let (sb, cb) = (tb * half).sin_cos();
         let (sa, ca) = (ta * half).sin_cos();
         let (sacb, casb, cacb, sasb) = (sa * cb, ca * sb, ca * cb, sa * sb);
@@ -657,14 +657,12 @@ struct Plan {
     third_sign: f64,
     /// `i`, `j`, `k`, each `& 3`.
     axes: [u8; 3],
-    /// [`PROPER`], [`CYCLIC`], [`EXTRINSIC`].
+    /// [`PROPER`], [`EXTRINSIC`].
     flags: u8,
 }
 
 /// [`Plan`] flag: first and third axes equal.
 const PROPER: u8 = 1;
-/// [`Plan`] flag: `(i, j, k)` is a cyclic permutation of `(x, y, z)` (sign `e = +1`).
-const CYCLIC: u8 = 2;
 /// [`Plan`] flag: an extrinsic convention.
 const EXTRINSIC: u8 = 4;
 
@@ -701,7 +699,7 @@ const PLANS: [Plan; 64] = {
             sign: if cyclic { 1.0 } else { -1.0 },
             third_sign: if proper || cyclic { 0.0 } else { -0.0 },
             axes: [i as u8, j as u8, k as u8],
-            flags: (proper as u8) * PROPER + (cyclic as u8) * CYCLIC + (ext as u8) * EXTRINSIC,
+            flags: (proper as u8) * PROPER + (ext as u8) * EXTRINSIC,
         };
         n += 1;
     }

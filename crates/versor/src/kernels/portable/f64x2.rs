@@ -84,7 +84,7 @@ impl F64x2 {
     /// All ones where `self <= o` fails (`self > o` or either is NaN), zero elsewhere.
     #[inline(always)]
     pub(crate) fn nle_mask(self, o: Self) -> Self {
-        self.map2(o, |a, b| mask(!(a <= b)))
+        self.map2(o, |a, b| mask(a > b || a.is_nan() || b.is_nan()))
     }
     /// `a` where `mask` is all ones, `b` where it is zero.
     #[inline(always)]
