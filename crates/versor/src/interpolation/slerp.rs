@@ -51,7 +51,20 @@ impl<T: Real> Quat<T> {
         // Squared chords to b and to -b; the shorter one leads to the end of the shorter arc.
         let [d2, m2] = chord_squares(a, b);
         let [n2, x2] = sorted_pair(d2, m2);
-        if !(t > T::ZERO && t < T::ONE && interior_chords(n2, x2, precision)) {
+        // The interior: 0 < t < 1, n2 positive and normal (not identical inputs), and x2
+        // small enough that nothing overflows (f64) or within the f32 kernel's range; false
+        // for NaN.
+        let interior = t > T::ZERO
+            && t < T::ONE
+            && n2 >= f64::MIN_POSITIVE
+            && match precision {
+                Precision::F32 => {
+                    let (lo, hi) = trig::SLERP_F32_X2_RANGE;
+                    x2 >= lo && x2 <= hi
+                }
+                Precision::F64 => x2 <= 0.5 * f64::MAX,
+            };
+        if !interior {
             let [ax, ay, az, aw] = self.to_array();
             let [bx, by, bz, bw] = other.to_array();
             return slerp_beyond_interior(ax, ay, az, aw, bx, by, bz, bw, t);
@@ -60,7 +73,12 @@ impl<T: Real> Quat<T> {
             Precision::F32 => {
                 // The end of the shorter arc as the sign of b's weight.
                 let [wa, wb] = trig::slerp_weights_for_f32(d2, m2, n2, x2, t64);
-                from_f64(core::array::from_fn(|k| a[k] * wa + b[k] * wb))
+                from_f64([
+                    a[0] * wa + b[0] * wb,
+                    a[1] * wa + b[1] * wb,
+                    a[2] * wa + b[2] * wb,
+                    a[3] * wa + b[3] * wb,
+                ])
             }
             Precision::F64 => {
                 let b = negate_if_less(b, m2, d2);
@@ -253,29 +271,19 @@ fn to_f64<T: Real>(q: Quat<T>) -> [f64; 4] {
     match precision::<T>() {
         // The values are f32 already (f32 -> f64 -> f32 is the identity).
         Precision::F32 => widen(c.map(|c| c.to_f64() as f32)),
-        Precision::F64 => c.map(T::to_f64),
+        Precision::F64 => [q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64()],
     }
 }
 
 /// `q` rounded to `T` (once, for `f32`; the identity for `f64`).
 #[inline(always)]
 fn from_f64<T: Real>(q: [f64; 4]) -> Quat<T> {
-    Quat::from_array(q.map(T::from_f64))
-}
-
-/// Whether [`Quat::slerp`]'s interior formula takes the sorted squared chords `n2 <= x2`:
-/// `n2` positive and normal (not identical inputs), and `x2` small enough that nothing
-/// overflows (`f64`) or within [`trig::SLERP_F32_X2_RANGE`] (`f32`); false for NaN.
-#[inline(always)]
-fn interior_chords(n2: f64, x2: f64, precision: Precision) -> bool {
-    n2 >= f64::MIN_POSITIVE
-        && match precision {
-            Precision::F32 => {
-                let (lo, hi) = trig::SLERP_F32_X2_RANGE;
-                x2 >= lo && x2 <= hi
-            }
-            Precision::F64 => x2 <= 0.5 * f64::MAX,
-        }
+    Quat::new(
+        T::from_f64(q[0]),
+        T::from_f64(q[1]),
+        T::from_f64(q[2]),
+        T::from_f64(q[3]),
+    )
 }
 
 #[cfg(test)]
