@@ -8,6 +8,10 @@
 //! - `portable`: plain Rust kernels for every target.
 //! - `sse2`: the `x86_64` SSE2 kernels, bit-identical to the portable code they replace.
 //!
+//! Each backend has one module per concept: `quat`, `mat3`, `mat4` (products, determinants,
+//! inverses), `slerp` and `euler` (the lane work of those two algorithms) and `f64x2` (a
+//! two-lane `f64` pair for the trig kernels).
+//!
 //! `backend` is the one switch between the two: `sse2` where the target has SSE2 (all of
 //! `x86_64`), `portable` elsewhere. Both offer the same functions with the same signatures:
 //! the kernels of each precision in their modules `f32` and `f64`, and the precision-free

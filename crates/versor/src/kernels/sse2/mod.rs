@@ -46,10 +46,13 @@ fn signs(s0: bool, s1: bool, s2: bool, s3: bool) -> m128 {
     m128::from_array([f(s0), f(s1), f(s2), f(s3)])
 }
 
+pub(crate) mod euler;
+pub(crate) mod f64x2;
 mod mat3;
 mod mat4;
 mod prefetch;
 mod quat;
+pub(crate) mod slerp;
 #[cfg(test)]
 mod tests;
 
