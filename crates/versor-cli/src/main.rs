@@ -134,6 +134,22 @@ enum Command {
     /// root-mean-square residual. A single pair gives the shortest arc from b to a; a single
     /// antiparallel pair an exact half turn.
     Align,
+    /// Serve the local web explorer: converter, 3D view, Euler, interpolation and
+    /// representation-space labs (one page, offline; prints its URL).
+    Serve {
+        /// The port (0: any free port).
+        #[arg(long, default_value_t = 8080)]
+        port: u16,
+        /// The address to listen on.
+        #[arg(long, default_value = "127.0.0.1")]
+        bind: std::net::IpAddr,
+        /// Open the page in the desktop's browser.
+        #[arg(long)]
+        open: bool,
+        /// Log one line per request on standard error.
+        #[arg(long)]
+        verbose: bool,
+    },
     /// Draw pictures (SVG or PNG, by the output file's extension).
     Plot {
         #[command(subcommand)]
@@ -158,6 +174,22 @@ enum PlotCommand {
         /// Samples per curve.
         #[arg(long, default_value_t = 400)]
         samples: usize,
+    },
+    /// An Euler-angle rotation step by step: the frame after each elementary rotation with the
+    /// arc of its turn, and the convention's three gimbal rings with the distance to lock.
+    #[command(allow_negative_numbers = true)]
+    Euler {
+        /// The sequence, as in euler:SEQ (ZYX intrinsic, xyz extrinsic, ...).
+        seq: String,
+        /// The three angles.
+        #[arg(required = true)]
+        angles: Vec<String>,
+        /// Angles in degrees.
+        #[arg(long)]
+        degrees: bool,
+        /// The output file: FILE.svg or FILE.png.
+        #[arg(short, long)]
+        output: std::path::PathBuf,
     },
 }
 
@@ -230,6 +262,29 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
         }
         Command::Mean { weighted } => versor_cli::mean::mean(weighted, stdin, out),
         Command::Align => versor_cli::align::align(stdin, out),
+        Command::Serve {
+            port,
+            bind,
+            open,
+            verbose,
+        } => {
+            let settings = versor_cli::serve::Settings {
+                bind,
+                port,
+                open,
+                verbose,
+            };
+            versor_cli::serve::serve(settings, out)
+        }
+        Command::Plot {
+            what:
+                PlotCommand::Euler {
+                    seq,
+                    angles,
+                    degrees,
+                    output,
+                },
+        } => plot::plot_euler(&seq, &angles, degrees, &output),
         Command::Plot {
             what:
                 PlotCommand::Interpolate {

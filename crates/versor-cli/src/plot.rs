@@ -290,12 +290,17 @@ pub fn plot_interpolation(
             &keys,
             axis_name,
         ),
-        "png" => draw(
-            BitMapBackend::new(out, size).into_drawing_area(),
-            &traces,
-            &keys,
-            axis_name,
-        ),
+        "png" => {
+            // Plotters' bitmap backend does not anti-alias: draw the SVG and rasterise it.
+            let mut svg = String::new();
+            draw(
+                SVGBackend::with_string(&mut svg, size).into_drawing_area(),
+                &traces,
+                &keys,
+                axis_name,
+            )
+            .and_then(|()| svg_to_png(&svg, out))
+        }
         _ => {
             return Err(CliError::args(format!(
                 "output file {:?} must end in .svg or .png",
@@ -319,4 +324,286 @@ fn register_font() {
             dejavu::sans::regular(),
         );
     });
+}
+
+/// Rasterises `svg` to an anti-aliased PNG at `out` with resvg; text is set in the embedded
+/// DejaVu Sans (the plots name `sans-serif`).
+fn svg_to_png(svg: &str, out: &Path) -> Result<(), String> {
+    use resvg::{tiny_skia, usvg};
+    let mut fonts = usvg::fontdb::Database::new();
+    fonts.load_font_data(dejavu::sans::regular().to_vec());
+    fonts.set_sans_serif_family("DejaVu Sans");
+    let opt = usvg::Options {
+        font_family: "DejaVu Sans".into(),
+        fontdb: std::sync::Arc::new(fonts),
+        ..usvg::Options::default()
+    };
+    let tree = usvg::Tree::from_str(svg, &opt).map_err(|e| e.to_string())?;
+    let size = tree.size().to_int_size();
+    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
+        .ok_or_else(|| "empty picture".to_string())?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    resvg::render(&tree, tiny_skia::Transform::default(), &mut pixmap.as_mut());
+    pixmap.save_png(out).map_err(|e| e.to_string())
+}
+
+/// A fixed oblique camera for the Euler plot: world z up, seen from azimuth 35 degrees and
+/// elevation 22 degrees; returns screen (right, down) in units of the panel's scale.
+fn project(p: Vec3<f64>) -> (f64, f64) {
+    let (az, el) = (35f64.to_radians(), 22f64.to_radians());
+    let (sa, ca) = az.sin_cos();
+    let (se, ce) = el.sin_cos();
+    let right = -sa * p.x + ca * p.y;
+    let toward = ca * p.x + sa * p.y;
+    let up = ce * p.z - se * toward;
+    (right, -up)
+}
+
+/// SVG drawing helpers for one square panel centred at `(cx, cy)` with `scale` pixels per unit.
+struct Panel<'a> {
+    svg: &'a mut String,
+    cx: f64,
+    cy: f64,
+    scale: f64,
+}
+
+impl Panel<'_> {
+    fn at(&self, p: Vec3<f64>) -> (f64, f64) {
+        let (x, y) = project(p);
+        (self.cx + self.scale * x, self.cy + self.scale * y)
+    }
+
+    fn polyline(&mut self, pts: &[Vec3<f64>], style: &str) {
+        use std::fmt::Write as _;
+        let d: Vec<String> = pts
+            .iter()
+            .map(|&p| {
+                let (x, y) = self.at(p);
+                format!("{x:.2},{y:.2}")
+            })
+            .collect();
+        let _ = writeln!(
+            self.svg,
+            r#"<polyline fill="none" points="{}" {style}/>"#,
+            d.join(" ")
+        );
+    }
+
+    fn text(&mut self, p: Vec3<f64>, s: &str, style: &str) {
+        use std::fmt::Write as _;
+        let (x, y) = self.at(p);
+        let _ = writeln!(
+            self.svg,
+            r#"<text x="{x:.2}" y="{y:.2}" {style}>{s}</text>"#
+        );
+    }
+
+    /// The three axes of the frame `q` (x red, y green, z blue), `len` long.
+    fn frame(&mut self, q: Quat<f64>, len: f64, style: &str, labels: bool) {
+        const COLORS: [&str; 3] = ["#d62728", "#2ca02c", "#1f77b4"];
+        for (i, c) in COLORS.iter().enumerate() {
+            let tip = q.rotate(Vec3::unit(i)) * len;
+            self.polyline(&[Vec3::ZERO, tip], &format!(r#"stroke="{c}" {style}"#));
+            if labels {
+                self.text(
+                    tip * 1.12,
+                    ["x", "y", "z"][i],
+                    &format!(r#"fill="{c}" font-size="15" text-anchor="middle""#),
+                );
+            }
+        }
+    }
+}
+
+fn circle_points(axis: Vec3<f64>, start: Vec3<f64>, radius: f64, turn: f64) -> Vec<Vec3<f64>> {
+    let n = 96;
+    (0..=n)
+        .map(|k| {
+            let a = turn * k as f64 / n as f64;
+            let q = Quat::from_axis_angle(axis, a).unwrap_or(Quat::IDENTITY);
+            q.rotate(start) * radius
+        })
+        .collect()
+}
+
+/// A unit vector perpendicular to `axis`, as close as possible to `hint`.
+fn perpendicular(axis: Vec3<f64>, hint: Vec3<f64>) -> Vec3<f64> {
+    let p = hint - axis * hint.dot(axis);
+    p.try_normalize().unwrap_or_else(|_| axis.any_orthonormal())
+}
+
+/// Draws `versor plot euler`: the frame after each elementary rotation of `seq` with the arc
+/// of each turn, and the three gimbal rings with the distance to lock, to `out` (`.svg` or
+/// `.png`).
+///
+/// # Errors
+/// A bad sequence or angles (the command line's messages), an unknown file extension, or a
+/// file error.
+pub fn plot_euler(seq: &str, angles: &[String], degrees: bool, out: &Path) -> Result<(), Failure> {
+    use crate::gimbal::Gimbal;
+    use crate::rep::Rep;
+    use std::fmt::Write as _;
+    let conv = match format!("euler:{seq}").parse::<Rep>() {
+        Ok(Rep::Euler(c)) => c,
+        Ok(_) => return Err(CliError::args(format!("{seq:?} is not an Euler sequence")).into()),
+        Err(e) => return Err(e.into()),
+    };
+    let mut v = Vec::new();
+    crate::numbers::parse_numbers(&angles.join(" "), &mut v)?;
+    if v.len() != 3 {
+        return Err(CliError::args(format!(
+            "expected 3 numbers for euler:{seq} (three angles), got {}",
+            v.len()
+        ))
+        .into());
+    }
+    let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("");
+    if ext != "svg" && ext != "png" {
+        return Err(CliError::args(format!(
+            "output file {:?} must end in .svg or .png",
+            out.display()
+        ))
+        .into());
+    }
+    let rad = |a: f64| if degrees { a.to_radians() } else { a };
+    let g = Gimbal::new(conv, [rad(v[0]), rad(v[1]), rad(v[2])]);
+    let show = |a: f64| {
+        if degrees {
+            format!("{:.1}°", a.to_degrees())
+        } else {
+            format!("{a:.3} rad")
+        }
+    };
+    let (w, h) = (1480.0, 470.0);
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(svg, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let frame_word = match conv.frame() {
+        versor::Frame::Intrinsic => "intrinsic: each turn about the moving axis",
+        versor::Frame::Extrinsic => "extrinsic: each turn about the fixed world axis",
+    };
+    let _ = writeln!(
+        svg,
+        r#"<text x="20" y="30" font-size="20">euler:{} ({frame_word}), angles {}, {}, {}</text>"#,
+        conv.name(),
+        show(g.angles[0]),
+        show(g.angles[1]),
+        show(g.angles[2])
+    );
+    const RING_COLORS: [&str; 3] = ["#ff7f0e", "#9467bd", "#17becf"];
+    let panel_w = w / 4.0;
+    let mut before = Quat::IDENTITY;
+    for (k, step) in g.steps.iter().enumerate() {
+        let cx = panel_w * (k as f64 + 0.5);
+        let mut p = Panel {
+            svg: &mut svg,
+            cx,
+            cy: 260.0,
+            scale: 120.0,
+        };
+        p.frame(
+            Quat::IDENTITY,
+            1.0,
+            r#"stroke-width="1" stroke-dasharray="4 4" opacity="0.5""#,
+            false,
+        );
+        p.frame(before, 1.0, r#"stroke-width="2" opacity="0.3""#, false);
+        p.frame(step.after, 1.0, r#"stroke-width="3""#, true);
+        let axis = step.axis_world;
+        p.polyline(
+            &[axis * -1.35, axis * 1.35],
+            r#"stroke="black" stroke-width="1.2" stroke-dasharray="8 4""#,
+        );
+        let hint = before.rotate(Vec3::unit((step.axis_index + 1) % 3));
+        let start = perpendicular(axis, hint);
+        let arc = circle_points(axis, start, 0.62, step.angle);
+        p.polyline(&arc, r#"stroke="black" stroke-width="2.5""#);
+        if let (Some(&a), Some(&b)) = (arc.get(arc.len().saturating_sub(4)), arc.last()) {
+            // An arrow head along the arc's last piece.
+            let ((x0, y0), (x1, y1)) = (p.at(a), p.at(b));
+            let (dx, dy) = (x1 - x0, y1 - y0);
+            let l = (dx * dx + dy * dy).sqrt().max(1e-9);
+            let (ux, uy) = (dx / l * 10.0, dy / l * 10.0);
+            let _ = writeln!(
+                p.svg,
+                r#"<polygon points="{x1:.2},{y1:.2} {:.2},{:.2} {:.2},{:.2}" fill="black"/>"#,
+                x1 - ux - uy * 0.5,
+                y1 - uy + ux * 0.5,
+                x1 - ux + uy * 0.5,
+                y1 - uy - ux * 0.5
+            );
+        }
+        let letter = ["x", "y", "z"][step.axis_index];
+        let about = match conv.frame() {
+            versor::Frame::Intrinsic if k > 0 => format!("the new {letter}"),
+            _ => format!("{letter}"),
+        };
+        let _ = writeln!(
+            svg,
+            r#"<text x="{cx:.1}" y="75" font-size="17" text-anchor="middle">step {}: turn {} about {about}</text>"#,
+            k + 1,
+            show(step.angle)
+        );
+        before = step.after;
+    }
+    // The gimbal rings.
+    let cx = panel_w * 3.5;
+    let mut p = Panel {
+        svg: &mut svg,
+        cx,
+        cy: 260.0,
+        scale: 120.0,
+    };
+    for (n, ring) in g.rings.iter().enumerate() {
+        let radius = 1.25 - 0.2 * n as f64;
+        let start = perpendicular(
+            ring.axis_world,
+            ring.frame.rotate(Vec3::unit((ring.axis_index + 1) % 3)),
+        );
+        let pts = circle_points(ring.axis_world, start, radius, std::f64::consts::TAU);
+        let c = RING_COLORS[ring.angle_index];
+        p.polyline(
+            &pts,
+            &format!(r#"stroke="{c}" stroke-width="5" opacity="0.85""#),
+        );
+        p.polyline(
+            &[
+                ring.axis_world * (radius + 0.12),
+                ring.axis_world * (radius - 0.12),
+            ],
+            &format!(r#"stroke="{c}" stroke-width="3""#),
+        );
+    }
+    p.frame(g.steps[2].after, 0.7, r#"stroke-width="3""#, true);
+    let _ = writeln!(
+        svg,
+        r#"<text x="{cx:.1}" y="75" font-size="17" text-anchor="middle">gimbal rings (outer to inner: angles {}, {}, {})</text>"#,
+        g.rings[0].angle_index + 1,
+        g.rings[1].angle_index + 1,
+        g.rings[2].angle_index + 1
+    );
+    let lock_line = if g.near_lock() {
+        format!(
+            "distance to lock {}: NEAR LOCK, angles 1 and 3 turn about nearly the same axis",
+            show(g.distance_to_lock)
+        )
+    } else {
+        format!("distance to lock {}", show(g.distance_to_lock))
+    };
+    let color = if g.near_lock() { "#c00000" } else { "black" };
+    let _ = writeln!(
+        svg,
+        r#"<text x="{:.1}" y="445" font-size="16" text-anchor="end" fill="{color}">{lock_line}</text>"#,
+        w - 20.0
+    );
+    let _ = writeln!(svg, "</svg>");
+    let result = if ext == "svg" {
+        std::fs::write(out, &svg).map_err(|e| e.to_string())
+    } else {
+        svg_to_png(&svg, out)
+    };
+    result.map_err(|msg| Failure::Io(std::io::Error::other(msg)))
 }

@@ -5,7 +5,7 @@ use std::io::Write;
 use serde_json::json;
 use versor::{EulerConvention, Frame, Quat};
 
-use crate::error::Failure;
+use crate::error::{CliError, Failure};
 use crate::numbers::{format_numbers, parse_numbers};
 use crate::rep::{Options, Rep};
 
@@ -36,6 +36,52 @@ fn collect(q: Quat<f64>, opts: Options) -> Shown {
     }
 }
 
+/// The document `versor show --json` prints for the rotation given by `numbers` in `rep`: the
+/// one schema of the command line and of `versor serve`'s `/api/show`.
+///
+/// Keys: `input` (`rep`, `values`), `angle_unit` (`"degrees"` or `"radians"`), then one key per
+/// representation: `quat` (x y z w, canonical), `matrix` (three rows), `rotvec`, `axis_angle`
+/// (`axis`, `angle`) and `euler` (24 objects: `sequence`, `frame`, `angles`, `gimbal_lock`).
+///
+/// # Errors
+/// The numbers do not make a rotation in `rep` (the location is the arguments).
+pub fn show_json(rep: Rep, numbers: &[f64], opts: Options) -> Result<serde_json::Value, CliError> {
+    let q = rep.read(numbers, opts)?;
+    Ok(json_of(rep, numbers, q, opts))
+}
+
+fn json_of(rep: Rep, numbers: &[f64], q: Quat<f64>, opts: Options) -> serde_json::Value {
+    let mut s = collect(q, opts);
+    // JSON writes -0.0 as "-0.0"; print zeros as the table does.
+    let clean = |v: &mut Vec<f64>| v.iter_mut().for_each(|x| *x += 0.0);
+    clean(&mut s.quat);
+    clean(&mut s.matrix);
+    clean(&mut s.rotvec);
+    clean(&mut s.axis_angle);
+    s.euler.iter_mut().for_each(|(_, a, _)| clean(a));
+    let euler: Vec<_> = s
+        .euler
+        .iter()
+        .map(|(c, a, lock)| {
+            json!({
+                "sequence": c.name(),
+                "frame": match c.frame() { Frame::Intrinsic => "intrinsic", Frame::Extrinsic => "extrinsic" },
+                "angles": a,
+                "gimbal_lock": lock,
+            })
+        })
+        .collect();
+    json!({
+        "input": { "rep": rep.to_string(), "values": numbers },
+        "angle_unit": if opts.degrees { "degrees" } else { "radians" },
+        "quat": s.quat,
+        "matrix": [&s.matrix[0..3], &s.matrix[3..6], &s.matrix[6..9]],
+        "rotvec": s.rotvec,
+        "axis_angle": { "axis": &s.axis_angle[..3], "angle": s.axis_angle[3] },
+        "euler": euler,
+    })
+}
+
 /// Prints the rotation given by `values` in `rep` in every representation.
 ///
 /// # Errors
@@ -50,36 +96,8 @@ pub fn show<W: Write>(
     let mut numbers = Vec::new();
     parse_numbers(&values.join(" "), &mut numbers)?;
     let q = rep.read(&numbers, opts)?;
-    let mut s = collect(q, opts);
     if as_json {
-        // JSON writes -0.0 as "-0.0"; print zeros as the table does.
-        let clean = |v: &mut Vec<f64>| v.iter_mut().for_each(|x| *x += 0.0);
-        clean(&mut s.quat);
-        clean(&mut s.matrix);
-        clean(&mut s.rotvec);
-        clean(&mut s.axis_angle);
-        s.euler.iter_mut().for_each(|(_, a, _)| clean(a));
-        let euler: Vec<_> = s
-            .euler
-            .iter()
-            .map(|(c, a, lock)| {
-                json!({
-                    "sequence": c.name(),
-                    "frame": match c.frame() { Frame::Intrinsic => "intrinsic", Frame::Extrinsic => "extrinsic" },
-                    "angles": a,
-                    "gimbal_lock": lock,
-                })
-            })
-            .collect();
-        let doc = json!({
-            "input": { "rep": rep.to_string(), "values": numbers },
-            "angle_unit": if opts.degrees { "degrees" } else { "radians" },
-            "quat": s.quat,
-            "matrix": [&s.matrix[0..3], &s.matrix[3..6], &s.matrix[6..9]],
-            "rotvec": s.rotvec,
-            "axis_angle": { "axis": &s.axis_angle[..3], "angle": s.axis_angle[3] },
-            "euler": euler,
-        });
+        let doc = json_of(rep, &numbers, q, opts);
         writeln!(
             out,
             "{}",
@@ -87,6 +105,7 @@ pub fn show<W: Write>(
         )?;
         return Ok(());
     }
+    let s = collect(q, opts);
     let unit = if opts.degrees { "degrees" } else { "radians" };
     writeln!(
         out,

@@ -1,0 +1,584 @@
+//! The JSON API of `versor serve`: every rotation the page shows is computed here, by versor.
+//!
+//! Each function takes the request's raw query string or body and returns a status and a JSON
+//! document, so the handlers are tested without a socket. Errors are `{"error": LINE}` with
+//! status 400, `LINE` the command line's one-line message (`error: arguments: ...`,
+//! `error: line 3: ...`) or, for a malformed request, `error: request: ...`.
+
+use clap::ValueEnum;
+use serde::Deserialize;
+use serde_json::{json, Value};
+use versor::{EulerConvention, KeyframeTrack, Quat, RotationVector, Vec3};
+
+use crate::error::{CliError, Failure, Location};
+use crate::gimbal::Gimbal;
+use crate::interpolate::{Curve, Method};
+use crate::lines::{for_each_line, line_error};
+use crate::numbers::parse_numbers;
+use crate::rep::{Options, Rep};
+use crate::show::show_json;
+
+/// The largest request body, bytes.
+pub const MAX_BODY: usize = 64 * 1024;
+/// The longest query string, bytes.
+pub const MAX_QUERY: usize = 8 * 1024;
+/// The most keyframes `/api/interpolate` accepts.
+pub const MAX_KEYFRAMES: usize = 256;
+/// The most samples per method `/api/interpolate` computes.
+pub const MAX_SAMPLES: usize = 2000;
+
+/// An API answer: HTTP status and JSON body.
+pub type Answer = (u16, Value);
+
+fn error(status: u16, line: impl std::fmt::Display) -> Answer {
+    (status, json!({ "error": line.to_string() }))
+}
+
+fn request_error(message: impl std::fmt::Display) -> Answer {
+    error(400, format!("error: request: {message}"))
+}
+
+fn cli_error(e: CliError) -> Answer {
+    error(400, e)
+}
+
+fn failure(e: Failure) -> Answer {
+    match e {
+        Failure::Input(e) => cli_error(e),
+        Failure::Io(e) => request_error(e),
+    }
+}
+
+/// `"1"`, `"true"`, `"on"` or `"yes"` (and empty: a bare `degrees`) are true; `"0"`,
+/// `"false"`, `"off"`, `"no"` false.
+fn flag(name: &str, v: Option<&str>) -> Result<bool, Answer> {
+    match v {
+        None => Ok(false),
+        Some("" | "1" | "true" | "on" | "yes") => Ok(true),
+        Some("0" | "false" | "off" | "no") => Ok(false),
+        Some(other) => Err(request_error(format!(
+            "{name}={other:?}: expected 1 or 0 (true or false)"
+        ))),
+    }
+}
+
+/// Query parameters, every one a string so that a bad value is reported in our words.
+fn query<T: for<'de> Deserialize<'de>>(q: Option<&str>) -> Result<T, Answer> {
+    let q = q.unwrap_or("");
+    if q.len() > MAX_QUERY {
+        return Err(request_error(format!(
+            "query string of {} bytes is longer than the limit of {MAX_QUERY}",
+            q.len()
+        )));
+    }
+    serde_urlencoded::from_str(q).map_err(request_error)
+}
+
+fn rep(s: &str) -> Result<Rep, Answer> {
+    s.parse::<Rep>()
+        .map_err(|e| cli_error(e.at(Location::Args)))
+}
+
+fn numbers(s: &str) -> Result<Vec<f64>, Answer> {
+    let mut v = Vec::new();
+    parse_numbers(s, &mut v).map_err(cli_error)?;
+    Ok(v)
+}
+
+/// The representations `/api/show` reports, the rep names that read each one, and the
+/// interpolation methods: found from the `show` document itself, so a representation added to
+/// the command line appears on the page unchanged.
+pub fn meta() -> Answer {
+    let doc = match show_json(Rep::Quat, &[0.0, 0.0, 0.0, 1.0], Options::default()) {
+        Ok(d) => d,
+        Err(e) => return cli_error(e),
+    };
+    let mut reps = Vec::new();
+    if let Value::Object(map) = &doc {
+        for (key, value) in map {
+            if key == "input" || key == "angle_unit" {
+                continue;
+            }
+            match value {
+                // A list of named forms, such as the 24 Euler conventions: `key:NAME`.
+                Value::Array(items) if items.iter().all(Value::is_object) => {
+                    for (index, item) in items.iter().enumerate() {
+                        let name = item
+                            .as_object()
+                            .and_then(|o| o.values().find_map(Value::as_str))
+                            .unwrap_or("");
+                        let r = format!("{key}:{name}");
+                        if let Ok(parsed) = r.parse::<Rep>() {
+                            reps.push(json!({
+                                "rep": r, "key": key, "index": index,
+                                "arity": parsed.arity(), "layout": parsed.layout(),
+                            }));
+                        }
+                    }
+                }
+                _ => {
+                    let r = key.replace('_', "-");
+                    if let Ok(parsed) = r.parse::<Rep>() {
+                        reps.push(json!({
+                            "rep": r, "key": key,
+                            "arity": parsed.arity(), "layout": parsed.layout(),
+                        }));
+                    }
+                }
+            }
+        }
+    }
+    let methods: Vec<String> = Method::value_variants()
+        .iter()
+        .filter_map(|m| m.to_possible_value().map(|p| p.get_name().to_string()))
+        .collect();
+    (200, json!({ "reps": reps, "methods": methods }))
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShowQuery {
+    rep: Option<String>,
+    values: Option<String>,
+    degrees: Option<String>,
+    nearest: Option<String>,
+}
+
+/// `GET /api/show?rep=REP&values=N,N,...&degrees=1&nearest=0`: the document `versor show
+/// --json REP VALUES` prints.
+pub fn show(q: Option<&str>) -> Answer {
+    let run = || -> Result<Value, Answer> {
+        let p: ShowQuery = query(q)?;
+        let r = rep(p
+            .rep
+            .as_deref()
+            .ok_or_else(|| request_error("missing rep"))?)?;
+        let values = numbers(
+            p.values
+                .as_deref()
+                .ok_or_else(|| request_error("missing values"))?,
+        )?;
+        let opts = Options {
+            degrees: flag("degrees", p.degrees.as_deref())?,
+            nearest: flag("nearest", p.nearest.as_deref())?,
+        };
+        show_json(r, &values, opts).map_err(cli_error)
+    };
+    match run() {
+        Ok(v) => (200, v),
+        Err(a) => a,
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct EulerQuery {
+    seq: Option<String>,
+    angles: Option<String>,
+    degrees: Option<String>,
+}
+
+/// `GET /api/euler?seq=SEQ&angles=A,B,C&degrees=1`: the elementary rotations, the gimbal rings
+/// and the distance to lock ([`Gimbal::to_json`]), with `rotation`, the `show` document of the
+/// same rotation.
+pub fn euler(q: Option<&str>) -> Answer {
+    let run = || -> Result<Value, Answer> {
+        let p: EulerQuery = query(q)?;
+        let seq = p
+            .seq
+            .as_deref()
+            .ok_or_else(|| request_error("missing seq"))?;
+        let r = rep(&format!("euler:{seq}"))?;
+        let Rep::Euler(conv) = r else {
+            return Err(request_error("not an Euler sequence"));
+        };
+        let angles = numbers(
+            p.angles
+                .as_deref()
+                .ok_or_else(|| request_error("missing angles"))?,
+        )?;
+        let degrees = flag("degrees", p.degrees.as_deref())?;
+        let opts = Options {
+            degrees,
+            nearest: false,
+        };
+        let shown = show_json(r, &angles, opts).map_err(cli_error)?;
+        let rad = |a: f64| if degrees { a.to_radians() } else { a };
+        let g = Gimbal::new(conv, [rad(angles[0]), rad(angles[1]), rad(angles[2])]);
+        let mut doc = g.to_json(degrees);
+        doc["rotation"] = shown;
+        Ok(doc)
+    };
+    match run() {
+        Ok(v) => (200, v),
+        Err(a) => a,
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct InterpolateRequest {
+    /// One keyframe per line: `time` then the rotation's numbers in `rep`.
+    keyframes: String,
+    /// The keyframes' representation (default `quat`).
+    #[serde(default)]
+    rep: Option<String>,
+    #[serde(default)]
+    degrees: bool,
+    /// Method names as `versor interpolate --method` takes them (default: all).
+    #[serde(default)]
+    methods: Vec<String>,
+    /// `x`, `y` or `z` (default `x`).
+    #[serde(default)]
+    axis: Option<String>,
+    /// Samples per method (default 200).
+    #[serde(default)]
+    samples: Option<usize>,
+}
+
+/// Reads keyframes `time V...` in `rep`, as `versor interpolate` reads `time x y z w`.
+fn read_keyframes(text: &str, r: Rep, opts: Options) -> Result<KeyframeTrack<f64>, Failure> {
+    let mut times: Vec<f64> = Vec::new();
+    let mut quats = Vec::new();
+    for_each_line(text.as_bytes(), |n, v| {
+        if v.is_empty() {
+            return Ok(());
+        }
+        if times.len() >= MAX_KEYFRAMES {
+            return Err(line_error(
+                n,
+                format!("more than {MAX_KEYFRAMES} keyframes"),
+            ));
+        }
+        if v.len() != r.arity() + 1 {
+            return Err(line_error(
+                n,
+                format!(
+                    "expected {} numbers (time, then {r}: {}), got {}",
+                    r.arity() + 1,
+                    r.layout(),
+                    v.len()
+                ),
+            ));
+        }
+        let q = r.read(&v[1..], opts).map_err(|e| e.at(Location::Line(n)))?;
+        if let Some(&prev) = times.last() {
+            if v[0] <= prev {
+                return Err(line_error(
+                    n,
+                    format!(
+                        "time {} is not after the previous keyframe's time {prev}",
+                        v[0]
+                    ),
+                ));
+            }
+        }
+        times.push(v[0]);
+        quats.push(q);
+        Ok(())
+    })?;
+    if times.is_empty() {
+        return Err(CliError::args("no keyframes").into());
+    }
+    KeyframeTrack::new(times, quats).map_err(|e| CliError::args(e.to_string()).into())
+}
+
+fn arr(v: Vec3<f64>) -> [f64; 3] {
+    v.to_array().map(|x| x + 0.0)
+}
+
+fn sample_json(q: Quat<f64>, axis: Vec3<f64>) -> (Value, Value, Value, Value) {
+    let m = q
+        .to_rotation_matrix()
+        .as_mat3()
+        .to_rows_array()
+        .map(|r| r.map(|x| x + 0.0));
+    (
+        json!(q.to_array().map(|x| x + 0.0)),
+        json!(arr(q.rotate(axis))),
+        json!(arr(RotationVector::from_quat(q).r)),
+        json!(m),
+    )
+}
+
+/// `POST /api/interpolate` with `{"keyframes": "t v v v ...\n...", "rep": "quat", "degrees":
+/// false, "methods": [...], "axis": "x", "samples": 200}`: for each method, `t`, `quat` (as
+/// the curve gives it, not made canonical, so the path on the 3-sphere is continuous), `axis`
+/// (the body axis in world coordinates), `rotvec` (radians, |r| <= pi), `matrix` and `speed`
+/// (|angular velocity|, radians per unit time); and the keyframes' own `keys`.
+pub fn interpolate(body: &[u8]) -> Answer {
+    let run = || -> Result<Value, Answer> {
+        if body.len() > MAX_BODY {
+            return Err(error(
+                413,
+                format!(
+                    "error: request: body of {} bytes is larger than the limit of {MAX_BODY}",
+                    body.len()
+                ),
+            ));
+        }
+        let req: InterpolateRequest = serde_json::from_slice(body).map_err(request_error)?;
+        let r = rep(req.rep.as_deref().unwrap_or("quat"))?;
+        let opts = Options {
+            degrees: req.degrees,
+            nearest: false,
+        };
+        let axis = match req.axis.as_deref().unwrap_or("x") {
+            "x" => Vec3::unit(0),
+            "y" => Vec3::unit(1),
+            "z" => Vec3::unit(2),
+            other => return Err(request_error(format!("axis {other:?}: expected x, y or z"))),
+        };
+        let n = req.samples.unwrap_or(200);
+        if !(2..=MAX_SAMPLES).contains(&n) {
+            return Err(request_error(format!(
+                "samples = {n}: expected 2 to {MAX_SAMPLES}"
+            )));
+        }
+        let methods: Vec<Method> = if req.methods.is_empty() {
+            Method::value_variants().to_vec()
+        } else {
+            req.methods
+                .iter()
+                .map(|m| {
+                    <Method as ValueEnum>::from_str(m, false).map_err(|_| {
+                        let names: Vec<String> = Method::value_variants()
+                            .iter()
+                            .filter_map(|v| v.to_possible_value())
+                            .map(|p| p.get_name().to_string())
+                            .collect();
+                        request_error(format!(
+                            "unknown method {m:?} (expected one of {})",
+                            names.join(", ")
+                        ))
+                    })
+                })
+                .collect::<Result<_, _>>()?
+        };
+        let track = read_keyframes(&req.keyframes, r, opts).map_err(failure)?;
+        let (t0, t1) = (track.start(), track.end());
+        let mut keys = (vec![], vec![], vec![], vec![]);
+        for q in track.rotations() {
+            let (a, b, c, d) = sample_json(*q, axis);
+            keys.0.push(a);
+            keys.1.push(b);
+            keys.2.push(c);
+            keys.3.push(d);
+        }
+        let mut out = Vec::new();
+        for m in methods {
+            let name = m.to_possible_value().map(|p| p.get_name().to_string());
+            let curve = Curve::fit(m, track.clone())
+                .map_err(|e| cli_error(CliError::args(e.to_string())))?;
+            let (mut ts, mut qs, mut ax, mut rv, mut ms, mut sp) =
+                (vec![], vec![], vec![], vec![], vec![], vec![]);
+            for k in 0..n {
+                let t = if k + 1 == n {
+                    t1
+                } else {
+                    t0 + (t1 - t0) * k as f64 / (n - 1) as f64
+                };
+                let motion = curve
+                    .motion(t)
+                    .map_err(|e| cli_error(CliError::args(e.to_string())))?;
+                let (a, b, c, d) = sample_json(motion.rotation, axis);
+                ts.push(t);
+                qs.push(a);
+                ax.push(b);
+                rv.push(c);
+                ms.push(d);
+                sp.push(motion.angular_velocity.length());
+            }
+            out.push(json!({
+                "method": name, "t": ts, "quat": qs, "axis": ax, "rotvec": rv, "matrix": ms,
+                "speed": sp,
+            }));
+        }
+        Ok(json!({
+            "keys": {
+                "t": track.times(), "quat": keys.0, "axis": keys.1, "rotvec": keys.2,
+                "matrix": keys.3,
+            },
+            "methods": out,
+        }))
+    };
+    match run() {
+        Ok(v) => (200, v),
+        Err(a) => a,
+    }
+}
+
+/// The conventions, for the Euler lab's picker: `ALL` in the library's order.
+pub fn conventions() -> Vec<&'static str> {
+    EulerConvention::ALL.iter().map(|c| c.name()).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err(a: &Answer) -> &str {
+        a.1["error"].as_str().unwrap_or("")
+    }
+
+    #[test]
+    fn show_matches_the_cli_schema() {
+        let a = show(Some("rep=euler:ZYX&values=30,20,10&degrees=1"));
+        assert_eq!(a.0, 200);
+        let mut cli = Vec::new();
+        crate::show::show(
+            Rep::Euler(EulerConvention::INTRINSIC_ZYX),
+            &["30".into(), "20".into(), "10".into()],
+            Options {
+                degrees: true,
+                nearest: false,
+            },
+            true,
+            &mut cli,
+        )
+        .unwrap();
+        let cli: Value = serde_json::from_slice(&cli).unwrap();
+        assert_eq!(a.1, cli);
+    }
+
+    #[test]
+    fn show_errors_are_the_cli_lines() {
+        let a = show(Some("rep=quat&values=1,2,3"));
+        assert_eq!(a.0, 400);
+        assert_eq!(
+            err(&a),
+            "error: arguments: expected 4 numbers for quat (x y z w), got 3"
+        );
+        let a = show(Some("rep=quat&values=0,0,0,0"));
+        assert!(err(&a).contains("zero quaternion"), "{}", err(&a));
+        let a = show(Some("rep=nope&values=1"));
+        assert!(err(&a).contains("unknown representation \"nope\""));
+        let a = show(Some("rep=rotvec&values=1,x,2"));
+        assert_eq!(err(&a), "error: arguments: \"x\" is not a number");
+        let a = show(Some("rep=rotvec&values=1,nan,2"));
+        assert!(err(&a).contains("NaN or infinity"));
+        let a = show(Some("rep=matrix&values=1,0,0,0,1,0,0,0,2"));
+        assert!(err(&a).contains("not orthonormal"), "{}", err(&a));
+        assert_eq!(
+            show(Some("rep=matrix&values=1,0,0,0,1,0,0,0,2&nearest=1")).0,
+            200
+        );
+        for q in [
+            None,
+            Some("values=1,2,3"),
+            Some("rep=quat"),
+            Some("rep=quat&values=0,0,0,1&degrees=maybe"),
+            Some("rep=quat&values=0,0,0,1&bogus=1"),
+            Some("rep=%ZZ"),
+        ] {
+            let a = show(q);
+            assert_eq!(a.0, 400, "{q:?}");
+            assert!(
+                err(&a).starts_with("error: request: "),
+                "{q:?}: {}",
+                err(&a)
+            );
+        }
+        let long = format!("rep=quat&values={}", "1,".repeat(MAX_QUERY));
+        let a = show(Some(&long));
+        assert_eq!(a.0, 400);
+        assert!(err(&a).contains("longer than the limit"));
+    }
+
+    #[test]
+    fn meta_lists_every_form_of_show() {
+        let (status, m) = meta();
+        assert_eq!(status, 200);
+        let reps: Vec<&str> = m["reps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r["rep"].as_str().unwrap())
+            .collect();
+        for r in [
+            "quat",
+            "matrix",
+            "rotvec",
+            "axis-angle",
+            "euler:ZYX",
+            "euler:xyz",
+        ] {
+            assert!(reps.contains(&r), "{r}");
+        }
+        assert_eq!(reps.len(), 4 + 24);
+        assert_eq!(m["methods"].as_array().unwrap().len(), 6);
+        assert_eq!(conventions().len(), 24);
+    }
+
+    #[test]
+    fn euler_reports_lock() {
+        let a = euler(Some("seq=ZYX&angles=30,89,10&degrees=1"));
+        assert_eq!(a.0, 200);
+        assert!(a.1["lock"]["near"].as_bool().unwrap());
+        assert!((a.1["lock"]["distance"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+        assert_eq!(a.1["steps"].as_array().unwrap().len(), 3);
+        assert_eq!(a.1["rotation"]["input"]["rep"], "euler:ZYX");
+        let a = euler(Some("seq=ZYX&angles=30,40,10&degrees=1"));
+        assert!(!a.1["lock"]["near"].as_bool().unwrap());
+        let a = euler(Some("seq=ZZX&angles=1,2,3"));
+        assert_eq!(a.0, 400);
+        assert!(err(&a).contains("invalid Euler sequence"));
+        let a = euler(Some("seq=ZYX&angles=1,2"));
+        assert!(err(&a).contains("expected 3 numbers"));
+    }
+
+    #[test]
+    fn interpolate_answers_and_refuses() {
+        let body = br#"{"keyframes": "0 0 0 0\n1 90 0 0\n2 90 90 0\n3 0 0 90", "rep": "euler:ZYX", "degrees": true, "samples": 50}"#;
+        let a = interpolate(body);
+        assert_eq!(a.0, 200, "{}", a.1);
+        let methods = a.1["methods"].as_array().unwrap();
+        assert_eq!(methods.len(), 6);
+        for m in methods {
+            assert_eq!(m["t"].as_array().unwrap().len(), 50);
+            assert_eq!(m["speed"].as_array().unwrap().len(), 50);
+        }
+        assert_eq!(a.1["keys"]["t"].as_array().unwrap().len(), 4);
+        let bad = |b: &[u8], want: &str| {
+            let a = interpolate(b);
+            assert!(a.0 == 400 || a.0 == 413, "{}", a.0);
+            assert!(err(&a).contains(want), "{want}: {}", err(&a));
+        };
+        bad(
+            br#"{"keyframes": "0 0 0 0 1\n0 0 0 1 0"}"#,
+            "error: line 2: time 0 is not after",
+        );
+        bad(
+            br#"{"keyframes": "0 0 0 0\n"}"#,
+            "error: line 1: expected 5 numbers",
+        );
+        bad(
+            br#"{"keyframes": "0 0 0 0 0\n"}"#,
+            "error: line 1: zero quaternion",
+        );
+        bad(
+            br#"{"keyframes": "0 0 0 a 1\n"}"#,
+            "error: line 1: \"a\" is not a number",
+        );
+        bad(br#"{"keyframes": ""}"#, "no keyframes");
+        bad(
+            br#"{"keyframes": "0 0 0 0 1", "methods": ["lerp"]}"#,
+            "unknown method \"lerp\"",
+        );
+        bad(br#"{"keyframes": "0 0 0 0 1", "axis": "w"}"#, "axis \"w\"");
+        bad(
+            br#"{"keyframes": "0 0 0 0 1", "samples": 1000000}"#,
+            "samples",
+        );
+        bad(br#"{"keyframes": 3}"#, "error: request: invalid type");
+        bad(b"not json", "error: request: ");
+        bad(&vec![b' '; MAX_BODY + 1], "larger than the limit");
+        let many: String = (0..=MAX_KEYFRAMES)
+            .map(|i| format!("{i} 0 0 0 1\\n"))
+            .collect();
+        bad(
+            format!(r#"{{"keyframes": "{many}"}}"#).as_bytes(),
+            "more than 256 keyframes",
+        );
+    }
+}
