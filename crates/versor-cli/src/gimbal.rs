@@ -79,7 +79,49 @@ fn wrap(a: f64) -> f64 {
     }
 }
 
+/// A unit vector perpendicular to `axis`, as close as possible to `hint`.
+pub fn perpendicular(axis: Vec3<f64>, hint: Vec3<f64>) -> Vec3<f64> {
+    let p = hint - axis * hint.dot(axis);
+    p.try_normalize().unwrap_or_else(|_| axis.any_orthonormal())
+}
+
+/// `n + 1` points of the arc that `start` sweeps turning by `turn` radians about the unit
+/// `axis`, scaled by `radius`.
+pub fn arc(axis: Vec3<f64>, start: Vec3<f64>, radius: f64, turn: f64, n: usize) -> Vec<Vec3<f64>> {
+    (0..=n)
+        .map(|k| {
+            let a = turn * k as f64 / n.max(1) as f64;
+            let q = Quat::from_axis_angle(axis, a).unwrap_or(Quat::IDENTITY);
+            q.rotate(start) * radius
+        })
+        .collect()
+}
+
+impl Step {
+    /// The arc of this turn at `radius`: swept by the axis after the turned one of the frame
+    /// before the step (made perpendicular to the turn's axis).
+    pub fn arc(&self, before: Quat<f64>, radius: f64, n: usize) -> Vec<Vec3<f64>> {
+        let hint = before.rotate(Vec3::unit((self.axis_index + 1) % 3));
+        arc(
+            self.axis_world,
+            perpendicular(self.axis_world, hint),
+            radius,
+            self.angle,
+            n,
+        )
+    }
+}
+
 impl Gimbal {
+    /// The frame before step `k` (the identity before the first).
+    pub fn before(&self, k: usize) -> Quat<f64> {
+        if k == 0 {
+            Quat::IDENTITY
+        } else {
+            self.steps[k.min(3) - 1].after
+        }
+    }
+
     /// Takes apart the rotation with `angles` (radians) in `convention`.
     pub fn new(convention: EulerConvention, angles: [f64; 3]) -> Self {
         let axes = convention.axes().map(|a| a.index());
@@ -146,8 +188,8 @@ impl Gimbal {
     }
 
     /// The JSON of `/api/euler` (angles in degrees when `degrees`): `convention`, `frame`,
-    /// `angle_unit`, `angles`, `steps` (each `angle_index`, `axis`, `axis_world`, `angle`,
-    /// `matrix` after the step), `rings` (outer to inner: `angle_index`, `axis`, `axis_index`,
+    /// `angle_unit`, `angles`, `steps` (each `arc`: 33 points of the turn at radius 0.6,
+    /// `angle_index`, `axis`, `axis_world`, `angle`, `matrix` after the step), `rings` (outer to inner: `angle_index`, `axis`, `axis_index`,
     /// `axis_world`, `matrix` of the ring's frame) and `lock` (`distance`, `near`,
     /// `near_threshold`, `ring_axes_angle`, `merged_angles`: the two angles that turn about
     /// the same axis at lock).
@@ -164,8 +206,15 @@ impl Gimbal {
         let steps: Vec<Value> = self
             .steps
             .iter()
-            .map(|s| {
+            .enumerate()
+            .map(|(k, s)| {
+                let arc: Vec<[f64; 3]> = s
+                    .arc(self.before(k), 0.6, 32)
+                    .into_iter()
+                    .map(clean)
+                    .collect();
                 json!({
+                    "arc": arc,
                     "angle_index": s.angle_index,
                     "axis": letter(s.axis_index),
                     "axis_world": clean(s.axis_world),

@@ -415,23 +415,6 @@ impl Panel<'_> {
     }
 }
 
-fn circle_points(axis: Vec3<f64>, start: Vec3<f64>, radius: f64, turn: f64) -> Vec<Vec3<f64>> {
-    let n = 96;
-    (0..=n)
-        .map(|k| {
-            let a = turn * k as f64 / n as f64;
-            let q = Quat::from_axis_angle(axis, a).unwrap_or(Quat::IDENTITY);
-            q.rotate(start) * radius
-        })
-        .collect()
-}
-
-/// A unit vector perpendicular to `axis`, as close as possible to `hint`.
-fn perpendicular(axis: Vec3<f64>, hint: Vec3<f64>) -> Vec3<f64> {
-    let p = hint - axis * hint.dot(axis);
-    p.try_normalize().unwrap_or_else(|_| axis.any_orthonormal())
-}
-
 /// Draws `versor plot euler`: the frame after each elementary rotation of `seq` with the arc
 /// of each turn, and the three gimbal rings with the distance to lock, to `out` (`.svg` or
 /// `.png`).
@@ -517,9 +500,7 @@ pub fn plot_euler(seq: &str, angles: &[String], degrees: bool, out: &Path) -> Re
             &[axis * -1.35, axis * 1.35],
             r#"stroke="black" stroke-width="1.2" stroke-dasharray="8 4""#,
         );
-        let hint = before.rotate(Vec3::unit((step.axis_index + 1) % 3));
-        let start = perpendicular(axis, hint);
-        let arc = circle_points(axis, start, 0.62, step.angle);
+        let arc = step.arc(before, 0.62, 96);
         p.polyline(&arc, r#"stroke="black" stroke-width="2.5""#);
         if let (Some(&a), Some(&b)) = (arc.get(arc.len().saturating_sub(4)), arc.last()) {
             // An arrow head along the arc's last piece.
@@ -559,11 +540,11 @@ pub fn plot_euler(seq: &str, angles: &[String], degrees: bool, out: &Path) -> Re
     };
     for (n, ring) in g.rings.iter().enumerate() {
         let radius = 1.25 - 0.2 * n as f64;
-        let start = perpendicular(
+        let start = crate::gimbal::perpendicular(
             ring.axis_world,
             ring.frame.rotate(Vec3::unit((ring.axis_index + 1) % 3)),
         );
-        let pts = circle_points(ring.axis_world, start, radius, std::f64::consts::TAU);
+        let pts = crate::gimbal::arc(ring.axis_world, start, radius, std::f64::consts::TAU, 96);
         let c = RING_COLORS[ring.angle_index];
         p.polyline(
             &pts,

@@ -253,12 +253,16 @@ fn read_keyframes(text: &str, r: Rep, opts: Options) -> Result<KeyframeTrack<f64
         if v.len() != r.arity() + 1 {
             return Err(line_error(
                 n,
-                format!(
-                    "expected {} numbers (time, then {r}: {}), got {}",
-                    r.arity() + 1,
-                    r.layout(),
-                    v.len()
-                ),
+                match r {
+                    // Word for word `versor interpolate`'s message.
+                    Rep::Quat => format!("expected 5 numbers (time x y z w), got {}", v.len()),
+                    _ => format!(
+                        "expected {} numbers (time, then {r}: {}), got {}",
+                        r.arity() + 1,
+                        r.layout(),
+                        v.len()
+                    ),
+                },
             ));
         }
         let q = r.read(&v[1..], opts).map_err(|e| e.at(Location::Line(n)))?;
@@ -437,8 +441,9 @@ mod tests {
             &mut cli,
         )
         .unwrap();
-        let cli: Value = serde_json::from_slice(&cli).unwrap();
-        assert_eq!(a.1, cli);
+        // The same text (parsing the CLI's output back could round differently).
+        let api = serde_json::to_string_pretty(&a.1).unwrap() + "\n";
+        assert_eq!(api, String::from_utf8(cli).unwrap());
     }
 
     #[test]
@@ -469,7 +474,7 @@ mod tests {
             Some("rep=quat"),
             Some("rep=quat&values=0,0,0,1&degrees=maybe"),
             Some("rep=quat&values=0,0,0,1&bogus=1"),
-            Some("rep=%ZZ"),
+            Some("rep=quat&rep=matrix&values=0,0,0,1"),
         ] {
             let a = show(q);
             assert_eq!(a.0, 400, "{q:?}");

@@ -1,0 +1,138 @@
+// The Euler lab: a convention, three angle sliders, the gimbal rings, lock, and the
+// elementary rotations one after another. Geometry from /api/euler.
+import { get, latest, fmt } from './api.js';
+import { View3D, column, circle } from './draw3d.js';
+
+const IDENTITY = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+/** Ring colours by angle index (first, second, third angle). */
+export const RING_COLORS = ['#ff7f0e', '#9467bd', '#17becf'];
+
+export class EulerLab {
+  constructor(meta, shared, saveUrl) {
+    this.saveUrl = saveUrl;
+    this.seq = document.getElementById('euler-seq');
+    this.lock = document.getElementById('euler-lock');
+    this.error = document.getElementById('euler-error');
+    this.doc = null;
+    this.fetchEuler = latest((p) => get('euler', p));
+    for (const r of meta.reps.filter((r) => r.key === 'euler')) {
+      const o = document.createElement('option');
+      o.value = o.textContent = r.rep.slice(r.rep.indexOf(':') + 1);
+      this.seq.append(o);
+    }
+    this.seq.addEventListener('change', () => this.update());
+    const box = document.getElementById('euler-sliders');
+    this.sliders = [0, 1, 2].map((i) => {
+      const div = document.createElement('div');
+      div.className = 'slider';
+      div.id = `euler-slider-${i}`;
+      div.innerHTML = `<label for="euler-a${i}"></label><input type="range" id="euler-a${i}" min="-180" max="180" step="0.5" value="0"><span class="mono"></span><span class="tag" hidden></span>`;
+      box.append(div);
+      const input = div.querySelector('input');
+      input.addEventListener('input', () => this.update());
+      return { div, input, label: div.querySelector('label'), out: div.querySelector('.mono'), tag: div.querySelector('.tag') };
+    });
+    this.view = new View3D(document.getElementById('euler-view'), { render: (v) => this.draw(v) });
+    const steps = document.getElementById('euler-steps');
+    this.stepViews = [0, 1, 2].map((k) => {
+      const fig = document.createElement('figure');
+      fig.innerHTML = `<canvas id="euler-step-${k}" width="200" height="200"></canvas><figcaption></figcaption>`;
+      steps.append(fig);
+      const view = new View3D(fig.querySelector('canvas'), { zoom: 1.05, render: (v) => this.drawStep(v, k) });
+      return { view, caption: fig.querySelector('figcaption') };
+    });
+  }
+
+  async start(params) {
+    const seq = params.get('seq');
+    if (seq && [...this.seq.options].some((o) => o.value === seq)) this.seq.value = seq;
+    else this.seq.value = 'ZYX';
+    const angles = (params.get('angles') || '30,20,10').split(',').map(Number);
+    this.sliders.forEach((s, i) => { s.input.value = Number.isFinite(angles[i]) ? angles[i] : 0; });
+    await this.update();
+  }
+
+  toUrl(p) {
+    p.set('seq', this.seq.value);
+    p.set('angles', this.sliders.map((s) => s.input.value).join(','));
+  }
+
+  async update() {
+    const angles = this.sliders.map((s) => s.input.value);
+    const a = await this.fetchEuler({ seq: this.seq.value, angles: angles.join(','), degrees: '1' });
+    if (!a) return;
+    if (!a.ok) {
+      this.error.textContent = a.body.error;
+      return;
+    }
+    this.error.textContent = '';
+    this.doc = a.body;
+    this.render();
+    this.saveUrl();
+  }
+
+  render() {
+    const d = this.doc;
+    const seq = d.convention;
+    const moving = d.frame === 'intrinsic';
+    this.sliders.forEach((s, i) => {
+      const axis = d.steps[i].axis;
+      s.label.textContent = `angle ${i + 1}: about ${moving && i > 0 ? 'new ' : ''}${axis}`;
+      s.out.textContent = `${fmt(Number(s.input.value))}°`;
+      s.label.style.color = RING_COLORS[i];
+    });
+    const near = d.lock.near;
+    this.lock.classList.toggle('near', near);
+    this.lock.dataset.near = near ? '1' : '0';
+    const dist = `${fmt(Math.round(d.lock.distance * 100) / 100)}°`;
+    this.lock.textContent = near
+      ? `Gimbal lock near (${dist} from lock): the outer and inner rings are almost in one plane, so angles 1 and 3 now turn the body about nearly the same axis; one degree of freedom is lost.`
+      : `Distance to gimbal lock: ${dist} (the middle angle's distance from ${seq[0].toLowerCase() === seq[2].toLowerCase() ? '0° or 180°' : '±90°'}).`;
+    for (const i of d.lock.merged_angles) {
+      this.sliders[i].div.classList.toggle('merged', near);
+      this.sliders[i].tag.hidden = !near;
+      this.sliders[i].tag.textContent = near ? `angles ${d.lock.merged_angles.map((k) => k + 1).join(' and ')} now do the same thing` : '';
+    }
+    d.steps.forEach((s, k) => {
+      this.stepViews[k].caption.textContent = `${k + 1}: ${fmt(Math.round(s.angle * 10) / 10)}° about ${moving && k > 0 ? 'new ' : ''}${s.axis}`;
+      this.stepViews[k].view.redraw();
+    });
+    this.view.redraw();
+  }
+
+  draw(v) {
+    const d = this.doc;
+    v.frame(IDENTITY, { len: 1.75, width: 1, alpha: 0.4, labels: false, dash: [4, 4] });
+    if (!d) return;
+    d.rings.forEach((ring, n) => {
+      const m = ring.matrix;
+      const others = [0, 1, 2].filter((i) => i !== ring.axis_index);
+      const r = 1.6 - 0.22 * n;
+      const pts = circle(column(m, others[0]), column(m, others[1]), r, 96);
+      const color = RING_COLORS[ring.angle_index];
+      v.polyline(pts, { color, width: 6, alpha: 0.8 });
+      const a = ring.axis_world;
+      v.polyline([[a[0] * (r + 0.15), a[1] * (r + 0.15), a[2] * (r + 0.15)], [a[0] * (r - 0.15), a[1] * (r - 0.15), a[2] * (r - 0.15)]], { color, width: 4 });
+      v.polyline([[-a[0] * (r + 0.15), -a[1] * (r + 0.15), -a[2] * (r + 0.15)], [-a[0] * (r - 0.15), -a[1] * (r - 0.15), -a[2] * (r - 0.15)]], { color, width: 4 });
+    });
+    const m = d.rotation.matrix;
+    v.body(m, { size: 0.9 });
+    v.frame(m, { len: 1.0, width: 3 });
+    v.label(8, 8, `euler:${d.convention} gimbal: outer ring angle ${d.rings[0].angle_index + 1}, inner ring angle ${d.rings[2].angle_index + 1}`);
+  }
+
+  drawStep(v, k) {
+    const d = this.doc;
+    if (!d) return;
+    const step = d.steps[k];
+    const before = k ? d.steps[k - 1].matrix : IDENTITY;
+    v.frame(IDENTITY, { len: 1.3, width: 1, alpha: 0.35, labels: false, dash: [3, 3] });
+    v.frame(before, { len: 1.2, width: 2, alpha: 0.3, labels: false });
+    v.body(step.matrix, { size: 0.8, alpha: 0.6 });
+    v.frame(step.matrix, { len: 1.2, width: 3 });
+    const a = step.axis_world;
+    v.polyline([[-a[0] * 1.6, -a[1] * 1.6, -a[2] * 1.6], [a[0] * 1.6, a[1] * 1.6, a[2] * 1.6]], { color: '#000', width: 1, dash: [6, 3] });
+    v.polyline(step.arc, { color: RING_COLORS[k], width: 3 });
+    if (step.arc.length) v.dot(step.arc[step.arc.length - 1], { r: 4, fill: RING_COLORS[k] });
+  }
+}

@@ -1,0 +1,264 @@
+// End-to-end tests of `versor serve` in headless Chromium (Debian's /usr/bin/chromium), driven
+// by playwright-core. Expected values come from the `versor` command itself (VERSOR_BIN), so
+// the page is checked against the CLI, not against numbers copied here.
+//
+//   VERSOR_URL=http://127.0.0.1:PORT/ VERSOR_BIN=target/release/versor OUT=dir node run.mjs
+import { chromium } from 'playwright-core';
+import { execFileSync, spawnSync } from 'node:child_process';
+import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import assert from 'node:assert/strict';
+
+const URL_ = process.env.VERSOR_URL;
+const BIN = process.env.VERSOR_BIN;
+const OUT = process.env.OUT || 'browser-out';
+if (!URL_ || !BIN) {
+  console.error('set VERSOR_URL and VERSOR_BIN');
+  process.exit(2);
+}
+mkdirSync(OUT, { recursive: true });
+
+/** `versor show --json ...` parsed. */
+function cliShow(rep, values, degrees) {
+  const args = ['show', rep, ...values.map((v) => ` ${v}`), '--json'];
+  if (degrees) args.push('--degrees');
+  return JSON.parse(execFileSync(BIN, args, { encoding: 'utf8' }));
+}
+
+/** The one-line message `versor ARGS` prints on standard error (with `input` on stdin). */
+function cliError(args, input = '') {
+  const r = spawnSync(BIN, args, { input, encoding: 'utf8' });
+  assert.notEqual(r.status, 0, `versor ${args.join(' ')} should fail`);
+  return r.stderr.trim();
+}
+
+function flatten(v, out = []) {
+  if (typeof v === 'number') out.push(v);
+  else if (Array.isArray(v)) v.forEach((x) => flatten(x, out));
+  else if (v && typeof v === 'object') Object.values(v).forEach((x) => flatten(x, out));
+  return out;
+}
+
+const numbers = (s) => s.trim().split(/[\s,]+/).filter(Boolean).map(Number);
+
+function close(got, want, what, tol = 1e-8) {
+  assert.equal(got.length, want.length, `${what}: ${got} vs ${want}`);
+  got.forEach((g, i) => assert.ok(Math.abs(g - want[i]) <= tol, `${what}[${i}]: page ${g}, CLI ${want[i]}`));
+}
+
+/** The converter's rows as { id: numbers }. */
+async function rows(page) {
+  return page.$$eval('#conv-table tr', (trs) => Object.fromEntries(trs.map((tr) => [tr.dataset.row, tr.querySelector('input').value])));
+}
+
+/** Every row of the page against the CLI document `doc`. */
+function checkAll(found, doc, skip = null) {
+  let n = 0;
+  for (const [key, value] of Object.entries(doc)) {
+    if (key === 'input' || key === 'angle_unit') continue;
+    if (Array.isArray(value) && value.every((v) => typeof v === 'object' && !Array.isArray(v))) {
+      value.forEach((item) => {
+        const id = `${key}:${Object.values(item).find((v) => typeof v === 'string')}`;
+        if (id !== skip) { close(numbers(found[id]), flatten(item), id, 1e-8 * 180); n++; }
+      });
+    } else if (key !== skip) {
+      close(numbers(found[key]), flatten(value), key, 1e-8 * 180);
+      n++;
+    }
+  }
+  return n;
+}
+
+async function slide(page, id, value) {
+  await page.$eval(id, (el, v) => {
+    el.value = String(v);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  }, value);
+}
+
+const tests = [];
+const test = (name, f) => tests.push({ name, f });
+
+test('converter: typing a rotation updates every other representation', async (page) => {
+  await page.goto(URL_);
+  await page.waitForSelector('body[data-ready="1"]');
+  await page.selectOption('#conv-rep', 'euler:ZYX');
+  await page.check('#conv-degrees');
+  await page.fill('#conv-values', '40 -25 70');
+  const doc = cliShow('euler:ZYX', ['40', '-25', '70'], true);
+  await page.waitForFunction(() => location.search.includes('values=40,-25,70'));
+  const n = checkAll(await rows(page), doc);
+  assert.ok(n >= 28, `only ${n} rows checked`);
+  assert.ok(new URL(page.url()).search.includes('rep=euler:ZYX&values=40,-25,70&degrees=1'), page.url());
+  // Typing into another row: the quaternion row drives the rest.
+  await page.fill('tr[data-row="quat"] input', '0.5 0.5 0.5 0.5');
+  const doc2 = cliShow('quat', ['0.5', '0.5', '0.5', '0.5'], true);
+  await page.waitForFunction(() => document.querySelector('#conv-rep').value === 'quat');
+  await page.waitForFunction((v) => document.querySelector('tr[data-row="rotvec"] input').value.startsWith(v), String(Math.round(doc2.rotvec[0])));
+  checkAll(await rows(page), doc2, 'quat');
+  await page.screenshot({ path: join(OUT, 'converter.png') });
+});
+
+test('converter: gimbal lock is marked where it occurs', async (page) => {
+  await page.goto(`${URL_}?rep=euler:ZYX&values=10,90,0&degrees=1`);
+  await page.waitForSelector('body[data-ready="1"]');
+  const doc = cliShow('euler:ZYX', ['10', '90', '0'], true);
+  const locked = doc.euler.filter((e) => e.gimbal_lock).map((e) => `euler:${e.sequence}`);
+  assert.ok(locked.length > 0);
+  const marked = await page.$$eval('#conv-table tr', (trs) => trs.filter((tr) => tr.querySelector('.badge')?.textContent === 'gimbal lock').map((tr) => tr.dataset.row));
+  assert.deepEqual(marked.sort(), locked.sort());
+});
+
+test('shared URL opens the converter already converted', async (page) => {
+  await page.goto(`${URL_}?rep=euler:ZYX&values=30,20,10&degrees=1`);
+  await page.waitForSelector('body[data-ready="1"]');
+  assert.equal(await page.inputValue('#conv-rep'), 'euler:ZYX');
+  assert.ok(await page.isChecked('#conv-degrees'));
+  checkAll(await rows(page), cliShow('euler:ZYX', ['30', '20', '10'], true));
+  // Radians too.
+  await page.goto(`${URL_}?rep=rotvec&values=0.1,-0.2,0.3`);
+  await page.waitForSelector('body[data-ready="1"]');
+  assert.ok(!(await page.isChecked('#conv-degrees')));
+  checkAll(await rows(page), cliShow('rotvec', ['0.1', '-0.2', '0.3'], false));
+});
+
+test('converter: each bad input shows the CLI message beside its field, others keep their values', async (page) => {
+  await page.goto(`${URL_}?rep=euler:ZYX&values=30,20,10&degrees=1`);
+  await page.waitForSelector('body[data-ready="1"]');
+  const cases = [
+    { field: '#conv-values', text: '1 2', args: ['show', 'euler:ZYX', '1', '2'] },
+    { field: '#conv-values', text: '1 x 2', args: ['show', 'euler:ZYX', '1', 'x', '2'] },
+    { field: '#conv-values', text: '1 nan 2', args: ['show', 'euler:ZYX', '1', 'nan', '2'] },
+    { row: 'quat', text: '0 0 0 0', args: ['show', 'quat', '0', '0', '0', '0'] },
+    { row: 'matrix', text: '1 0 0 0 1 0 0 0 2', args: ['show', 'matrix', '1', '0', '0', '0', '1', '0', '0', '0', '2'] },
+    { row: 'matrix', text: '-1 0 0 0 1 0 0 0 1', args: ['show', 'matrix', ' -1', '0', '0', '0', '1', '0', '0', '0', '1'] },
+    { row: 'axis_angle', text: '0 0 0 1', args: ['show', 'axis-angle', '0', '0', '0', '1'] },
+    { row: 'rotvec', text: '1 2 3 4', args: ['show', 'rotvec', '1', '2', '3', '4'] },
+  ];
+  for (const c of cases) {
+    const before = await rows(page);
+    const want = cliError(c.args);
+    const input = c.field ?? `tr[data-row="${c.row}"] input`;
+    const error = c.field ? '#conv-error' : `tr[data-row="${c.row}"] .error`;
+    await page.fill(input, c.text);
+    await page.waitForFunction(([sel, w]) => document.querySelector(sel).textContent === w, [error, want]);
+    const after = await rows(page);
+    for (const [id, v] of Object.entries(before)) {
+      if (id !== c.row) assert.equal(after[id], v, `${c.text}: row ${id} changed`);
+    }
+    if (c.row) {
+      await page.fill(input, before[c.row]);
+      await page.waitForFunction((sel) => document.querySelector(sel).textContent === '', error);
+    }
+  }
+  await page.fill('tr[data-row="matrix"] input', '1 0 0 0 1 0 0 0 2');
+  await page.waitForSelector('tr[data-row="matrix"] input.invalid');
+  await page.screenshot({ path: join(OUT, 'converter-error.png') });
+  // An unknown representation in a shared link.
+  await page.goto(`${URL_}?rep=nope&values=1,2,3`);
+  await page.waitForSelector('body[data-ready="1"]');
+  assert.equal(await page.textContent('#conv-error'), cliError(['show', 'nope', '1', '2', '3']));
+});
+
+test('euler lab: the middle slider at lock marks the indicator and the two merged sliders', async (page) => {
+  await page.goto(`${URL_}?lab=euler&seq=ZYX&angles=30,20,10`);
+  await page.waitForSelector('body[data-ready="1"]');
+  assert.equal(await page.getAttribute('#euler-lock', 'data-near'), '0');
+  await page.screenshot({ path: join(OUT, 'euler.png') });
+  for (const [seq, mid] of [['ZYX', 89], ['ZYX', -90], ['xyz', 88], ['ZXZ', 3], ['zxz', 178]]) {
+    await page.selectOption('#euler-seq', seq);
+    await slide(page, '#euler-a1', mid);
+    await page.waitForSelector('#euler-lock[data-near="1"]');
+    assert.match(await page.textContent('#euler-lock'), /Gimbal lock near/);
+    for (const i of [0, 2]) assert.ok(await page.$eval(`#euler-slider-${i}`, (e) => e.classList.contains('merged')), `${seq} slider ${i}`);
+    assert.ok(!(await page.$eval('#euler-slider-1', (e) => e.classList.contains('merged'))));
+    if (seq === 'ZYX' && mid === 89) await page.screenshot({ path: join(OUT, 'euler-lock.png') });
+  }
+  await page.selectOption('#euler-seq', 'ZYX');
+  await slide(page, '#euler-a1', 45);
+  await page.waitForSelector('#euler-lock[data-near="0"]');
+  assert.match(await page.textContent('#euler-lock'), /Distance to gimbal lock: 45°/);
+  assert.ok(new URL(page.url()).search.includes('seq=ZYX&angles=30,45,10'), page.url());
+});
+
+test('interpolation lab: editing a keyframe redraws the paths; bad keyframes show the CLI message', async (page) => {
+  await page.goto(`${URL_}?lab=interp`);
+  await page.waitForSelector('body[data-ready="1"]');
+  await page.waitForSelector('#interp-sphere[data-version]');
+  const v0 = Number(await page.getAttribute('#interp-sphere', 'data-version'));
+  await page.screenshot({ path: join(OUT, 'interp.png') });
+  const keys = '0 0 0 0\n1 90 0 0\n2 90 60 30\n3 -120 10 40';
+  await page.fill('#interp-keys', keys);
+  await page.waitForFunction((v) => Number(document.querySelector('#interp-sphere').dataset.version) > v, v0);
+  // The path ends at the new last keyframe's body x axis, as the CLI computes it.
+  const m = cliShow('euler:ZYX', ['-120', '10', '40'], true).matrix;
+  const last = JSON.parse(await page.getAttribute('#interp-sphere', 'data-last-point'));
+  close(last, [m[0][0], m[1][0], m[2][0]], 'path end', 1e-6);
+  // Scrub and play.
+  await slide(page, '#interp-time', 500);
+  assert.match(await page.textContent('#interp-time-label'), /t = 1\.5/);
+  await page.click('#interp-play');
+  await page.waitForTimeout(300);
+  await page.click('#interp-play');
+  assert.notEqual(await page.inputValue('#interp-time'), '500');
+  await page.screenshot({ path: join(OUT, 'interp-edited.png') });
+  // Errors, as `versor interpolate` words them (keyframes as quaternions).
+  await page.selectOption('#interp-rep', 'quat');
+  await page.uncheck('#interp-degrees');
+  const good = await page.getAttribute('#interp-sphere', 'data-version');
+  for (const text of ['0 0 0 0 1\n0 0 0 1 0', '0 0 0 0 1\n1 0 0 1', '0 0 0 0 1\n1 0 0 0 0', '0 0 0 0 1\n1 0 q 0 1', '']) {
+    const want = cliError(['interpolate', '--at', '0'], text);
+    await page.fill('#interp-keys', text);
+    await page.waitForFunction((w) => document.querySelector('#interp-error').textContent === w, want.replace('no keyframes on standard input', 'no keyframes'));
+  }
+  assert.equal(await page.getAttribute('#interp-sphere', 'data-version'), good, 'a bad edit must not redraw');
+});
+
+test('representation spaces: a turn past 180 degrees reappears on the other side of the shell', async (page) => {
+  await page.goto(`${URL_}?rep=axis-angle&values=0,0,1,90&degrees=1&lab=spaces`);
+  await page.waitForSelector('body[data-ready="1"]');
+  await slide(page, '#spaces-angle', 200);
+  await page.waitForFunction(() => document.querySelector('#spaces-ball-note').textContent.includes('crossed the shell'));
+  assert.match(await page.textContent('#spaces-ball-note'), /\|r\| = 160°/);
+  await page.screenshot({ path: join(OUT, 'spaces.png') });
+});
+
+test('the page loads nothing from outside the server', async (page) => {
+  const outside = [];
+  page.on('request', (r) => { if (!r.url().startsWith(URL_)) outside.push(r.url()); });
+  await page.goto(URL_);
+  await page.waitForSelector('body[data-ready="1"]');
+  for (const lab of ['euler', 'interp', 'spaces']) await page.click(`#tabs button[data-lab="${lab}"]`);
+  assert.deepEqual(outside, []);
+});
+
+const profile = mkdtempSync(join(tmpdir(), 'versor-chromium-'));
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  viewport: { width: 1280, height: 900 },
+  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+    '--disable-sync', '--no-first-run', '--disable-quic'],
+});
+let failed = 0;
+for (const t of tests) {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  const start = Date.now();
+  try {
+    await t.f(page);
+    assert.deepEqual(errors, [], 'JavaScript errors on the page');
+    console.log(`ok   ${t.name} (${Date.now() - start} ms)`);
+  } catch (e) {
+    failed++;
+    console.log(`FAIL ${t.name}\n     ${e.message.split('\n').join('\n     ')}`);
+    await page.screenshot({ path: join(OUT, `failed-${tests.indexOf(t)}.png`) }).catch(() => {});
+  }
+  await page.close();
+}
+await context.close();
+rmSync(profile, { recursive: true, force: true });
+console.log(`${tests.length - failed} passed, ${failed} failed; screenshots in ${OUT}`);
+process.exit(failed ? 1 : 0);
