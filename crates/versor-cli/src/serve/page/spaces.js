@@ -20,7 +20,7 @@ export class SpacesLab {
     this.doc = null;       // the rotation the slider makes
     this.axis = [0, 0, 1];
     this.ball = new View3D(document.getElementById('spaces-ball'), { zoom: 1.45, render: (v) => this.drawBall(v) });
-    this.quat = new View3D(document.getElementById('spaces-quat'), { zoom: 0.95, render: (v) => this.drawQuat(v) });
+    this.quat = new View3D(document.getElementById('spaces-quat'), { zoom: 0.95, yaw: 0, pitch: 0.3, render: (v) => this.drawQuat(v) });
     this.angle.addEventListener('input', () => this.turn());
     shared.on((key, value) => {
       if (key === 'rotation' && value !== this.doc) {
@@ -87,7 +87,7 @@ export class SpacesLab {
     const r = Math.hypot(...p);
     v.polyline([[0, 0, 0], p], { color: '#000', width: 1 });
     v.dot(p, { r: 6, fill: '#e53935' });
-    if (r > 0.9) {
+    if (r > 0.85) {
       // Near the shell: the antipodal point, the same rotation when |r| = pi.
       const q = scale(p, -1);
       v.polyline([p, q], { color: '#e53935', width: 1, dash: [4, 4] });
