@@ -173,10 +173,10 @@ export class Converter {
 
   draw(v) {
     const m = this.doc ? this.doc.matrix : IDENTITY;
-    v.frame(IDENTITY, { len: 1.5, width: 1, alpha: 0.5, labels: true, dash: [4, 4] });
+    v.world(1.5);
     v.body(m, { size: 1.1 });
     v.frame(m, { len: 1.25, width: 3 });
-    v.label(8, 8, 'world (dashed) and body frame');
+    v.label(8, 8, `world X Y Z (dashed) and body x y z; angles in ${this.doc ? this.doc.angle_unit : 'degrees'}`);
   }
 }
 

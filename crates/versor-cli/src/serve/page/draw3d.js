@@ -148,12 +148,20 @@ export class View3D {
   }
 
   /** The frame whose axes are the columns of `m` (identity: the world frame). */
-  frame(m, { len = 1, width = 3, alpha = 1, labels = true, dash = [] } = {}) {
+  frame(m, { len = 1, width = 3, alpha = 1, labels = true, dash = [], names = 'xyz' } = {}) {
     for (let i = 0; i < 3; i++) {
       const tip = scale3(column(m, i), len);
       this.polyline([[0, 0, 0], tip], { color: AXIS_COLORS[i], width, alpha, dash });
-      if (labels) this.text(scale3(tip, 1.12), 'xyz'[i], { color: AXIS_COLORS[i], font: 'bold 13px sans-serif' });
+      if (labels) {
+        const font = names === 'xyz' ? 'bold 13px sans-serif' : '11px sans-serif';
+        this.text(scale3(tip, 1.1), names[i], { color: AXIS_COLORS[i], font });
+      }
     }
+  }
+
+  /** The world frame: dashed, labelled X Y Z (the body's axes are x y z). */
+  world(len = 1.5) {
+    this.frame([[1, 0, 0], [0, 1, 0], [0, 0, 1]], { len, width: 1, alpha: 0.55, dash: [4, 4], names: 'XYZ' });
   }
 
   /** The asymmetric body turned by `m`, faces painted back to front. */

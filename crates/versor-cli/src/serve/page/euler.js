@@ -38,7 +38,7 @@ export class EulerLab {
       const fig = document.createElement('figure');
       fig.innerHTML = `<canvas id="euler-step-${k}" width="200" height="200"></canvas><figcaption></figcaption>`;
       steps.append(fig);
-      const view = new View3D(fig.querySelector('canvas'), { zoom: 1.05, render: (v) => this.drawStep(v, k) });
+      const view = new View3D(fig.querySelector('canvas'), { zoom: 1.45, render: (v) => this.drawStep(v, k) });
       return { view, caption: fig.querySelector('figcaption') };
     });
   }
@@ -102,7 +102,7 @@ export class EulerLab {
 
   draw(v) {
     const d = this.doc;
-    v.frame(IDENTITY, { len: 1.75, width: 1, alpha: 0.4, labels: false, dash: [4, 4] });
+    v.world(1.75);
     if (!d) return;
     d.rings.forEach((ring, n) => {
       const m = ring.matrix;
@@ -128,11 +128,13 @@ export class EulerLab {
     const before = k ? d.steps[k - 1].matrix : IDENTITY;
     v.frame(IDENTITY, { len: 1.3, width: 1, alpha: 0.35, labels: false, dash: [3, 3] });
     v.frame(before, { len: 1.2, width: 2, alpha: 0.3, labels: false });
-    v.body(step.matrix, { size: 0.8, alpha: 0.6 });
+    v.body(step.matrix, { size: 0.6, alpha: 0.45 });
     v.frame(step.matrix, { len: 1.2, width: 3 });
     const a = step.axis_world;
-    v.polyline([[-a[0] * 1.6, -a[1] * 1.6, -a[2] * 1.6], [a[0] * 1.6, a[1] * 1.6, a[2] * 1.6]], { color: '#000', width: 1, dash: [6, 3] });
-    v.polyline(step.arc, { color: RING_COLORS[k], width: 3 });
-    if (step.arc.length) v.dot(step.arc[step.arc.length - 1], { r: 4, fill: RING_COLORS[k] });
+    v.polyline([[-a[0] * 1.5, -a[1] * 1.5, -a[2] * 1.5], [a[0] * 1.5, a[1] * 1.5, a[2] * 1.5]], { color: '#000', width: 1, dash: [6, 3] });
+    // The server's arc is at radius 0.6; drawn larger, outside the body.
+    const arc = step.arc.map((p) => p.map((x) => x * 1.6));
+    v.polyline(arc, { color: RING_COLORS[k], width: 3.5 });
+    if (arc.length) v.dot(arc[arc.length - 1], { r: 4.5, fill: RING_COLORS[k] });
   }
 }

@@ -125,7 +125,7 @@ export class InterpLab {
 
   draw(v) {
     v.sphere(1);
-    v.frame([[1, 0, 0], [0, 1, 0], [0, 0, 1]], { len: 1.25, width: 1, alpha: 0.5, dash: [4, 4] });
+    v.world(1.25);
     if (!this.data) return;
     for (const c of this.curves()) v.polyline(c.axis, { color: c.color, width: 2.5 });
     this.data.keys.axis.forEach((p, i) => {

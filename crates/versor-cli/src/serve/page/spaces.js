@@ -71,7 +71,7 @@ export class SpacesLab {
   drawBall(v) {
     // Drawn at 1/pi scale: the shell is the unit sphere.
     v.sphere(1);
-    v.frame([[1, 0, 0], [0, 1, 0], [0, 0, 1]], { len: 1.15, width: 1, alpha: 0.5, dash: [4, 4] });
+    v.world(1.15);
     v.label(8, 8, '|r| = π on the shell; the centre is the identity');
     const interp = this.shared.interp;
     if (interp) {
