@@ -233,14 +233,42 @@ test('the page loads nothing from outside the server', async (page) => {
   assert.deepEqual(outside, []);
 });
 
-const profile = mkdtempSync(join(tmpdir(), 'versor-chromium-'));
-const context = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  viewport: { width: 1280, height: 900 },
-  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-    '--disable-sync', '--no-first-run', '--disable-quic'],
-});
+/** Chromium with a fresh profile (its --user-data-dir), removed by the returned close(). */
+async function launch(extra = {}) {
+  const profile = mkdtempSync(join(tmpdir(), 'versor-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    viewport: { width: 1280, height: 900 },
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+      '--disable-sync', '--no-first-run', '--disable-quic'],
+    ...extra,
+  });
+  return { context, close: async () => { await context.close(); rmSync(profile, { recursive: true, force: true }); } };
+}
+
+/** The README's pictures (DOCS_IMG=dir): each lab at 3/4 scale. */
+async function docsImages(dir) {
+  mkdirSync(dir, { recursive: true });
+  const { context, close } = await launch({ deviceScaleFactor: 0.75, viewport: { width: 1280, height: 860 } });
+  const page = await context.newPage();
+  const shots = [
+    ['converter', '?rep=euler:ZYX&values=30,20,10&degrees=1'],
+    ['euler', '?lab=euler&seq=ZYX&angles=30,87,10'],
+    ['interp', '?lab=interp'],
+    ['spaces', '?lab=spaces&rep=axis-angle&values=0.6,0,0.8,170&degrees=1'],
+  ];
+  for (const [name, query] of shots) {
+    await page.goto(URL_ + query);
+    await page.waitForSelector('body[data-ready="1"]');
+    if (name === 'interp') await slide(page, '#interp-time', 620);
+    await page.waitForTimeout(200);
+    await page.screenshot({ path: join(dir, `${name}.png`) });
+  }
+  await close();
+}
+
+const { context, close: closeBrowser } = await launch();
 let failed = 0;
 for (const t of tests) {
   const page = await context.newPage();
@@ -258,7 +286,7 @@ for (const t of tests) {
   }
   await page.close();
 }
-await context.close();
-rmSync(profile, { recursive: true, force: true });
+await closeBrowser();
+if (process.env.DOCS_IMG) await docsImages(process.env.DOCS_IMG);
 console.log(`${tests.length - failed} passed, ${failed} failed; screenshots in ${OUT}`);
 process.exit(failed ? 1 : 0);

@@ -32,7 +32,7 @@ export class EulerLab {
       input.addEventListener('input', () => this.update());
       return { div, input, label: div.querySelector('label'), out: div.querySelector('.mono'), tag: div.querySelector('.tag') };
     });
-    this.view = new View3D(document.getElementById('euler-view'), { render: (v) => this.draw(v) });
+    this.view = new View3D(document.getElementById('euler-view'), { zoom: 0.92, render: (v) => this.draw(v) });
     const steps = document.getElementById('euler-steps');
     this.stepViews = [0, 1, 2].map((k) => {
       const fig = document.createElement('figure');
