@@ -520,7 +520,7 @@ pub fn plot_euler(seq: &str, angles: &[String], degrees: bool, out: &Path) -> Re
         let letter = ["x", "y", "z"][step.axis_index];
         let about = match conv.frame() {
             versor::Frame::Intrinsic if k > 0 => format!("the new {letter}"),
-            _ => format!("{letter}"),
+            _ => letter.to_string(),
         };
         let _ = writeln!(
             svg,
