@@ -100,6 +100,20 @@ test('converter: typing a rotation updates every other representation', async (p
   await page.screenshot({ path: join(OUT, 'converter.png') });
 });
 
+test('converter: the degrees toggle rewrites every angle; copy buttons copy full precision', async (page) => {
+  await page.goto(`${URL_}?rep=euler:ZYX&values=30,20,10&degrees=1`);
+  await page.waitForSelector('body[data-ready="1"]');
+  const deg = cliShow('euler:ZYX', ['30', '20', '10'], true);
+  await page.uncheck('#conv-degrees');
+  await page.waitForFunction(() => !location.search.includes('degrees'));
+  checkAll(await rows(page), cliShow('quat', deg.quat.map(String), false));
+  close(numbers(await page.inputValue('#conv-values')), [30, 20, 10].map((a) => (a * Math.PI) / 180), 'top field in radians', 1e-8);
+  await page.click('tr[data-row="quat"] button');
+  close(numbers(await page.evaluate(() => navigator.clipboard.readText())), deg.quat, 'copied quat', 0);
+  await page.click('tr[data-row="matrix"] button');
+  close(numbers(await page.evaluate(() => navigator.clipboard.readText())), flatten(deg.matrix), 'copied matrix', 0);
+});
+
 test('converter: gimbal lock is marked where it occurs', async (page) => {
   await page.goto(`${URL_}?rep=euler:ZYX&values=10,90,0&degrees=1`);
   await page.waitForSelector('body[data-ready="1"]');
@@ -224,6 +238,19 @@ test('representation spaces: a turn past 180 degrees reappears on the other side
   await page.screenshot({ path: join(OUT, 'spaces.png') });
 });
 
+test('3D view: dragging orbits the camera', async (page) => {
+  await page.goto(URL_);
+  await page.waitForSelector('body[data-ready="1"]');
+  const pixels = () => page.$eval('#conv-view', (c) => c.toDataURL());
+  const before = await pixels();
+  const box = await page.locator('#conv-view').boundingBox();
+  await page.mouse.move(box.x + 200, box.y + 200);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 300, box.y + 240, { steps: 5 });
+  await page.mouse.up();
+  assert.notEqual(await pixels(), before);
+});
+
 test('the page loads nothing from outside the server', async (page) => {
   const outside = [];
   page.on('request', (r) => { if (!r.url().startsWith(URL_)) outside.push(r.url()); });
@@ -240,6 +267,7 @@ async function launch(extra = {}) {
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
     viewport: { width: 1280, height: 900 },
+    permissions: ['clipboard-read', 'clipboard-write'],
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
       '--disable-sync', '--no-first-run', '--disable-quic'],
     ...extra,
