@@ -21,8 +21,9 @@ lap "chromium: $(/usr/bin/chromium --version 2>/dev/null | tail -n 1)"
 (cd crates/versor-cli/tests/browser && npm ci --no-audit --no-fund --loglevel=error)
 lap "npm ci (playwright-core $(node -p 'require("./crates/versor-cli/tests/browser/node_modules/playwright-core/package.json").version'))"
 
-cargo build -p versor-cli --quiet
-lap "cargo build -p versor-cli"
+# The test profile: after `cargo test --workspace` (.ci/run) the binary is already built.
+cargo build --profile test --workspace --bin versor --quiet
+lap "cargo build --profile test --workspace --bin versor"
 
 out=${BROWSER_OUT:-target/browser}
 rm -rf "$out"
