@@ -173,6 +173,11 @@ test('converter: each bad input shows the CLI message beside its field, others k
   await page.goto(`${URL_}?rep=nope&values=1,2,3`);
   await page.waitForSelector('body[data-ready="1"]');
   assert.equal(await page.textContent('#conv-error'), cliError(['show', 'nope', '1', '2', '3']));
+  // And an Euler sequence the CLI refuses.
+  await page.goto(`${URL_}?lab=euler&seq=ZZX&angles=1,2,3`);
+  await page.waitForSelector('body[data-ready="1"]');
+  await page.waitForFunction(() => document.querySelector('#euler-error').textContent !== '');
+  assert.equal(await page.textContent('#euler-error'), `${cliError(['show', 'euler:ZZX', '1', '2', '3'])} (showing ZYX)`);
 });
 
 test('euler lab: the middle slider at lock marks the indicator and the two merged sliders', async (page) => {

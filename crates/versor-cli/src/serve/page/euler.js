@@ -45,11 +45,16 @@ export class EulerLab {
 
   async start(params) {
     const seq = params.get('seq');
-    if (seq && [...this.seq.options].some((o) => o.value === seq)) this.seq.value = seq;
-    else this.seq.value = 'ZYX';
+    const known = seq && [...this.seq.options].some((o) => o.value === seq);
+    this.seq.value = known ? seq : 'ZYX';
     const angles = (params.get('angles') || '30,20,10').split(',').map(Number);
     this.sliders.forEach((s, i) => { s.input.value = Number.isFinite(angles[i]) ? angles[i] : 0; });
     await this.update();
+    if (seq && !known) {
+      // A link with a sequence the CLI refuses: its message, and ZYX meanwhile.
+      const a = await get('euler', { seq, angles: '0,0,0', degrees: '1' });
+      if (!a.ok) this.error.textContent = `${a.body.error} (showing ZYX)`;
+    }
   }
 
   toUrl(p) {
