@@ -102,7 +102,8 @@ export class InterpLab {
   curves() {
     if (!this.data) return [];
     return this.data.methods
-      .map((c, i) => ({ ...c, color: METHOD_COLORS[i % METHOD_COLORS.length] }))
+      // Earlier methods drawn wider, so that coinciding curves stay visible.
+      .map((c, i) => ({ ...c, color: METHOD_COLORS[i % METHOD_COLORS.length], width: Math.max(1.2, 4.2 - 0.55 * i) }))
       .filter((c) => this.checks.find((k) => k.value === c.method)?.checked);
   }
 
@@ -127,7 +128,7 @@ export class InterpLab {
     v.sphere(1);
     v.world(1.25);
     if (!this.data) return;
-    for (const c of this.curves()) v.polyline(c.axis, { color: c.color, width: 2.5 });
+    for (const c of this.curves()) v.polyline(c.axis, { color: c.color, width: c.width });
     this.data.keys.axis.forEach((p, i) => {
       v.dot(p, { r: 5, fill: '#000' });
       v.text(p.map((x) => x * 1.12), `k${i}`, { font: '12px sans-serif' });
@@ -162,7 +163,7 @@ export class InterpLab {
     ctx.fillText('angular speed |ω| (rad per unit time) over time', W / 2, H - 2);
     for (const c of curves) {
       ctx.strokeStyle = c.color;
-      ctx.lineWidth = 2;
+      ctx.lineWidth = c.width;
       ctx.beginPath();
       c.t.forEach((t, i) => (i ? ctx.lineTo(x(t), y(c.speed[i])) : ctx.moveTo(x(t), y(c.speed[i]))));
       ctx.stroke();
