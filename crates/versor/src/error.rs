@@ -64,6 +64,18 @@ pub enum Error {
     },
     /// Every weight is zero, so the weighted estimate is undefined.
     ZeroWeights,
+    /// The rotation is a half turn (angle pi), where the Gibbs vector `axis tan(theta/2)` is
+    /// infinite (or it is so close to one that the vector overflows).
+    HalfTurn,
+    /// Two vectors that must span a plane (the two columns of a 6D representation) are zero or
+    /// parallel to within the tolerance, so the second axis is undefined.
+    ParallelVectors,
+    /// Two consecutive Davenport axes are not perpendicular: `|e1 . e2|` or `|e2 . e3|`
+    /// exceeds 1e-7 (after normalisation). A zero axis is [`Error::ZeroNorm`].
+    NotPerpendicular {
+        /// The largest `|e_i . e_(i+1)|` found.
+        dot: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -106,6 +118,16 @@ impl fmt::Display for Error {
             Error::EmptyInput => f.write_str("no input to estimate from"),
             Error::NegativeWeight { index } => write!(f, "weight {index} is negative"),
             Error::ZeroWeights => f.write_str("all weights are zero"),
+            Error::HalfTurn => {
+                f.write_str("rotation is a half turn (the Gibbs vector is infinite)")
+            }
+            Error::ParallelVectors => {
+                f.write_str("the two vectors are zero or parallel (they span no plane)")
+            }
+            Error::NotPerpendicular { dot } => write!(
+                f,
+                "consecutive axes are not perpendicular (|e_i . e_i+1| = {dot:.3e} > 1e-7)"
+            ),
         }
     }
 }

@@ -5,6 +5,7 @@
 pub(crate) mod axis_angle;
 pub(crate) mod euler;
 pub(crate) mod matrix;
+pub(crate) mod mrp;
 pub(crate) mod quat;
 #[cfg(feature = "rand")]
 pub(crate) mod random;
@@ -14,5 +15,6 @@ pub(crate) mod swing_twist;
 pub use axis_angle::AxisAngle;
 pub use euler::{Axis, EulerAngles, EulerConvention, Frame};
 pub use matrix::RotationMatrix;
+pub use mrp::Mrp;
 pub use quat::Quat;
 pub use rotvec::RotationVector;

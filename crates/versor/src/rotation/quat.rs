@@ -75,6 +75,46 @@ impl<T: Real> Quat<T> {
         [self.x, self.y, self.z, self.w]
     }
 
+    /// Creates a quaternion from its coefficients in scalar-first order `w, x, y, z` (MATLAB,
+    /// numpy-quaternion, Blender's mathutils, MuJoCo, pyquaternion, Eigen's constructor, scipy's
+    /// `scalar_first=True`). No normalisation; stored as `(x, y, z, w)` like every `Quat`.
+    ///
+    /// ```
+    /// use versor::Quat;
+    /// let q = Quat::from_wxyz(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!(q, Quat::new(2.0, 3.0, 4.0, 1.0));
+    /// assert_eq!(q.to_wxyz(), (1.0, 2.0, 3.0, 4.0));
+    /// ```
+    #[inline]
+    pub const fn from_wxyz(w: T, x: T, y: T, z: T) -> Self {
+        Self::new(x, y, z, w)
+    }
+
+    /// Creates a quaternion from the scalar-first array `[w, x, y, z]`. No normalisation.
+    ///
+    /// ```
+    /// use versor::Quat;
+    /// let q = Quat::from_wxyz_array([1.0, 2.0, 3.0, 4.0]);
+    /// assert_eq!(q.to_array(), [2.0, 3.0, 4.0, 1.0]);
+    /// assert_eq!(q.to_wxyz_array(), [1.0, 2.0, 3.0, 4.0]);
+    /// ```
+    #[inline]
+    pub const fn from_wxyz_array(a: [T; 4]) -> Self {
+        Self::new(a[1], a[2], a[3], a[0])
+    }
+
+    /// The coefficients in scalar-first order `(w, x, y, z)`; see [`from_wxyz`](Self::from_wxyz).
+    #[inline]
+    pub const fn to_wxyz(self) -> (T, T, T, T) {
+        (self.w, self.x, self.y, self.z)
+    }
+
+    /// The coefficients as the scalar-first array `[w, x, y, z]`.
+    #[inline]
+    pub const fn to_wxyz_array(self) -> [T; 4] {
+        [self.w, self.x, self.y, self.z]
+    }
+
     /// The lecture's `(z, s)`: vector part and scalar part.
     #[inline]
     pub const fn from_parts(v: Vec3<T>, s: T) -> Self {

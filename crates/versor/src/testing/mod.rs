@@ -3,3 +3,4 @@
 
 pub(crate) mod dd;
 pub(crate) mod rng;
+pub(crate) mod dd_rotation;
