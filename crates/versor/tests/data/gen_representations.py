@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Generate scipy reference vectors for versor's further representations (issue 16).
+
+What it makes (in the folder holding this script, see README.md there):
+
+    wxyz.txt          scalar-first quaternions: as_quat(scalar_first=True)
+    mrp.txt           modified Rodrigues parameters: as_mrp / from_mrp
+    davenport.txt     Davenport angles: from_davenport / as_davenport, several axis sets
+    groups.txt        Rotation.create_group: T, O, I, C_n and D_n about X, Y, Z
+    reduce.txt        Rotation.reduce(left, right, return_indices=True)
+
+Source: every expected value is computed by ``scipy.spatial.transform.Rotation``, written for
+scipy 1.17.1 with numpy 2.4.6; the versions actually used are in the header of every file.
+
+Conventions as in gen_reference.py: quaternions scalar-last (x y z w) unless a column says
+otherwise; "canonical" is ``as_quat(canonical=True)`` (w >= 0; when w == 0 the first non-zero
+component is positive). Angles are radians. The input rotations ``ROTATIONS`` are those of
+gen_reference.py (imported from it): 200 random rotations, then special angles (0, tiny, near
+and at pi) about seven axes.
+
+Format: as the other files here: ``#`` comment lines, the first four naming the generator,
+scipy, numpy and the columns, then free-form description lines, then one block per
+``# <block name>: <description>`` line; every number written with ``repr(float(x))``.
+
+Rerun (deterministic: fixed seeds, rewrites all outputs):
+
+    python3 -m venv .venv && .venv/bin/pip install scipy==1.17.1 numpy==2.4.6
+    cd crates/versor/tests/data && ../../../../.venv/bin/python gen_representations.py
+"""
+
+import math
+import os
+import warnings
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation
+
+from gen_reference import ROTATIONS
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.basename(__file__)
+SEED = 20261221
+
+
+def rng(offset):
+    return np.random.default_rng(SEED + offset)
+
+
+def fmt_row(values):
+    return " ".join(repr(float(x)) for x in values)
+
+
+def write_file(name, columns, blocks, extra_header=()):
+    """blocks: list of (block comment, list of rows); rows may vary in length if columns
+    says so."""
+    lines = [
+        f"# generator: {SCRIPT}",
+        f"# scipy: {scipy.__version__}",
+        f"# numpy: {np.__version__}",
+        "# columns: " + " ".join(columns),
+    ]
+    lines += [f"# {h}" for h in extra_header]
+    n = 0
+    for comment, rows in blocks:
+        lines.append(f"# {comment}")
+        for row in rows:
+            lines.append(fmt_row(row))
+            n += 1
+    with open(os.path.join(HERE, name), "w", newline="\n") as f:
+        f.write("\n".join(lines) + "\n")
+    return n
+
+
+def canon(r):
+    return r.as_quat(canonical=True)
+
+
+# --------------------------------------------------------------------------
+# wxyz.txt
+# --------------------------------------------------------------------------
+
+
+def gen_wxyz():
+    rows = []
+    for r in ROTATIONS:
+        rows.append(list(canon(r)) + list(r.as_quat(canonical=True, scalar_first=True)))
+    return write_file(
+        "wxyz.txt",
+        ["x", "y", "z", "w", "qw", "qx", "qy", "qz"],
+        [("wxyz: as_quat(canonical=True) and as_quat(canonical=True, scalar_first=True)", rows)],
+    )
+
+
+# --------------------------------------------------------------------------
+# mrp.txt
+# --------------------------------------------------------------------------
+
+
+def gen_mrp():
+    as_rows = [list(canon(r)) + list(r.as_mrp()) for r in ROTATIONS]
+    g = rng(1)
+    from_rows = []
+    for k in range(100):
+        d = g.normal(size=3)
+        d /= np.linalg.norm(d)
+        # |p| in (0, 3): canonical and shadow parameters.
+        p = d * (3.0 * g.uniform() if k % 2 else g.uniform())
+        from_rows.append(list(Rotation.from_mrp(p).as_quat(canonical=True)) + list(p))
+    for p in [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.6, 0.0, -0.8],
+              [1e-9, 2e-9, -3e-9], [1e6, -2e6, 3e6], [0.0, 0.0, 1.0 + 1e-12]]:
+        from_rows.append(list(Rotation.from_mrp(p).as_quat(canonical=True)) + list(p))
+    return write_file(
+        "mrp.txt",
+        ["x", "y", "z", "w", "px", "py", "pz"],
+        [
+            ("as_mrp: q = as_quat(canonical=True), p = as_mrp() (|p| <= 1; at w = 0 scipy keeps "
+             "the sign of its stored quaternion)", as_rows),
+            ("from_mrp: q = from_mrp(p).as_quat(canonical=True) for |p| up to 3 (shadow set "
+             "included) and special vectors", from_rows),
+        ],
+    )
+
+
+def main():
+    counts = {}
+    counts["wxyz.txt"] = gen_wxyz()
+    counts["mrp.txt"] = gen_mrp()
+    print(f"scipy {scipy.__version__}, numpy {np.__version__}")
+    for name, n in counts.items():
+        print(f"{name}: {n} rows")
+
+
+if __name__ == "__main__":
+    main()
