@@ -10,7 +10,7 @@ use crate::numbers::{parse_numbers, push_numbers};
 use crate::rep::{Options, Rep};
 
 /// What `apply` applies: a rotation in any [`Rep`], an affine 3x4 matrix, or a projective 4x4.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Transformer {
     /// A rotation.
     Rotation(Rep),

@@ -47,7 +47,7 @@ pub fn compose<R: BufRead, W: Write>(
         return Err(CliError::args("no rotations to compose").into());
     }
     let mut values = Vec::new();
-    to.write(product.normalize(), opts, &mut values);
+    to.write(product.normalize(), opts, &mut values)?;
     writeln!(out, "{}", format_numbers(&values))?;
     Ok(())
 }

@@ -84,7 +84,7 @@ fn convert_one(
         Transform::Identity => q,
         Transform::Inverse => q.conjugate(),
     };
-    to.write(q, opts, &mut scratch.values);
+    to.write(q, opts, &mut scratch.values)?;
     scratch.line.clear();
     push_numbers(&mut scratch.line, &scratch.values, &mut scratch.ryu);
     scratch.line.push('\n');

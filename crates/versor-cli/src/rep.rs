@@ -4,8 +4,8 @@ use std::fmt;
 use std::str::FromStr;
 
 use versor::{
-    AxisAngle, Error, EulerAngles, EulerConvention, Mat3, Quat, RotationMatrix, RotationVector,
-    Vec3,
+    AxisAngle, Error, EulerAngles, EulerConvention, GibbsVector, Mat3, Mrp, Quat, RotationMatrix,
+    RotationVector, Vec3,
 };
 
 use crate::error::CliError;
@@ -15,10 +15,12 @@ use crate::error::CliError;
 pub const MATRIX_TOLERANCE: f64 = 1e-6;
 
 /// A rotation representation as written on the command line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Rep {
     /// `quat`: `x y z w` (vector part first).
     Quat,
+    /// `quat-wxyz`: `w x y z` (scalar first: MATLAB, Eigen's constructor, MuJoCo, Blender).
+    QuatWxyz,
     /// `matrix`: 9 numbers, row-major.
     Matrix,
     /// `rotvec`: `x y z`, the rotation vector (angle = length).
@@ -27,6 +29,14 @@ pub enum Rep {
     AxisAngle,
     /// `euler:SEQ`: three angles in the convention SEQ (scipy's letters).
     Euler(EulerConvention),
+    /// `mrp`: `x y z`, modified Rodrigues parameters `axis tan(angle/4)` (output `|p| <= 1`).
+    Mrp,
+    /// `gibbs`: `x y z`, the Gibbs vector `axis tan(angle/2)` (undefined at a half turn).
+    Gibbs,
+    /// `6d`: the first two matrix columns (Zhou et al. 2019), `c0x c0y c0z c1x c1y c1z`.
+    SixD,
+    /// `6d-rows`: the first two matrix rows (PyTorch3D), `r0x r0y r0z r1x r1y r1z`.
+    SixDRows,
 }
 
 /// How numbers are read and written (the `--degrees` and `--nearest` options of every
@@ -46,9 +56,10 @@ impl Rep {
     /// How many numbers the representation takes.
     pub fn arity(self) -> usize {
         match self {
-            Rep::Quat | Rep::AxisAngle => 4,
+            Rep::Quat | Rep::QuatWxyz | Rep::AxisAngle => 4,
             Rep::Matrix => 9,
-            Rep::Rotvec | Rep::Euler(_) => 3,
+            Rep::Rotvec | Rep::Euler(_) | Rep::Mrp | Rep::Gibbs => 3,
+            Rep::SixD | Rep::SixDRows => 6,
         }
     }
 
@@ -56,6 +67,10 @@ impl Rep {
     pub fn layout(self) -> &'static str {
         match self {
             Rep::Quat => "x y z w",
+            Rep::QuatWxyz => "w x y z",
+            Rep::Mrp | Rep::Gibbs => "x y z",
+            Rep::SixD => "c0x c0y c0z c1x c1y c1z: two columns",
+            Rep::SixDRows => "r0x r0y r0z r1x r1y r1z: two rows",
             Rep::Matrix => "9 numbers, row-major",
             Rep::Rotvec => "x y z",
             Rep::AxisAngle => "x y z angle",
@@ -68,7 +83,8 @@ impl Rep {
     /// # Errors
     /// Wrong count of numbers, a zero quaternion, a zero axis with a non-zero angle, a matrix
     /// that is not a rotation within [`MATRIX_TOLERANCE`] (not orthonormal, or a reflection)
-    /// unless `opts.nearest`. The location is added by the caller.
+    /// unless `opts.nearest`, two parallel or zero 6D vectors. The location is added by the
+    /// caller.
     pub fn read(self, v: &[f64], opts: Options) -> Result<Quat<f64>, CliError> {
         if v.len() != self.arity() {
             return Err(CliError::args(format!(
@@ -83,6 +99,19 @@ impl Rep {
             Rep::Quat => Quat::new(v[0], v[1], v[2], v[3])
                 .try_normalize()
                 .map_err(|e| describe(e, "quaternion"))?,
+            Rep::QuatWxyz => Quat::from_wxyz(v[0], v[1], v[2], v[3])
+                .try_normalize()
+                .map_err(|e| describe(e, "quaternion"))?,
+            Rep::Mrp => Mrp::new(Vec3::new(v[0], v[1], v[2])).to_quat(),
+            Rep::Gibbs => GibbsVector::new(Vec3::new(v[0], v[1], v[2]))
+                .to_quat()
+                .map_err(|e| describe(e, "gibbs"))?,
+            Rep::SixD => RotationMatrix::from_6d([v[0], v[1], v[2], v[3], v[4], v[5]])
+                .map_err(|e| describe(e, "6d"))?
+                .to_quat(),
+            Rep::SixDRows => RotationMatrix::from_6d_rows([v[0], v[1], v[2], v[3], v[4], v[5]])
+                .map_err(|e| describe(e, "6d"))?
+                .to_quat(),
             Rep::Matrix => {
                 let m = Mat3::from_rows_array([
                     [v[0], v[1], v[2]],
@@ -111,12 +140,26 @@ impl Rep {
 
     /// Writes a rotation in this representation, canonical: quaternion with `w >= 0` and unit
     /// norm; rotation vector with `|r| <= pi`; axis-angle with a unit axis and the angle in
-    /// [0, pi]; Euler angles in their canonical ranges (third angle zero at gimbal lock).
-    pub fn write(self, q: Quat<f64>, opts: Options, out: &mut Vec<f64>) {
+    /// [0, pi]; Euler angles in their canonical ranges (third angle zero at gimbal lock); MRP
+    /// with `|p| <= 1` (at `|p| = 1`, first non-zero component positive).
+    ///
+    /// # Errors
+    /// A half turn has no Gibbs vector. The location is added by the caller.
+    pub fn write(self, q: Quat<f64>, opts: Options, out: &mut Vec<f64>) -> Result<(), CliError> {
         out.clear();
         let angle = |a: f64| if opts.degrees { a.to_degrees() } else { a };
         match self {
             Rep::Quat => out.extend(q.canonical().to_array()),
+            Rep::QuatWxyz => out.extend(q.canonical().to_wxyz_array()),
+            Rep::Mrp => out.extend(Mrp::from_quat(q).p.to_array()),
+            Rep::Gibbs => out.extend(
+                GibbsVector::from_quat(q)
+                    .map_err(|e| describe(e, "gibbs"))?
+                    .g
+                    .to_array(),
+            ),
+            Rep::SixD => out.extend(q.to_rotation_matrix().to_6d()),
+            Rep::SixDRows => out.extend(q.to_rotation_matrix().to_6d_rows()),
             Rep::Matrix => {
                 for row in q.to_rotation_matrix().as_mat3().to_rows_array() {
                     out.extend(row);
@@ -130,6 +173,7 @@ impl Rep {
             }
             Rep::Euler(conv) => out.extend(q.to_euler(conv).angles.map(angle)),
         }
+        Ok(())
     }
 }
 
@@ -145,6 +189,10 @@ fn describe(e: Error, what: &str) -> CliError {
              use --nearest for the nearest rotation"
         ),
         Error::NonFinite => "NaN or infinity is not allowed".into(),
+        Error::HalfTurn => {
+            "rotation is a half turn: its Gibbs vector is infinite (undefined)".into()
+        }
+        Error::ParallelVectors => "the two 6D vectors are zero or parallel (they span no plane)".into(),
         other => other.to_string(),
     };
     CliError::args(msg)
@@ -155,6 +203,11 @@ impl FromStr for Rep {
     fn from_str(s: &str) -> Result<Self, CliError> {
         match s {
             "quat" => Ok(Rep::Quat),
+            "quat-wxyz" => Ok(Rep::QuatWxyz),
+            "mrp" => Ok(Rep::Mrp),
+            "gibbs" => Ok(Rep::Gibbs),
+            "6d" => Ok(Rep::SixD),
+            "6d-rows" => Ok(Rep::SixDRows),
             "matrix" => Ok(Rep::Matrix),
             "rotvec" => Ok(Rep::Rotvec),
             "axis-angle" => Ok(Rep::AxisAngle),
@@ -166,8 +219,9 @@ impl FromStr for Rep {
                     ))
                 }),
                 None => Err(CliError::args(format!(
-                    "unknown representation {s:?} (expected quat, matrix, rotvec, axis-angle or \
-                     euler:SEQ)"
+                    "unknown representation {s:?} (expected quat, quat-wxyz, matrix, rotvec, \
+                     axis-angle, euler:SEQ, mrp, gibbs, 6d, 6d-rows or \
+                     davenport:FRAME:AX1:AX2:AX3)"
                 ))),
             },
         }
@@ -178,6 +232,11 @@ impl fmt::Display for Rep {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Rep::Quat => f.write_str("quat"),
+            Rep::QuatWxyz => f.write_str("quat-wxyz"),
+            Rep::Mrp => f.write_str("mrp"),
+            Rep::Gibbs => f.write_str("gibbs"),
+            Rep::SixD => f.write_str("6d"),
+            Rep::SixDRows => f.write_str("6d-rows"),
             Rep::Matrix => f.write_str("matrix"),
             Rep::Rotvec => f.write_str("rotvec"),
             Rep::AxisAngle => f.write_str("axis-angle"),
@@ -221,7 +280,7 @@ mod tests {
         };
         let q = Rep::AxisAngle.read(&[0.0, 0.0, 2.0, 90.0], o).unwrap();
         let mut out = Vec::new();
-        Rep::Rotvec.write(q, o, &mut out);
+        Rep::Rotvec.write(q, o, &mut out).unwrap();
         assert!((out[2] - 90.0).abs() < 1e-13, "{out:?}");
         assert!(Rep::Quat
             .read(&[0.0; 4], o)

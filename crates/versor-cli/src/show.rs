@@ -15,20 +15,31 @@ struct Shown {
     matrix: Vec<f64>,
     rotvec: Vec<f64>,
     axis_angle: Vec<f64>,
+    quat_wxyz: Vec<f64>,
+    mrp: Vec<f64>,
+    /// `None` at a half turn, where the Gibbs vector is infinite.
+    gibbs: Option<Vec<f64>>,
+    six_d: Vec<f64>,
+    six_d_rows: Vec<f64>,
     euler: Vec<(EulerConvention, Vec<f64>, bool)>,
 }
 
 fn collect(q: Quat<f64>, opts: Options) -> Shown {
-    let get = |rep: Rep| {
+    let try_get = |rep: Rep| {
         let mut v = Vec::new();
-        rep.write(q, opts, &mut v);
-        v
+        rep.write(q, opts, &mut v).ok().map(|_| v)
     };
+    let get = |rep: Rep| try_get(rep).expect("only the Gibbs vector can be undefined");
     Shown {
         quat: get(Rep::Quat),
         matrix: get(Rep::Matrix),
         rotvec: get(Rep::Rotvec),
         axis_angle: get(Rep::AxisAngle),
+        quat_wxyz: get(Rep::QuatWxyz),
+        mrp: get(Rep::Mrp),
+        gibbs: try_get(Rep::Gibbs),
+        six_d: get(Rep::SixD),
+        six_d_rows: get(Rep::SixDRows),
         euler: EulerConvention::ALL
             .into_iter()
             .map(|c| (c, get(Rep::Euler(c)), q.to_euler(c).is_gimbal_locked()))
@@ -58,6 +69,11 @@ pub fn show<W: Write>(
         clean(&mut s.matrix);
         clean(&mut s.rotvec);
         clean(&mut s.axis_angle);
+        clean(&mut s.quat_wxyz);
+        clean(&mut s.mrp);
+        s.gibbs.iter_mut().for_each(clean);
+        clean(&mut s.six_d);
+        clean(&mut s.six_d_rows);
         s.euler.iter_mut().for_each(|(_, a, _)| clean(a));
         let euler: Vec<_> = s
             .euler
@@ -79,6 +95,11 @@ pub fn show<W: Write>(
             "rotvec": s.rotvec,
             "axis_angle": { "axis": &s.axis_angle[..3], "angle": s.axis_angle[3] },
             "euler": euler,
+            "quat_wxyz": s.quat_wxyz,
+            "mrp": s.mrp,
+            "gibbs": s.gibbs,
+            "6d": [&s.six_d[..3], &s.six_d[3..]],
+            "6d_rows": [&s.six_d_rows[..3], &s.six_d_rows[3..]],
         });
         writeln!(
             out,
@@ -115,6 +136,30 @@ pub fn show<W: Write>(
         out,
         "axis-angle    x y z angle    {}",
         format_numbers(&s.axis_angle)
+    )?;
+    writeln!(
+        out,
+        "quat-wxyz     w x y z        {}",
+        format_numbers(&s.quat_wxyz)
+    )?;
+    writeln!(
+        out,
+        "mrp           x y z          {}",
+        format_numbers(&s.mrp)
+    )?;
+    match &s.gibbs {
+        Some(g) => writeln!(out, "gibbs         x y z          {}", format_numbers(g))?,
+        None => writeln!(out, "gibbs         x y z          undefined (half turn)")?,
+    }
+    writeln!(
+        out,
+        "6d            columns 0, 1   {}",
+        format_numbers(&s.six_d)
+    )?;
+    writeln!(
+        out,
+        "6d-rows       rows 0, 1      {}",
+        format_numbers(&s.six_d_rows)
     )?;
     for (i, (c, a, lock)) in s.euler.iter().enumerate() {
         let label = if i == 0 { "euler" } else { "" };

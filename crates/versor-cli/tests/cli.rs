@@ -901,7 +901,9 @@ fn after<'a>(line: &'a str, labels: &[&str]) -> &'a str {
 
 fn parse_table(text: &str) -> Table {
     let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines.len(), 1 + 1 + 3 + 1 + 1 + 24, "{text}");
+    // input, quat, matrix (3), rotvec, axis-angle, the five rows of issue 16 (quat-wxyz, mrp,
+    // gibbs, 6d, 6d-rows: checked in tests/representations_cli.rs), 24 Euler rows.
+    assert_eq!(lines.len(), 1 + 1 + 3 + 1 + 1 + 5 + 24, "{text}");
     assert!(lines[0].starts_with("input"), "{text}");
     let quat = parse_line(after(lines[1], &["quat", "x y z w"]));
     let mut matrix = parse_line(after(lines[2], &["matrix", "row-major"]));
@@ -910,7 +912,7 @@ fn parse_table(text: &str) -> Table {
     let rotvec = parse_line(after(lines[5], &["rotvec", "x y z"]));
     let axis_angle = parse_line(after(lines[6], &["axis-angle", "x y z angle"]));
     let mut euler = Vec::new();
-    for (i, line) in lines[7..].iter().enumerate() {
+    for (i, line) in lines[12..].iter().enumerate() {
         let rest = if i == 0 {
             after(line, &["euler"])
         } else {
@@ -1178,7 +1180,12 @@ fn show_json_has_the_table_numbers() {
             .into_iter()
             .map(|x| if x == "-0.0" { "0.0".into() } else { x })
             .collect();
-        assert_eq!(literals, want, "{rep} {values}: JSON vs table");
+        // The forms of issue 16 follow the Euler rows (tests/representations_cli.rs).
+        assert_eq!(
+            &literals[..want.len()],
+            &want[..],
+            "{rep} {values}: JSON vs table"
+        );
         // And as numbers, within serde_json's parsing.
         for (x, w) in j["quat"].as_array().unwrap().iter().zip(&table.quat) {
             let x = x.as_f64().unwrap();
