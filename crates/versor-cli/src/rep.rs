@@ -192,7 +192,9 @@ fn describe(e: Error, what: &str) -> CliError {
         Error::HalfTurn => {
             "rotation is a half turn: its Gibbs vector is infinite (undefined)".into()
         }
-        Error::ParallelVectors => "the two 6D vectors are zero or parallel (they span no plane)".into(),
+        Error::ParallelVectors => {
+            "the two 6D vectors are zero or parallel (they span no plane)".into()
+        }
         other => other.to_string(),
     };
     CliError::args(msg)

@@ -26,8 +26,7 @@ fn block<'a>(blocks: &'a [common::Block], name: &str) -> &'a [Vec<f64>] {
 }
 
 fn mat_diff(a: Quat<f64>, b: Quat<f64>) -> f64 {
-    a.to_rotation_matrix()
-        .max_abs_diff(&b.to_rotation_matrix())
+    a.to_rotation_matrix().max_abs_diff(&b.to_rotation_matrix())
 }
 
 #[test]
@@ -58,7 +57,10 @@ fn mrp_matches_scipy() {
             // Both signs are canonical at the half turn; scipy keeps its quaternion's, versor
             // follows its tie rule (first non-zero component positive).
             ties += 1;
-            assert!(p.p.max_abs_diff(want).min(p.p.max_abs_diff(-want)) < 1e-16, "{row:?}");
+            assert!(
+                p.p.max_abs_diff(want).min(p.p.max_abs_diff(-want)) < 1e-16,
+                "{row:?}"
+            );
             let lead = p.p.to_array().into_iter().find(|c| *c != 0.0).unwrap();
             assert!(lead > 0.0, "{p:?}");
         } else {
@@ -72,14 +74,20 @@ fn mrp_matches_scipy() {
             "{row:?}"
         );
     }
-    assert_eq!(ties, 0, "every half-turn row of ROTATIONS has a rounding w != 0");
+    assert_eq!(
+        ties, 0,
+        "every half-turn row of ROTATIONS has a rounding w != 0"
+    );
     let from_mrp = block(&blocks, "from_mrp");
     assert_eq!(from_mrp.len(), 107);
     for row in from_mrp {
         let want = quat(&row[..4]);
         let p = Mrp::new(Vec3::new(row[4], row[5], row[6]));
         let q = p.to_quat();
-        assert!(q.max_abs_diff(want) <= 4e-16 || mat_diff(q, want) <= TARGET, "{row:?}");
+        assert!(
+            q.max_abs_diff(want) <= 4e-16 || mat_diff(q, want) <= TARGET,
+            "{row:?}"
+        );
         assert!(mat_diff(q, want) <= TARGET, "{row:?}");
         // Canonical output: |p| <= 1, the same rotation.
         let c = p.canonical();

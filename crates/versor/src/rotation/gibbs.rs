@@ -217,7 +217,10 @@ mod tests {
 
     #[test]
     fn half_turn_and_bad_input() {
-        for q in [Quat::new(1.0, 0.0, 0.0, 0.0), Quat::new(0.0, -0.6, 0.8, -0.0)] {
+        for q in [
+            Quat::new(1.0, 0.0, 0.0, 0.0),
+            Quat::new(0.0, -0.6, 0.8, -0.0),
+        ] {
             assert_eq!(GibbsVector::from_quat(q), Err(Error::HalfTurn));
             assert_eq!(q.to_gibbs(), Err(Error::HalfTurn));
         }
@@ -236,13 +239,18 @@ mod tests {
             Err(Error::NonFinite)
         );
         // Huge g as input is nearly a half turn, finite.
-        let q = GibbsVector::new(Vec3::new(1e300, 0.0, 0.0)).to_quat().unwrap();
+        let q = GibbsVector::new(Vec3::new(1e300, 0.0, 0.0))
+            .to_quat()
+            .unwrap();
         assert!(q.eq_rotation(Quat::new(1.0, 0.0, 0.0, 0.0), 1e-300));
         assert_eq!(
             GibbsVector::new(Vec3::new(f64::INFINITY, 0.0, 0.0)).to_quat(),
             Err(Error::NonFinite)
         );
-        assert!(GibbsVector::from_rotation_matrix(&Quat::new(0.0, 0.0, 1.0, 0.0).to_rotation_matrix()).is_err());
+        assert!(GibbsVector::from_rotation_matrix(
+            &Quat::new(0.0, 0.0, 1.0, 0.0).to_rotation_matrix()
+        )
+        .is_err());
     }
 
     #[test]
@@ -265,7 +273,14 @@ mod tests {
         // Two quarter turns about z: a half turn.
         let q = GibbsVector::new(Vec3::new(0.0, 0.0, 1.0));
         assert_eq!(q.compose(&q), Err(Error::HalfTurn));
-        assert!((GibbsVector::from_quat(Quat::from_rotation_y(2.5)).unwrap().angle() - 2.5).abs() < 1e-15);
+        assert!(
+            (GibbsVector::from_quat(Quat::from_rotation_y(2.5))
+                .unwrap()
+                .angle()
+                - 2.5)
+                .abs()
+                < 1e-15
+        );
         assert!(q.inverse().compose(&q).unwrap().g.max_abs_element() == 0.0);
         let m = Quat::from_rotation_y(1.0).to_rotation_matrix();
         let gm = GibbsVector::from_rotation_matrix(&m).unwrap();

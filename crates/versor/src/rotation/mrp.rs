@@ -26,8 +26,12 @@ use crate::{Error, Quat, Real, RotationMatrix, Vec3};
 /// At the half turn (`w = 0`, `|p| = 1`) both `p` and `-p` are canonical. The tie rule:
 /// versor returns the one whose first non-zero component is positive (the sign rule of
 /// [`Quat::canonical`]), so the result depends only on the rotation, never on the sign of the
-/// quaternion it came from. scipy 1.17's `as_mrp` instead keeps the sign of the quaternion it
-/// was given when `w = 0`.
+/// quaternion it came from. The rule applies within rounding of the half turn, `|w| <= eps`
+/// (machine epsilon), where `p = v / (1 + |w|)` and the shadow `-v / (1 - |w|)` both round to
+/// unit vectors and differ from `+-v` by at most two ulps: so a half turn that went through
+/// Euler angles or a rotation vector (which leave `w` near `6e-17`) prints the same as an
+/// exact one. scipy 1.17's `as_mrp` instead keeps the sign of the quaternion it was given
+/// when `w = 0`.
 ///
 /// # Precision
 ///
@@ -60,8 +64,8 @@ impl<T: Real> Mrp<T> {
     }
 
     /// The canonical MRP (`|p| <= 1`) of the unit quaternion `q`: `p = v / (1 + w)` of `q` or
-    /// `-q`, whichever has `w >= 0`; at the half turn (`w = 0`) the tie rule of the type docs
-    /// (first non-zero component positive).
+    /// `-q`, whichever has `w >= 0`; within rounding of the half turn (`|w| <= eps`) the tie
+    /// rule of the type docs (first non-zero component positive).
     ///
     /// For a non-unit `q` it is the MRP of `q / |q|`; for zero or non-finite `q` it is NaN.
     ///
@@ -76,7 +80,12 @@ impl<T: Real> Mrp<T> {
     #[inline]
     pub fn from_quat(q: Quat<T>) -> Self {
         let q = q.normalize().canonical();
-        Self::new(q.vector() * (T::ONE / (T::ONE + q.w)))
+        let p = Self::new(q.vector() * (T::ONE / (T::ONE + q.w)));
+        if q.w <= T::EPSILON {
+            p.tie()
+        } else {
+            p
+        }
     }
 
     /// The unit quaternion `(2 p, 1 - |p|^2) / (1 + |p|^2)` (Shuster eq. 255), for any finite
@@ -176,8 +185,9 @@ impl<T: Real> Mrp<T> {
     /// `D` vanishes when the product quaternion is `-1`. Its shadow has the denominator
     /// `k (1 - w) = s1 + s2 + 2 p1 . p2 = |p1 + p2|^2`, so versor takes `N / D` when
     /// `D >= |p1 + p2|^2` (`w >= 0`) and `-N / |p1 + p2|^2` otherwise: the larger denominator,
-    /// never below `k`, so never zero, and the result is canonical. When the two are equal
-    /// (a half turn) the tie rule applies. Inputs may be canonical or shadow parameters.
+    /// never below `k`, so never zero, and the result is canonical. Within rounding of a half
+    /// turn (`|w| = |D - E| / (D + E) <= eps`, `E = |p1 + p2|^2`) the tie rule applies. Inputs
+    /// may be canonical or shadow parameters.
     ///
     /// ```
     /// use versor::{Mrp, Quat};
@@ -193,16 +203,20 @@ impl<T: Real> Mrp<T> {
         let n = p2 * (T::ONE - s1) + p1 * (T::ONE - s2) + p1.cross(p2) * T::TWO;
         let d = T::ONE + s1 * s2 - T::TWO * p1.dot(p2);
         let e = (p1 + p2).length_squared();
-        if d > e {
+        let p = if d >= e {
             Self::new(n * (T::ONE / d))
-        } else if d < e {
-            Self::new(n * (-T::ONE / e))
         } else {
-            Self::new(n * (T::ONE / d)).tie()
+            Self::new(n * (-T::ONE / e))
+        };
+        if (d - e).abs() <= T::EPSILON * (d + e) {
+            p.tie()
+        } else {
+            p
         }
     }
 
-    /// At `|p| = 1`, the member of the pair `p, -p` whose first non-zero component is positive.
+    /// At the half turn, the member of the pair `p, -p` whose first non-zero component is
+    /// positive.
     #[inline]
     fn tie(self) -> Self {
         let p = self.p;
@@ -290,8 +304,10 @@ mod tests {
                         * (pi - 1e-9 * g.signed().abs()),
                 )
                 .to_quat(),
-                1 => crate::RotationVector::new(Vec3::new(g.signed(), g.signed(), g.signed()) * 1e-9)
-                    .to_quat(),
+                1 => {
+                    crate::RotationVector::new(Vec3::new(g.signed(), g.signed(), g.signed()) * 1e-9)
+                        .to_quat()
+                }
                 _ => random_quat(&mut g),
             };
             let p = Mrp::from_quat(q);
@@ -315,16 +331,31 @@ mod tests {
 
     #[test]
     fn half_turn_tie_rule_and_shadow() {
-        for axis in [Vec3::X, -Vec3::X, Vec3::new(0.0, -0.6, 0.8), Vec3::new(0.0, 0.0, -1.0)] {
+        for axis in [
+            Vec3::X,
+            -Vec3::X,
+            Vec3::new(0.0, -0.6, 0.8),
+            Vec3::new(0.0, 0.0, -1.0),
+        ] {
             let q = Quat::from_parts(axis, 0.0);
             let a = Mrp::from_quat(q);
             let b = Mrp::from_quat(-q);
             assert_eq!(a, b);
             assert!((a.p.length() - 1.0).abs() < 1e-16);
-            let lead = [a.p.x, a.p.y, a.p.z].into_iter().find(|c| *c != 0.0).unwrap();
+            let lead = [a.p.x, a.p.y, a.p.z]
+                .into_iter()
+                .find(|c| *c != 0.0)
+                .unwrap();
             assert!(lead > 0.0, "{a:?}");
             assert_eq!(a.canonical(), a);
             assert_eq!(a.inverse().canonical(), a);
+            // Within rounding of the half turn (w of either sign up to eps): the same rule.
+            for w in [6.123233995736766e-17, -1e-16, f64::EPSILON] {
+                let c = Mrp::from_quat(Quat::from_parts(axis, w));
+                assert!(c.p.max_abs_diff(a.p) <= 2.0 * f64::EPSILON, "{w}: {c:?}");
+            }
+            let c = Mrp::from_quat(Quat::from_parts(axis, 3.0 * f64::EPSILON));
+            assert!(c.p.max_abs_diff(axis) <= 8.0 * f64::EPSILON, "{c:?}");
         }
         // Shadow: same rotation, |p| |shadow| = 1, and undefined at the identity.
         let p = Mrp::new(Vec3::new(0.3, -0.2, 0.5));
@@ -357,7 +388,11 @@ mod tests {
             }
             let (pa, pb) = (Mrp::from_quat(a), Mrp::from_quat(b));
             // Also with shadow inputs.
-            let pa = if k % 3 == 0 { pa.shadow().unwrap_or(pa) } else { pa };
+            let pa = if k % 3 == 0 {
+                pa.shadow().unwrap_or(pa)
+            } else {
+                pa
+            };
             let p = pa.compose(&pb);
             assert!(p.p.length() <= 1.0 + 1e-15, "{p:?}");
             let want = Mrp::from_quat(a * b);
@@ -375,10 +410,13 @@ mod tests {
         // An exact half-turn result follows the tie rule.
         let h = Mrp::new(-Vec3::<f64>::Z).compose(&Mrp::IDENTITY);
         assert_eq!(h.p, Vec3::Z);
-        // rz(90) rz(90): a half turn up to rounding, either member of the pair.
+        // rz(90) rz(90): a half turn up to rounding, the tie rule too.
         let r = Mrp::from_quat(Quat::from_rotation_z(core::f64::consts::FRAC_PI_2));
         let h = r.compose(&r);
-        assert!(h.p.abs().max_abs_diff(Vec3::Z) < 1e-15, "{h:?}");
+        assert!(h.p.max_abs_diff(Vec3::Z) < 1e-15, "{h:?}");
+        let r = Mrp::from_quat(Quat::from_rotation_z(-core::f64::consts::FRAC_PI_2));
+        let h = r.compose(&r);
+        assert!(h.p.max_abs_diff(Vec3::Z) < 1e-15, "{h:?}");
     }
 
     #[test]

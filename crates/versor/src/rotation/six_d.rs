@@ -70,7 +70,9 @@ impl<T: Real> RotationMatrix<T> {
         let a1 = Vec3::new(v[0], v[1], v[2]);
         let a2 = Vec3::new(v[3], v[4], v[5]);
         let [b1, b2, b3] = gram_schmidt(a1, a2)?;
-        Ok(Self::from_orthonormal_unchecked(Mat3::from_cols(b1, b2, b3)))
+        Ok(Self::from_orthonormal_unchecked(Mat3::from_cols(
+            b1, b2, b3,
+        )))
     }
 
     /// PyTorch3D's 6D layout (`pytorch3d.transforms.matrix_to_rotation_6d`): the first two
@@ -99,7 +101,9 @@ impl<T: Real> RotationMatrix<T> {
         let a1 = Vec3::new(v[0], v[1], v[2]);
         let a2 = Vec3::new(v[3], v[4], v[5]);
         let [b1, b2, b3] = gram_schmidt(a1, a2)?;
-        Ok(Self::from_orthonormal_unchecked(Mat3::from_rows(b1, b2, b3)))
+        Ok(Self::from_orthonormal_unchecked(Mat3::from_rows(
+            b1, b2, b3,
+        )))
     }
 }
 
@@ -181,14 +185,29 @@ mod tests {
     fn parallel_zero_and_non_finite_are_named_errors() {
         let e = RotationMatrix::<f64>::from_6d;
         assert_eq!(e([0.0; 6]), Err(Error::ParallelVectors));
-        assert_eq!(e([1.0, 0.0, 0.0, 0.0, 0.0, 0.0]), Err(Error::ParallelVectors));
-        assert_eq!(e([0.0, 0.0, 0.0, 0.0, 1.0, 0.0]), Err(Error::ParallelVectors));
-        assert_eq!(e([1.0, 2.0, 3.0, -2.0, -4.0, -6.0]), Err(Error::ParallelVectors));
+        assert_eq!(
+            e([1.0, 0.0, 0.0, 0.0, 0.0, 0.0]),
+            Err(Error::ParallelVectors)
+        );
+        assert_eq!(
+            e([0.0, 0.0, 0.0, 0.0, 1.0, 0.0]),
+            Err(Error::ParallelVectors)
+        );
+        assert_eq!(
+            e([1.0, 2.0, 3.0, -2.0, -4.0, -6.0]),
+            Err(Error::ParallelVectors)
+        );
         // Just inside and just outside the tolerance (sine 1.5e-8).
-        assert_eq!(e([1.0, 0.0, 0.0, 1.0, 1e-8, 0.0]), Err(Error::ParallelVectors));
+        assert_eq!(
+            e([1.0, 0.0, 0.0, 1.0, 1e-8, 0.0]),
+            Err(Error::ParallelVectors)
+        );
         let r = e([1.0, 0.0, 0.0, 1.0, 1e-7, 0.0]).unwrap();
         assert!(r.max_abs_diff(&RotationMatrix::IDENTITY) < 1e-16);
-        assert_eq!(e([f64::NAN, 0.0, 0.0, 0.0, 1.0, 0.0]), Err(Error::NonFinite));
+        assert_eq!(
+            e([f64::NAN, 0.0, 0.0, 0.0, 1.0, 0.0]),
+            Err(Error::NonFinite)
+        );
         assert_eq!(
             RotationMatrix::<f64>::from_6d_rows([1.0, 0.0, 0.0, 2.0, 0.0, 0.0]),
             Err(Error::ParallelVectors)

@@ -2,5 +2,5 @@
 //! double-double arithmetic for reference values. Compiled only under `cfg(test)`.
 
 pub(crate) mod dd;
-pub(crate) mod rng;
 pub(crate) mod dd_rotation;
+pub(crate) mod rng;
