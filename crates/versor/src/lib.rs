@@ -155,8 +155,8 @@ pub use interpolation::{BezierSpline, CumulativeBSpline, KeyframeTrack, Rotation
 pub use lie::Twist;
 pub use linear::{Mat3, Mat4, Shear, Vec3, Vec4};
 pub use rotation::{
-    Axis, AxisAngle, EulerAngles, EulerConvention, Frame, GibbsVector, Mrp, Quat, RotationMatrix,
-    RotationVector,
+    Axis, AxisAngle, DavenportAngles, DavenportAxes, EulerAngles, EulerConvention, Frame,
+    GibbsVector, Mrp, Quat, RotationMatrix, RotationVector,
 };
 pub use scalar::Real;
 pub use transform::{Affine3, Decomposition, DualQuat, RigidTransform};

@@ -1,9 +1,10 @@
 //! Layer 3, rotations: every representation of a rotation and the conversions between them
 //! (quaternion, rotation matrix, Euler angles, rotation vector, axis-angle, swing-twist,
-//! modified Rodrigues parameters, the Gibbs vector, the 6D representation, and uniform random
+//! Davenport angles, modified Rodrigues parameters, the Gibbs vector, the 6D representation, and uniform random
 //! rotations). Built on the linear layer.
 
 pub(crate) mod axis_angle;
+pub(crate) mod davenport;
 pub(crate) mod euler;
 pub(crate) mod gibbs;
 pub(crate) mod matrix;
@@ -16,6 +17,7 @@ pub(crate) mod six_d;
 pub(crate) mod swing_twist;
 
 pub use axis_angle::AxisAngle;
+pub use davenport::{DavenportAngles, DavenportAxes};
 pub use euler::{Axis, EulerAngles, EulerConvention, Frame};
 pub use gibbs::GibbsVector;
 pub use matrix::RotationMatrix;
