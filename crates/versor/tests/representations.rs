@@ -8,7 +8,7 @@
 mod common;
 
 use common::read_reference;
-use versor::{Mrp, Quat, Vec3};
+use versor::{DavenportAxes, Frame, Mrp, Quat, Vec3};
 
 /// The f64 accuracy target: max element of the rotation matrix difference.
 const TARGET: f64 = 4e-15;
@@ -94,4 +94,61 @@ fn mrp_matches_scipy() {
         assert!(c.p.length() <= 1.0 + 1e-15, "{row:?}");
         assert!(mat_diff(c.to_quat(), want) <= TARGET, "{row:?}");
     }
+}
+
+fn davenport_axes(row: &[f64]) -> DavenportAxes<f64> {
+    let frame = if row[0] == 0.0 {
+        Frame::Extrinsic
+    } else {
+        Frame::Intrinsic
+    };
+    let e = |i: usize| Vec3::new(row[1 + 3 * i], row[2 + 3 * i], row[3 + 3 * i]);
+    DavenportAxes::new(frame, [e(0), e(1), e(2)]).unwrap()
+}
+
+/// `|a - b|` modulo `2 pi`.
+fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).abs() % core::f64::consts::TAU;
+    d.min(core::f64::consts::TAU - d)
+}
+
+#[test]
+fn davenport_matches_scipy() {
+    let blocks = read_reference("davenport.txt");
+    let from = block(&blocks, "from_davenport");
+    assert_eq!(from.len(), 8 * 60);
+    for row in from {
+        let axes = davenport_axes(row);
+        let want = quat(&row[10..14]);
+        let q = Quat::from_davenport(&axes, [row[14], row[15], row[16]]);
+        assert!(mat_diff(q, want) <= TARGET, "{row:?}");
+    }
+    let as_d = block(&blocks, "as_davenport");
+    assert_eq!(as_d.len(), 8 * 277);
+    let (mut same, mut near_lock) = (0, 0);
+    for row in as_d {
+        let axes = davenport_axes(row);
+        let q = quat(&row[10..14]);
+        let want = [row[14], row[15], row[16]];
+        let d = q.to_davenport(&axes);
+        // The angles always reproduce the rotation to the f64 target.
+        assert!(mat_diff(d.to_quat(), q) <= TARGET, "{row:?}: {d:?}");
+        // And equal scipy's away from lock, where scipy snaps within 1e-7 and versor within
+        // 4 eps (the split between the first and third angles is then free).
+        // scipy's angles reproduce the rotation only to about 1e-7 where it snapped.
+        let scipy_exact = mat_diff(Quat::from_davenport(&axes, want), q) <= 1e-12;
+        if scipy_exact && want.iter().zip(d.angles).all(|(w, a)| angle_diff(*w, a) <= 1e-13) {
+            same += 1;
+        } else {
+            near_lock += 1;
+            // Only near lock: scipy snapped, or the split of the first and third angles is
+            // ill-conditioned (their sum or difference still agrees, through the rotation).
+            let middle_to_end = d.angles[1] - want[1];
+            assert!(
+                !scipy_exact || d.gimbal_lock || middle_to_end.abs() <= 1e-7,
+                "{row:?}: versor {d:?}"
+            );
+        }
+    }
+    assert!(same + near_lock == 8 * 277 && near_lock <= 20, "same {same}, near lock {near_lock}");
 }

@@ -122,10 +122,59 @@ def gen_mrp():
     )
 
 
+# --------------------------------------------------------------------------
+# davenport.txt
+# --------------------------------------------------------------------------
+
+R2 = 1.0 / math.sqrt(2.0)
+DAVENPORT_AXES = [
+    ("extrinsic", [[1, 0, 0], [0, 1, 0], [0, 0, 1]]),
+    ("intrinsic", [[0, 0, 1], [1, 0, 0], [0, 0, 1]]),
+    # A tilted third axis.
+    ("extrinsic", [[1, 0, 0], [0, 1, 0], [R2, 0, R2]]),
+    ("intrinsic", [[1, 0, 0], [0, 1, 0], [R2, 0, R2]]),
+    # A skewed first axis.
+    ("extrinsic", [[0.6, 0, -0.8], [0, 1, 0], [0, 0, 1]]),
+    ("intrinsic", [[0.6, 0, -0.8], [0, 1, 0], [0, 0, 1]]),
+    # Signed and general axes.
+    ("extrinsic", [[0, -1, 0], [1, 0, 0], [0, 0.28, 0.96]]),
+    ("intrinsic", [[0, 0.28, 0.96], [1, 0, 0], [0, 0, -1]]),
+]
+
+
+def gen_davenport():
+    g = rng(2)
+    as_rows, from_rows = [], []
+    for order, axes in DAVENPORT_AXES:
+        axes = np.array(axes, dtype=float)
+        head = [0.0 if order == "extrinsic" else 1.0] + list(axes.ravel())
+        for r in ROTATIONS:
+            a = r.as_davenport(axes, order, suppress_warnings=True)
+            as_rows.append(head + list(canon(r)) + list(a))
+        for _ in range(60):
+            a = [g.uniform(-math.pi, math.pi), g.uniform(-math.pi, math.pi),
+                 g.uniform(-math.pi, math.pi)]
+            q = Rotation.from_davenport(axes, order, a).as_quat(canonical=True)
+            from_rows.append(head + list(q) + a)
+    return write_file(
+        "davenport.txt",
+        ["frame", "e1x", "e1y", "e1z", "e2x", "e2y", "e2z", "e3x", "e3y", "e3z",
+         "x", "y", "z", "w", "a", "b", "c"],
+        [
+            ("as_davenport: a b c = as_davenport(axes, order, suppress_warnings=True) of each "
+             "ROTATIONS element (frame 0 extrinsic, 1 intrinsic; 8 axis sets, the axes as "
+             "given, scipy normalises them)", as_rows),
+            ("from_davenport: q = from_davenport(axes, order, [a, b, c]).as_quat(canonical=True) "
+             "for 60 random triples in [-pi, pi] per axis set", from_rows),
+        ],
+    )
+
+
 def main():
     counts = {}
     counts["wxyz.txt"] = gen_wxyz()
     counts["mrp.txt"] = gen_mrp()
+    counts["davenport.txt"] = gen_davenport()
     print(f"scipy {scipy.__version__}, numpy {np.__version__}")
     for name, n in counts.items():
         print(f"{name}: {n} rows")
