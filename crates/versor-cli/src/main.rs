@@ -13,8 +13,12 @@ use versor_cli::{apply, compose, convert, interpolate, plot, show};
 /// See one rotation in every representation, and convert streams of them.
 ///
 /// REP is quat (x y z w), matrix (9 numbers, row-major), rotvec (x y z), axis-angle
-/// (x y z angle) or euler:SEQ (three angles; SEQ as in scipy: lower case extrinsic, e.g.
-/// euler:xyz, upper case intrinsic, e.g. euler:ZYX). Numbers are separated by spaces and/or
+/// (x y z angle), euler:SEQ (three angles; SEQ as in scipy: lower case extrinsic, e.g.
+/// euler:xyz, upper case intrinsic, e.g. euler:ZYX), quat-wxyz (w x y z), mrp (x y z, modified
+/// Rodrigues parameters), gibbs (x y z, undefined at a half turn), 6d (the first two matrix
+/// columns), 6d-rows (the first two rows, PyTorch3D) or davenport:FRAME:AX1:AX2:AX3 (three
+/// angles about unit axes, FRAME intrinsic or extrinsic, each AX three comma-separated
+/// numbers, consecutive axes perpendicular). Numbers are separated by spaces and/or
 /// commas. Angles are radians unless --degrees. Conventions: Hamilton quaternions, active
 /// rotations, column vectors, right-handed frames.
 #[derive(Parser, Debug)]
@@ -40,6 +44,11 @@ enum Command {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// Also print the Davenport angles about these axes: FRAME:AX1:AX2:AX3, FRAME
+        /// intrinsic or extrinsic, each AX three comma-separated numbers (e.g.
+        /// extrinsic:1,0,0:0,1,0:0,0,1).
+        #[arg(long, value_name = "FRAME:AX1:AX2:AX3", allow_hyphen_values = true)]
+        davenport: Option<String>,
     },
     /// Convert one rotation (VALUES), or one rotation per line of standard input, from one
     /// representation to another. Streams: one output line per input line.
@@ -174,7 +183,15 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             values,
             opts,
             json,
-        } => show::show(rep(&r)?, &values, opts, json, out),
+            davenport,
+        } => {
+            let axes = davenport
+                .as_deref()
+                .map(versor_cli::rep::parse_davenport)
+                .transpose()
+                .map_err(|e| Failure::Input(e.at(Location::Option("--davenport"))))?;
+            show::show(rep(&r)?, &values, opts, json, axes, out)
+        }
         Command::Convert {
             from,
             to,

@@ -4,8 +4,8 @@ use std::fmt;
 use std::str::FromStr;
 
 use versor::{
-    AxisAngle, Error, EulerAngles, EulerConvention, GibbsVector, Mat3, Mrp, Quat, RotationMatrix,
-    RotationVector, Vec3,
+    AxisAngle, DavenportAxes, Error, EulerAngles, EulerConvention, Frame, GibbsVector, Mat3, Mrp,
+    Quat, RotationMatrix, RotationVector, Vec3,
 };
 
 use crate::error::CliError;
@@ -37,6 +37,9 @@ pub enum Rep {
     SixD,
     /// `6d-rows`: the first two matrix rows (PyTorch3D), `r0x r0y r0z r1x r1y r1z`.
     SixDRows,
+    /// `davenport:FRAME:AX1:AX2:AX3`: three angles about the given axes (normalised; consecutive
+    /// ones perpendicular), `FRAME` `intrinsic` or `extrinsic`.
+    Davenport(DavenportAxes<f64>),
 }
 
 /// How numbers are read and written (the `--degrees` and `--nearest` options of every
@@ -58,7 +61,7 @@ impl Rep {
         match self {
             Rep::Quat | Rep::QuatWxyz | Rep::AxisAngle => 4,
             Rep::Matrix => 9,
-            Rep::Rotvec | Rep::Euler(_) | Rep::Mrp | Rep::Gibbs => 3,
+            Rep::Rotvec | Rep::Euler(_) | Rep::Mrp | Rep::Gibbs | Rep::Davenport(_) => 3,
             Rep::SixD | Rep::SixDRows => 6,
         }
     }
@@ -74,7 +77,7 @@ impl Rep {
             Rep::Matrix => "9 numbers, row-major",
             Rep::Rotvec => "x y z",
             Rep::AxisAngle => "x y z angle",
-            Rep::Euler(_) => "three angles",
+            Rep::Euler(_) | Rep::Davenport(_) => "three angles",
         }
     }
 
@@ -112,6 +115,9 @@ impl Rep {
             Rep::SixDRows => RotationMatrix::from_6d_rows([v[0], v[1], v[2], v[3], v[4], v[5]])
                 .map_err(|e| describe(e, "6d"))?
                 .to_quat(),
+            Rep::Davenport(axes) => {
+                Quat::from_davenport(&axes, [angle(v[0]), angle(v[1]), angle(v[2])])
+            }
             Rep::Matrix => {
                 let m = Mat3::from_rows_array([
                     [v[0], v[1], v[2]],
@@ -160,6 +166,7 @@ impl Rep {
             ),
             Rep::SixD => out.extend(q.to_rotation_matrix().to_6d()),
             Rep::SixDRows => out.extend(q.to_rotation_matrix().to_6d_rows()),
+            Rep::Davenport(axes) => out.extend(q.to_davenport(&axes).angles.map(angle)),
             Rep::Matrix => {
                 for row in q.to_rotation_matrix().as_mat3().to_rows_array() {
                     out.extend(row);
@@ -192,6 +199,10 @@ fn describe(e: Error, what: &str) -> CliError {
         Error::HalfTurn => {
             "rotation is a half turn: its Gibbs vector is infinite (undefined)".into()
         }
+        Error::ZeroNorm if what == "davenport" => "zero Davenport axis".into(),
+        Error::NotPerpendicular { dot } => format!(
+            "consecutive Davenport axes are not perpendicular (|e_i . e_i+1| = {dot:.3e} > 1e-7)"
+        ),
         Error::ParallelVectors => {
             "the two 6D vectors are zero or parallel (they span no plane)".into()
         }
@@ -213,6 +224,9 @@ impl FromStr for Rep {
             "matrix" => Ok(Rep::Matrix),
             "rotvec" => Ok(Rep::Rotvec),
             "axis-angle" => Ok(Rep::AxisAngle),
+            _ if s.starts_with("davenport:") => {
+                parse_davenport(&s["davenport:".len()..]).map(Rep::Davenport)
+            }
             _ => match s.strip_prefix("euler:") {
                 Some(seq) => seq.parse().map(Rep::Euler).map_err(|_| {
                     CliError::args(format!(
@@ -239,12 +253,73 @@ impl fmt::Display for Rep {
             Rep::Gibbs => f.write_str("gibbs"),
             Rep::SixD => f.write_str("6d"),
             Rep::SixDRows => f.write_str("6d-rows"),
+            Rep::Davenport(axes) => write!(f, "davenport:{}", davenport_spec(axes)),
             Rep::Matrix => f.write_str("matrix"),
             Rep::Rotvec => f.write_str("rotvec"),
             Rep::AxisAngle => f.write_str("axis-angle"),
             Rep::Euler(c) => write!(f, "euler:{c}"),
         }
     }
+}
+
+/// Parses `FRAME:AX1:AX2:AX3` (`FRAME` is `intrinsic` or `extrinsic`, each `AXi` three
+/// comma-separated numbers), the axes of `davenport:...` and of `show --davenport`.
+///
+/// # Errors
+/// A malformed spec, an axis that is not three finite numbers, a zero axis, or consecutive
+/// axes that are not perpendicular within 1e-7.
+pub fn parse_davenport(spec: &str) -> Result<DavenportAxes<f64>, CliError> {
+    let usage = || {
+        CliError::args(format!(
+            "invalid Davenport axes {spec:?}: expected FRAME:AX1:AX2:AX3 with FRAME intrinsic or \
+             extrinsic and each AX three comma-separated numbers, e.g. \
+             extrinsic:1,0,0:0,1,0:0,0,1"
+        ))
+    };
+    let parts: Vec<&str> = spec.split(':').collect();
+    let [frame, a1, a2, a3] = parts[..] else {
+        return Err(usage());
+    };
+    let frame = match frame {
+        "intrinsic" => Frame::Intrinsic,
+        "extrinsic" => Frame::Extrinsic,
+        _ => return Err(usage()),
+    };
+    let mut axes = [Vec3::ZERO; 3];
+    let mut numbers = Vec::new();
+    for (axis, text) in axes.iter_mut().zip([a1, a2, a3]) {
+        if text.contains(char::is_whitespace) {
+            return Err(usage());
+        }
+        crate::numbers::parse_numbers(text, &mut numbers).map_err(|e| {
+            CliError::args(format!("invalid Davenport axis {text:?}: {}", e.message))
+        })?;
+        if numbers.len() != 3 {
+            return Err(usage());
+        }
+        *axis = Vec3::new(numbers[0], numbers[1], numbers[2]);
+    }
+    DavenportAxes::new(frame, axes).map_err(|e| describe(e, "davenport"))
+}
+
+/// `FRAME:AX1:AX2:AX3` of normalised axes, each number in its shortest round-trip form.
+pub fn davenport_spec(axes: &DavenportAxes<f64>) -> String {
+    let frame = match axes.frame() {
+        Frame::Intrinsic => "intrinsic",
+        Frame::Extrinsic => "extrinsic",
+    };
+    let mut s = String::from(frame);
+    let mut buf = ryu::Buffer::new();
+    for a in axes.axes() {
+        s.push(':');
+        for (i, c) in a.to_array().into_iter().enumerate() {
+            if i > 0 {
+                s.push(',');
+            }
+            crate::numbers::push_number(&mut s, c, &mut buf);
+        }
+    }
+    s
 }
 
 #[cfg(test)]

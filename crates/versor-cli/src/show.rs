@@ -3,11 +3,11 @@
 use std::io::Write;
 
 use serde_json::json;
-use versor::{EulerConvention, Frame, Quat};
+use versor::{DavenportAxes, EulerConvention, Frame, Quat};
 
 use crate::error::Failure;
 use crate::numbers::{format_numbers, parse_numbers};
-use crate::rep::{Options, Rep};
+use crate::rep::{davenport_spec, Options, Rep};
 
 /// Everything `show` prints about one rotation.
 struct Shown {
@@ -47,7 +47,8 @@ fn collect(q: Quat<f64>, opts: Options) -> Shown {
     }
 }
 
-/// Prints the rotation given by `values` in `rep` in every representation.
+/// Prints the rotation given by `values` in `rep` in every representation, and its Davenport
+/// angles about `davenport` if given.
 ///
 /// # Errors
 /// Bad input values (located at the arguments), or a write error.
@@ -56,12 +57,18 @@ pub fn show<W: Write>(
     values: &[String],
     opts: Options,
     as_json: bool,
+    davenport: Option<DavenportAxes<f64>>,
     out: &mut W,
 ) -> Result<(), Failure> {
     let mut numbers = Vec::new();
     parse_numbers(&values.join(" "), &mut numbers)?;
     let q = rep.read(&numbers, opts)?;
     let mut s = collect(q, opts);
+    let angle = |a: f64| if opts.degrees { a.to_degrees() } else { a };
+    let dav = davenport.map(|axes| {
+        let d = q.to_davenport(&axes);
+        (axes, d.angles.map(|a| angle(a) + 0.0), d.gimbal_lock)
+    });
     if as_json {
         // JSON writes -0.0 as "-0.0"; print zeros as the table does.
         let clean = |v: &mut Vec<f64>| v.iter_mut().for_each(|x| *x += 0.0);
@@ -87,7 +94,7 @@ pub fn show<W: Write>(
                 })
             })
             .collect();
-        let doc = json!({
+        let mut doc = json!({
             "input": { "rep": rep.to_string(), "values": numbers },
             "angle_unit": if opts.degrees { "degrees" } else { "radians" },
             "quat": s.quat,
@@ -101,6 +108,14 @@ pub fn show<W: Write>(
             "6d": [&s.six_d[..3], &s.six_d[3..]],
             "6d_rows": [&s.six_d_rows[..3], &s.six_d_rows[3..]],
         });
+        if let Some((axes, angles, lock)) = &dav {
+            doc["davenport"] = json!({
+                "frame": match axes.frame() { Frame::Intrinsic => "intrinsic", Frame::Extrinsic => "extrinsic" },
+                "axes": axes.axes().map(|a| a.to_array().map(|c| c + 0.0)),
+                "angles": angles,
+                "gimbal_lock": lock,
+            });
+        }
         writeln!(
             out,
             "{}",
@@ -177,6 +192,19 @@ pub fn show<W: Write>(
             "{label:<14}{:<5}{frame:<10}{}{mark}",
             c.name(),
             format_numbers(a)
+        )?;
+    }
+    if let Some((axes, angles, lock)) = &dav {
+        let mark = if *lock {
+            "   gimbal lock: third angle set to 0"
+        } else {
+            ""
+        };
+        writeln!(
+            out,
+            "davenport     {}   {}{mark}",
+            davenport_spec(axes),
+            format_numbers(angles)
         )?;
     }
     Ok(())

@@ -36,9 +36,33 @@ const HALF_TURNS: &[(&str, &str)] = &[
 
 /// The representations of issue 16.
 fn new_reps() -> Vec<String> {
-    ["quat-wxyz", "mrp", "gibbs", "6d", "6d-rows"]
-        .map(String::from)
-        .to_vec()
+    [
+        "quat-wxyz",
+        "mrp",
+        "gibbs",
+        "6d",
+        "6d-rows",
+        // ZXZ intrinsic as Davenport axes, a tilted third axis, a skewed first axis.
+        "davenport:intrinsic:0,0,1:1,0,0:0,0,1",
+        "davenport:extrinsic:1,0,0:0,1,0:1,0,1",
+        "davenport:intrinsic:0.6,0,-0.8:0,1,0:0,0,1",
+        "davenport:extrinsic:0,-1,0:1,0,0:0,0.28,0.96",
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+/// The frame (`true` extrinsic) and unit axes of `davenport:FRAME:AX1:AX2:AX3`.
+fn davenport_axes(rep: &str) -> Option<(bool, [[f64; 3]; 3])> {
+    let spec = rep.strip_prefix("davenport:")?;
+    let parts: Vec<&str> = spec.split(':').collect();
+    let mut axes = [[0.0; 3]; 3];
+    for (a, text) in axes.iter_mut().zip(&parts[1..]) {
+        let v: Vec<f64> = text.split(',').map(|t| t.parse().unwrap()).collect();
+        let n = norm(&v);
+        *a = [v[0] / n, v[1] / n, v[2] / n];
+    }
+    Some((parts[0] == "extrinsic", axes))
 }
 
 fn norm(v: &[f64]) -> f64 {
@@ -63,6 +87,18 @@ fn gram_schmidt(a1: [f64; 3], a2: [f64; 3]) -> [[f64; 3]; 3] {
 
 /// The rotation matrix of `v` in any REP, old or new.
 fn any_rep_mat(rep: &str, v: &[f64], degrees: bool) -> Result<M3, String> {
+    if let Some((extrinsic, e)) = davenport_axes(rep) {
+        if v.len() != 3 {
+            return Err(format!("{rep}: expected 3 numbers, got {v:?}"));
+        }
+        let ang = |a: f64| if degrees { a.to_radians() } else { a };
+        let r: Vec<M3> = (0..3).map(|i| axis_angle_mat(e[i], ang(v[i]))).collect();
+        return Ok(if extrinsic {
+            mul(&mul(&r[2], &r[1]), &r[0])
+        } else {
+            mul(&mul(&r[0], &r[1]), &r[2])
+        });
+    }
     let want = match rep {
         "quat-wxyz" => 4,
         "mrp" | "gibbs" => 3,
@@ -106,6 +142,11 @@ fn any_check_canonical(rep: &str, v: &[f64], degrees: bool) -> Result<(), String
             }
         }
         "gibbs" => {}
+        _ if rep.starts_with("davenport:") => {
+            if v.iter().any(|a| a.abs() > std::f64::consts::PI) {
+                return bad("an angle outside [-pi, pi]");
+            }
+        }
         "6d" | "6d-rows" => {
             let (a, b) = (&v[..3], &v[3..]);
             let d: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
@@ -521,5 +562,134 @@ fn compose_inverse_apply_with_the_new_reps() {
         a.extend(v.split(' '));
         let out = parse_line(ok(&a, "1 0 0\n").trim_end());
         assert_close(&out, &[0.0, 1.0, 0.0], 1e-15, from);
+    }
+}
+
+#[test]
+fn davenport_axes_in_show_and_errors() {
+    // show --davenport: a first axis with a negative component is not a flag; the row
+    // is the convert output, and gimbal lock is marked (ZXZ intrinsic, middle angle 0).
+    let spec = "intrinsic:-0,0,1:1,0,0:0,0,1";
+    let text = ok(
+        &["show", "quat", "0", "0", "0.3", "1", "--davenport", spec],
+        "",
+    );
+    let row = text.lines().last().unwrap();
+    assert!(
+        row.starts_with("davenport     intrinsic:0.0,0.0,1.0:1.0,0.0,0.0:0.0,0.0,1.0   "),
+        "{row}"
+    );
+    assert!(row.ends_with("gimbal lock: third angle set to 0"), "{row}");
+    let text = ok(
+        &[
+            "show",
+            "quat",
+            "0.2",
+            "-0.5",
+            "0.3",
+            "0.7",
+            "--davenport",
+            "extrinsic:-1,0,0:0,1,0:0,0,1",
+        ],
+        "",
+    );
+    let row = text.lines().last().unwrap();
+    let conv = ok(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "davenport:extrinsic:-1,0,0:0,1,0:0,0,1",
+            "0.2",
+            "-0.5",
+            "0.3",
+            "0.7",
+        ],
+        "",
+    );
+    assert!(row.ends_with(conv.trim_end()), "{row} vs {conv}");
+    assert!(!row.contains("gimbal"), "{row}");
+    // Without --davenport, no Davenport row; with --json, an object.
+    assert!(!ok(&["show", "quat", "0", "0", "0", "1"], "").contains("davenport"));
+    let j: serde_json::Value = serde_json::from_str(&ok(
+        &[
+            "show",
+            "quat",
+            "0",
+            "0",
+            "0.3",
+            "1",
+            "--json",
+            "--davenport",
+            spec,
+        ],
+        "",
+    ))
+    .unwrap();
+    assert_eq!(j["davenport"]["frame"], "intrinsic");
+    assert_eq!(j["davenport"]["gimbal_lock"], true);
+    assert_eq!(j["davenport"]["angles"][2], 0.0);
+    // Degrees.
+    let d = parse_line(
+        ok(
+            &[
+                "convert",
+                "--degrees",
+                "--from",
+                "euler:ZXZ",
+                "--to",
+                "davenport:intrinsic:0,0,1:1,0,0:0,0,1",
+                "10",
+                "20",
+                "30",
+            ],
+            "",
+        )
+        .trim_end(),
+    );
+    assert_close(&d, &[10.0, 20.0, 30.0], 1e-12, "degrees");
+    // Errors: one line, at the REP (arguments) or at --davenport.
+    for (args, prefix, says) in [
+        (
+            vec!["convert", "--from", "quat", "--to", "davenport:extrinsic:1,0,0:-0.6,0.8,0:0,0,1", "0", "0", "0", "1"],
+            "error: arguments: ",
+            "not perpendicular (|e_i . e_i+1| = 6.000e-1 > 1e-7)",
+        ),
+        (
+            vec!["convert", "--from", "davenport:extrinsic:0,0,0:0,1,0:0,0,1", "--to", "quat", "1", "2", "3"],
+            "error: arguments: ",
+            "zero Davenport axis",
+        ),
+        (
+            vec!["convert", "--from", "davenport:extrinsic:1,0:0,1,0:0,0,1", "--to", "quat", "1", "2", "3"],
+            "error: arguments: ",
+            "expected FRAME:AX1:AX2:AX3",
+        ),
+        (
+            vec!["convert", "--from", "davenport:sideways:1,0,0:0,1,0:0,0,1", "--to", "quat", "1", "2", "3"],
+            "error: arguments: ",
+            "FRAME intrinsic or extrinsic",
+        ),
+        (
+            vec!["convert", "--from", "davenport:extrinsic:1,0,0:0,1,0:0,0,1", "--to", "quat", "1", "2"],
+            "error: arguments: ",
+            "expected 3 numbers for davenport:extrinsic:1.0,0.0,0.0:0.0,1.0,0.0:0.0,0.0,1.0 (three angles), got 2",
+        ),
+        (
+            vec!["show", "quat", "0", "0", "0", "1", "--davenport", "extrinsic:1,0,0:1,1,0:0,0,1"],
+            "error: --davenport: ",
+            "not perpendicular",
+        ),
+        (
+            vec!["convert", "--from", "davenport:extrinsic:1,0,0:0,1,0:0,0,inf", "--to", "quat", "1", "2", "3"],
+            "error: arguments: ",
+            "NaN or infinity",
+        ),
+    ] {
+        let r = run(&args, "");
+        assert_eq!(r.code, Some(1), "{args:?}: {r:?}");
+        assert_eq!(r.stderr.lines().count(), 1, "{args:?}: {r:?}");
+        assert!(r.stderr.starts_with(prefix) && r.stderr.contains(says), "{args:?}: {:?}", r.stderr);
     }
 }

@@ -137,7 +137,12 @@ fn davenport_matches_scipy() {
         // 4 eps (the split between the first and third angles is then free).
         // scipy's angles reproduce the rotation only to about 1e-7 where it snapped.
         let scipy_exact = mat_diff(Quat::from_davenport(&axes, want), q) <= 1e-12;
-        if scipy_exact && want.iter().zip(d.angles).all(|(w, a)| angle_diff(*w, a) <= 1e-13) {
+        if scipy_exact
+            && want
+                .iter()
+                .zip(d.angles)
+                .all(|(w, a)| angle_diff(*w, a) <= 1e-13)
+        {
             same += 1;
         } else {
             near_lock += 1;
@@ -150,5 +155,8 @@ fn davenport_matches_scipy() {
             );
         }
     }
-    assert!(same + near_lock == 8 * 277 && near_lock <= 20, "same {same}, near lock {near_lock}");
+    assert!(
+        same + near_lock == 8 * 277 && near_lock <= 20,
+        "same {same}, near lock {near_lock}"
+    );
 }

@@ -273,7 +273,12 @@ mod tests {
             s([mul(pw, qx), mul(px, qw), mul(py, qz), neg(mul(pz, qy))]),
             s([mul(pw, qy), neg(mul(px, qz)), mul(py, qw), mul(pz, qx)]),
             s([mul(pw, qz), mul(px, qy), neg(mul(py, qx)), mul(pz, qw)]),
-            s([mul(pw, qw), neg(mul(px, qx)), neg(mul(py, qy)), neg(mul(pz, qz))]),
+            s([
+                mul(pw, qw),
+                neg(mul(px, qx)),
+                neg(mul(py, qy)),
+                neg(mul(pz, qz)),
+            ]),
         ]
     }
 
@@ -338,8 +343,14 @@ mod tests {
                 let back = Quat::from_davenport(&axes, d32.angles.map(|a| a as f64));
                 worst32 = worst32.max(max_diff(rows(back), rows(q)));
             }
-            assert!(worst_to <= 4e-15, "{frame:?} {e:?}: to_davenport {worst_to}");
-            assert!(worst_from <= 4e-15, "{frame:?} {e:?}: from_davenport {worst_from}");
+            assert!(
+                worst_to <= 4e-15,
+                "{frame:?} {e:?}: to_davenport {worst_to}"
+            );
+            assert!(
+                worst_from <= 4e-15,
+                "{frame:?} {e:?}: from_davenport {worst_from}"
+            );
             assert!(worst32 <= 2e-6, "{frame:?} {e:?}: f32 {worst32}");
         }
     }
@@ -386,7 +397,10 @@ mod tests {
             let src = DavenportAngles::new(axes, [0.4, lo + 1e-6, -0.7]);
             let d = src.to_quat().to_davenport(&axes);
             assert!(!d.gimbal_lock);
-            assert!((d.angles[0] - 0.4).abs() < 1e-9 && (d.angles[2] + 0.7).abs() < 1e-9, "{d:?}");
+            assert!(
+                (d.angles[0] - 0.4).abs() < 1e-9 && (d.angles[2] + 0.7).abs() < 1e-9,
+                "{d:?}"
+            );
         }
     }
 
@@ -419,7 +433,10 @@ mod tests {
                 let d = (r * q * r.conjugate()).to_davenport(&moved);
                 for (a, b) in d.angles.iter().zip(e.angles) {
                     let diff = (a - b).abs();
-                    assert!(diff.min((diff - 2.0 * PI).abs()) < 1e-14, "{conv}: {d:?} vs {e:?}");
+                    assert!(
+                        diff.min((diff - 2.0 * PI).abs()) < 1e-14,
+                        "{conv}: {d:?} vs {e:?}"
+                    );
                 }
             }
         }
