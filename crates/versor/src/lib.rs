@@ -3,8 +3,9 @@
 //! 3D transformations and orientation, for graphics, animation and robotics programmers and
 //! for people learning the subject: homogeneous transforms with shears, every rotation
 //! representation (quaternion, rotation matrix, 24 Euler conventions, rotation vector,
-//! axis-angle), conversions accurate to machine precision everywhere, also at gimbal lock and at
-//! half turns.
+//! axis-angle, Davenport angles about any perpendicular axes, modified Rodrigues parameters,
+//! the Gibbs vector, the 6D representation, scalar-first quaternion order), conversions
+//! accurate to machine precision everywhere, also at gimbal lock and at half turns.
 //!
 //! ## Conventions
 //!

@@ -42,6 +42,11 @@
 //! | `a.slerp(b, t)` | `a.slerp(&b, t)` | `Slerp([0, 1], ...)(t)` | [`a.slerp(b, t)`](crate::Quat::slerp) |
 //! | `Quat::from_rotation_arc(a, b)` | `UnitQuaternion::rotation_between(&a, &b)` (`None` when antiparallel) | `align_vectors` | [`Quat::from_rotation_arc(a, b)`](crate::Quat::from_rotation_arc) (exact half turn when antiparallel) |
 //! | `q.angle_between(p)` | `q.angle_to(&p)` | `(a.inv() * b).magnitude()` | [`q.angle_to(p)`](crate::Quat::angle_to) |
+//! | | `Quaternion::new(w, i, j, k)` | `from_quat(q, scalar_first=True)` | [`Quat::from_wxyz(w, x, y, z)`](crate::Quat::from_wxyz), [`to_wxyz_array`](crate::Quat::to_wxyz_array) |
+//! | | | `from_mrp(p)`, `as_mrp()` | [`Mrp::new(p).to_quat()`](crate::Mrp::to_quat), [`Mrp::from_quat(q)`](crate::Mrp::from_quat) (tie rule at the half turn) |
+//! | | | | [`GibbsVector`](crate::GibbsVector) (`Error::HalfTurn` at the half turn) |
+//! | | | `from_davenport(axes, order, angles)`, `as_davenport` | [`Quat::from_davenport`](crate::Quat::from_davenport), [`q.to_davenport(&axes)`](crate::Quat::to_davenport) ([`DavenportAxes`](crate::DavenportAxes) checks `|e1 . e2|`, `|e2 . e3|`) |
+//! | | | | [`RotationMatrix::to_6d`](crate::RotationMatrix::to_6d) (Zhou et al.), [`to_6d_rows`](crate::RotationMatrix::to_6d_rows) (PyTorch3D) |
 //! | `Mat4::inverse()` (no error) | `try_inverse()` (`Option`) | `np.linalg.inv` | [`m.inverse()`](crate::Mat4::inverse) (`Result`: `Singular`) |
 //! | `Mat4::to_scale_rotation_translation()` (no shear) | | | [`m.decompose()`](crate::Mat4::decompose) (with shear; as transforms3d's `decompose44`) |
 //!
