@@ -157,7 +157,7 @@ pub use lie::Twist;
 pub use linear::{Mat3, Mat4, Shear, Vec3, Vec4};
 pub use rotation::{
     Axis, AxisAngle, DavenportAngles, DavenportAxes, EulerAngles, EulerConvention, Frame,
-    GibbsVector, Mrp, Quat, RotationMatrix, RotationVector,
+    GibbsVector, Mrp, Quat, Reduction, RotationMatrix, RotationVector, SymmetryGroup,
 };
 pub use scalar::Real;
 pub use transform::{Affine3, Decomposition, DualQuat, RigidTransform};

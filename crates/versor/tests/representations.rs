@@ -8,7 +8,7 @@
 mod common;
 
 use common::read_reference;
-use versor::{DavenportAxes, Frame, Mrp, Quat, Vec3};
+use versor::{Axis, DavenportAxes, Frame, Mrp, Quat, SymmetryGroup, Vec3};
 
 /// The f64 accuracy target: max element of the rotation matrix difference.
 const TARGET: f64 = 4e-15;
@@ -53,9 +53,9 @@ fn mrp_matches_scipy() {
         let q = quat(&row[..4]);
         let want = Vec3::new(row[4], row[5], row[6]);
         let p = Mrp::from_quat(q);
-        if q.w == 0.0 {
+        if q.w <= f64::EPSILON {
             // Both signs are canonical at the half turn; scipy keeps its quaternion's, versor
-            // follows its tie rule (first non-zero component positive).
+            // follows its tie rule (first non-zero component positive) within rounding of it.
             ties += 1;
             assert!(
                 p.p.max_abs_diff(want).min(p.p.max_abs_diff(-want)) < 1e-16,
@@ -74,10 +74,8 @@ fn mrp_matches_scipy() {
             "{row:?}"
         );
     }
-    assert_eq!(
-        ties, 0,
-        "every half-turn row of ROTATIONS has a rounding w != 0"
-    );
+    // The rows at angle pi: seven axes, w between 0 and 3e-16.
+    assert!(ties >= 5, "{ties}");
     let from_mrp = block(&blocks, "from_mrp");
     assert_eq!(from_mrp.len(), 107);
     for row in from_mrp {
@@ -159,4 +157,96 @@ fn davenport_matches_scipy() {
         same + near_lock == 8 * 277 && near_lock <= 20,
         "same {same}, near lock {near_lock}"
     );
+}
+
+/// The group of a block name `NAME_AXIS` (`T_Z`, `D6_X`, ...).
+fn group_of(name: &str, axis: &str) -> SymmetryGroup {
+    let axis = match axis {
+        "X" => Axis::X,
+        "Y" => Axis::Y,
+        _ => Axis::Z,
+    };
+    match name {
+        "T" => SymmetryGroup::Tetrahedral,
+        "O" => SymmetryGroup::Octahedral,
+        "I" => SymmetryGroup::Icosahedral,
+        _ => {
+            let n: u32 = name[1..].parse().unwrap();
+            if name.starts_with('C') {
+                SymmetryGroup::Cyclic { n, axis }
+            } else {
+                SymmetryGroup::Dihedral { n, axis }
+            }
+        }
+    }
+}
+
+#[test]
+fn symmetry_groups_match_scipy() {
+    let blocks = read_reference("groups.txt");
+    let mut count = 0;
+    for b in blocks.iter().filter(|b| !b.name.is_empty()) {
+        let (name, axis) = b.name.split_once('_').unwrap();
+        let group = group_of(name, axis);
+        let ours = group.elements::<f64>().unwrap();
+        assert_eq!(ours.len(), b.rows.len(), "{}", b.name);
+        // The same elements in the same order, up to sign (scipy's half turns of D_n have
+        // w = 6e-17 where versor's is 0); so also the same set.
+        for (i, (row, q)) in b.rows.iter().zip(&ours).enumerate() {
+            assert!(
+                q.rotation_diff(quat(row)) <= 4e-16,
+                "{} [{i}]: {q:?} vs {row:?}",
+                b.name
+            );
+        }
+        for row in &b.rows {
+            let hits = ours
+                .iter()
+                .filter(|q| q.rotation_diff(quat(row)) <= 4e-16)
+                .count();
+            assert_eq!(hits, 1, "{}: {row:?}", b.name);
+        }
+        count += 1;
+    }
+    assert_eq!(count, 3 + 2 * 8 * 3);
+}
+
+#[test]
+fn reduce_matches_scipy() {
+    let blocks = read_reference("reduce.txt");
+    let (mut count, mut ties) = (0, 0);
+    for b in blocks.iter().filter(|b| !b.name.is_empty()) {
+        let parts: Vec<&str> = b.name.split('_').collect();
+        let left = group_of(parts[0], parts[1]).elements::<f64>().unwrap();
+        let right = group_of(parts[2], parts[3]).elements::<f64>().unwrap();
+        assert_eq!(b.rows.len(), 51);
+        for row in &b.rows {
+            let p = quat(&row[..4]);
+            let r = p.reduce(&left, &right).unwrap();
+            let (sl, sr) = (row[4] as usize, row[5] as usize);
+            let w = |i: usize, j: usize| (left[i] * p * right[j]).w.abs();
+            if (r.left, r.right) == (sl, sr) {
+                assert!(
+                    r.rotation.rotation_diff(quat(&row[6..])) <= 4e-15,
+                    "{}: {row:?}",
+                    b.name
+                );
+            } else {
+                // An exact tie (scipy takes the first maximum of its rounded values, so rounding
+                // decides among tied pairs; versor takes the first pair within 8 eps): scipy's
+                // pair is as small a rotation, and versor's comes first in scipy's order.
+                ties += 1;
+                assert!(
+                    (w(sl, sr) - r.rotation.w).abs() <= 8.0 * f64::EPSILON,
+                    "{}: {row:?}",
+                    b.name
+                );
+                assert!((r.left, r.right) < (sl, sr), "{}: {row:?}: {r:?}", b.name);
+            }
+            count += 1;
+        }
+    }
+    assert_eq!(count, 6 * 51);
+    // Ties only where both sides are groups of order > 1 (O x O, I x T, ...).
+    assert!(ties < count / 2, "{ties}");
 }

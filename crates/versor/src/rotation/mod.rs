@@ -1,12 +1,13 @@
 //! Layer 3, rotations: every representation of a rotation and the conversions between them
 //! (quaternion, rotation matrix, Euler angles, rotation vector, axis-angle, swing-twist,
-//! Davenport angles, modified Rodrigues parameters, the Gibbs vector, the 6D representation, and uniform random
-//! rotations). Built on the linear layer.
+//! Davenport angles, modified Rodrigues parameters, the Gibbs vector, the 6D representation, the finite rotation groups, and uniform
+//! random rotations). Built on the linear layer.
 
 pub(crate) mod axis_angle;
 pub(crate) mod davenport;
 pub(crate) mod euler;
 pub(crate) mod gibbs;
+pub(crate) mod group;
 pub(crate) mod matrix;
 pub(crate) mod mrp;
 pub(crate) mod quat;
@@ -20,6 +21,7 @@ pub use axis_angle::AxisAngle;
 pub use davenport::{DavenportAngles, DavenportAxes};
 pub use euler::{Axis, EulerAngles, EulerConvention, Frame};
 pub use gibbs::GibbsVector;
+pub use group::{Reduction, SymmetryGroup};
 pub use matrix::RotationMatrix;
 pub use mrp::Mrp;
 pub use quat::Quat;

@@ -170,11 +170,66 @@ def gen_davenport():
     )
 
 
+# --------------------------------------------------------------------------
+# groups.txt and reduce.txt
+# --------------------------------------------------------------------------
+
+GROUPS = ["T", "O", "I"] + [f"{k}{n}" for k in "CD" for n in [1, 2, 3, 4, 5, 6, 7, 12]]
+
+
+def group_blocks():
+    for name in GROUPS:
+        axes = ["Z"] if name in ["T", "O", "I"] else ["X", "Y", "Z"]
+        for axis in axes:
+            yield f"{name}_{axis}", Rotation.create_group(name, axis)
+
+
+def gen_groups():
+    blocks = []
+    for label, g in group_blocks():
+        blocks.append((f"{label}: create_group({label.split('_')[0]!r}, {label.split('_')[1]!r}).as_quat(), in scipy's order", list(g.as_quat())))
+    return write_file(
+        "groups.txt",
+        ["x", "y", "z", "w"],
+        blocks,
+        extra_header=["one block per group NAME_AXIS (T, O, I only with Z: the axis is ignored)"],
+    )
+
+
+REDUCE_PAIRS = [("O", "Z", "C1", "Z"), ("C1", "Z", "O", "Z"), ("O", "Z", "O", "Z"),
+                ("I", "Z", "T", "Z"), ("D6", "X", "C4", "Y"), ("T", "Z", "D3", "Z")]
+
+
+def gen_reduce():
+    g = rng(3)
+    blocks = []
+    for ln, la, rn, ra in REDUCE_PAIRS:
+        left = Rotation.create_group(ln, la)
+        right = Rotation.create_group(rn, ra)
+        rows = []
+        ps = list(Rotation.random(40, rng=g)) + [ROTATIONS[i] for i in range(200, 277, 7)]
+        for p in ps:
+            red, li, ri = p.reduce(left, right, return_indices=True)
+            rows.append(list(canon(p)) + [float(np.ravel(li)[0]), float(np.ravel(ri)[0])] + list(canon(red)))
+        blocks.append((f"{ln}_{la}_{rn}_{ra}: p.reduce(create_group({ln!r}, {la!r}), "
+                       f"create_group({rn!r}, {ra!r}), return_indices=True) for 40 random "
+                       "and 11 special p", rows))
+    return write_file(
+        "reduce.txt",
+        ["x", "y", "z", "w", "left", "right", "rx", "ry", "rz", "rw"],
+        blocks,
+        extra_header=["p canonical, left and right indices into the groups of groups.txt, "
+                      "reduced rotation canonical"],
+    )
+
+
 def main():
     counts = {}
     counts["wxyz.txt"] = gen_wxyz()
     counts["mrp.txt"] = gen_mrp()
     counts["davenport.txt"] = gen_davenport()
+    counts["groups.txt"] = gen_groups()
+    counts["reduce.txt"] = gen_reduce()
     print(f"scipy {scipy.__version__}, numpy {np.__version__}")
     for name, n in counts.items():
         print(f"{name}: {n} rows")
