@@ -156,8 +156,9 @@ pub use interpolation::{BezierSpline, CumulativeBSpline, KeyframeTrack, Rotation
 pub use lie::Twist;
 pub use linear::{Mat3, Mat4, Shear, Vec3, Vec4};
 pub use rotation::{
-    Axis, AxisAngle, DavenportAngles, DavenportAxes, EulerAngles, EulerConvention, Frame,
-    GibbsVector, Mrp, Quat, Reduction, RotationMatrix, RotationVector, SymmetryGroup,
+    Axis, AxisAngle, AxisRotationSteps, DavenportAngles, DavenportAxes, EulerAngles,
+    EulerConvention, Frame, GibbsVector, Mrp, Quat, Reduction, RotationMatrix, RotationVector,
+    SymmetryGroup,
 };
 pub use scalar::Real;
 pub use transform::{Affine3, Decomposition, DualQuat, RigidTransform};

@@ -87,6 +87,30 @@
 //! assert!(far.canonical().r.max_abs_diff(r.r) < 1e-15);
 //! ```
 //!
+//! ### The same matrix from five axis rotations
+//!
+//! Before Rodrigues' formula, the lecture builds the matrix of `r = theta u` from rotations
+//! about the coordinate axes: rotate about x by `alpha` to bring `u` into the x-y plane,
+//! rotate about z by `beta` to lay it on the x axis, rotate by `theta` about x, undo the
+//! second rotation, undo the first:
+//! `R = R_x(-alpha) R_z(-beta) R_x(theta) R_z(beta) R_x(alpha)`.
+//! [`RotationVector::to_rotation_matrix_by_axis_rotations`](crate::RotationVector::to_rotation_matrix_by_axis_rotations)
+//! returns the five factors and their product. The construction is singular where `u` is
+//! already on the x axis (step 1 has no angle: `alpha = 0` is taken) and at `r = 0` (no axis:
+//! every factor is the identity); the product equals Rodrigues' matrix within 4e-15.
+//!
+//! ```
+//! use versor::{RotationVector, Vec3};
+//! let r = RotationVector::new(Vec3::new(1.0f64, 2.0, 2.0) * (0.5 / 3.0)); // 0.5 rad about (1,2,2)/3
+//! let steps = r.to_rotation_matrix_by_axis_rotations();
+//! let u = Vec3::new(1.0, 2.0, 2.0) * (1.0 / 3.0);
+//! let in_xy = steps.factors[0] * u; // step 1: z = 0
+//! assert!(in_xy.z.abs() < 1e-16);
+//! let on_x = steps.factors[1] * in_xy; // step 2: along x
+//! assert!(on_x.max_abs_diff(Vec3::X) < 1e-15);
+//! assert!(steps.product.as_mat3().max_abs_diff(&r.to_matrix_rodrigues()) < 4e-15);
+//! ```
+//!
 //! ## 6. Quaternions
 //!
 //! A rotation by `theta` about `r̂` is `(r̂ sin(theta/2), cos(theta/2))`; it rotates `x` by

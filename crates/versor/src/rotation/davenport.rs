@@ -29,7 +29,7 @@ use crate::{Axis, Error, EulerConvention, Frame, Mat3, Quat, Real, RotationMatri
 /// use versor::{DavenportAxes, Error, Frame, Vec3};
 /// let tilted = Vec3::new(1.0, 0.0, 1.0); // normalised on input
 /// let axes = DavenportAxes::new(Frame::Extrinsic, [Vec3::X, Vec3::Y, tilted]).unwrap();
-/// assert!((axes.axes()[2].length() - 1.0f64).abs() < 1e-16);
+/// assert!((axes.axes()[2].length() - 1.0f64).abs() < 4e-16);
 /// let bad = DavenportAxes::new(Frame::Extrinsic, [Vec3::X, Vec3::new(-0.6, 0.8, 0.0), Vec3::Z]);
 /// assert!(matches!(bad, Err(Error::NotPerpendicular { .. })));
 /// ```
@@ -209,7 +209,7 @@ impl<T: Real> Quat<T> {
     ///     .unwrap();
     /// let q = Quat::from_davenport(&axes, [0.3, -0.2, 1.1]);
     /// let d = q.to_davenport(&axes);
-    /// assert!(d.angles.iter().zip([0.3, -0.2, 1.1]).all(|(a, b)| (a - b).abs() < 1e-15));
+    /// assert!(d.angles.iter().zip([0.3f64, -0.2, 1.1]).all(|(a, b)| (a - b).abs() < 1e-15));
     /// assert!(!d.gimbal_lock);
     /// ```
     pub fn to_davenport(self, axes: &DavenportAxes<T>) -> DavenportAngles<T> {

@@ -4,6 +4,7 @@
 //! random rotations). Built on the linear layer.
 
 pub(crate) mod axis_angle;
+pub(crate) mod axis_steps;
 pub(crate) mod davenport;
 pub(crate) mod euler;
 pub(crate) mod gibbs;
@@ -18,6 +19,7 @@ pub(crate) mod six_d;
 pub(crate) mod swing_twist;
 
 pub use axis_angle::AxisAngle;
+pub use axis_steps::AxisRotationSteps;
 pub use davenport::{DavenportAngles, DavenportAxes};
 pub use euler::{Axis, EulerAngles, EulerConvention, Frame};
 pub use gibbs::GibbsVector;

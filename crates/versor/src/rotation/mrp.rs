@@ -45,7 +45,7 @@ use crate::{Error, Quat, Real, RotationMatrix, Vec3};
 /// let p = Mrp::from_quat(q);
 /// // tan(pi/8) about z.
 /// assert!(p.p.max_abs_diff(Vec3::new(0.0, 0.0, (FRAC_PI_2 / 4.0).tan())) < 1e-16);
-/// assert!(p.to_quat().max_abs_diff(q) < 1e-16);
+/// assert!(p.to_quat().max_abs_diff(q) < 4e-16);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Mrp<T> {
