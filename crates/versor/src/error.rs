@@ -70,6 +70,12 @@ pub enum Error {
     /// Two vectors that must span a plane (the two columns of a 6D representation) are zero or
     /// parallel to within the tolerance, so the second axis is undefined.
     ParallelVectors,
+    /// More than one weight of a vector alignment is infinite (at most one pair can be aligned
+    /// exactly, as scipy's primary vector).
+    MultipleInfiniteWeights,
+    /// The sensitivity matrix of a vector alignment is undefined: one vector pair, an
+    /// infinite weight (a primary vector), or data whose rotation is not unique.
+    NoSensitivity,
     /// Two consecutive Davenport axes are not perpendicular: `|e1 . e2|` or `|e2 . e3|`
     /// exceeds 1e-7 (after normalisation). A zero axis is [`Error::ZeroNorm`].
     NotPerpendicular {
@@ -118,6 +124,11 @@ impl fmt::Display for Error {
             Error::EmptyInput => f.write_str("no input to estimate from"),
             Error::NegativeWeight { index } => write!(f, "weight {index} is negative"),
             Error::ZeroWeights => f.write_str("all weights are zero"),
+            Error::MultipleInfiniteWeights => f.write_str("more than one weight is infinite"),
+            Error::NoSensitivity => f.write_str(
+                "sensitivity matrix undefined (one vector pair, a primary vector, or a \
+                 non-unique rotation)",
+            ),
             Error::HalfTurn => {
                 f.write_str("rotation is a half turn (the Gibbs vector is infinite)")
             }

@@ -250,3 +250,110 @@ fn reduce_matches_scipy() {
     // Ties only where both sides are groups of order > 1 (O x O, I x T, ...).
     assert!(ties < count / 2, "{ties}");
 }
+
+fn vecs(v: &[f64]) -> Vec<Vec3<f64>> {
+    v.chunks(3).map(|c| Vec3::new(c[0], c[1], c[2])).collect()
+}
+
+#[test]
+fn align_vectors_primary_and_sensitivity_match_scipy() {
+    let blocks = read_reference("estimation_primary.txt");
+    let primary = block(&blocks, "primary");
+    assert_eq!(primary.len(), 60);
+    for row in primary {
+        let n = row[0] as usize;
+        let a = vecs(&row[1..1 + 3 * n]);
+        let b = vecs(&row[1 + 3 * n..1 + 6 * n]);
+        let w = &row[1 + 6 * n..6 * n + n];
+        let q = quat(&row[6 * n + n..6 * n + n + 4]);
+        let rssd = row[6 * n + n + 4];
+        let fit = Quat::align_vectors_primary(a[0], b[0], &a[1..], &b[1..], Some(w)).unwrap();
+        // The primary direction exactly, and scipy's rotation.
+        let d = (fit.rotation * b[0].normalize()).max_abs_diff(a[0].normalize());
+        assert!(d <= 1e-15, "{row:?}: primary off by {d}");
+        if n > 1 {
+            assert!(fit.rotation.rotation_diff(q) <= 1e-14, "{row:?}: {fit:?}");
+        } else {
+            // One pair: scipy's shortest arc, except for its own choice of axis when
+            // antiparallel (both are half turns taking b to a).
+            assert!(
+                fit.rotation.rotation_diff(q) <= 1e-14 || q.w.abs() < 1e-15,
+                "{row:?}"
+            );
+        }
+        assert!(
+            (fit.rssd - rssd).abs() <= 1e-14 * (1.0 + rssd),
+            "{row:?}: {}",
+            fit.rssd
+        );
+        // The same through an infinite weight in align_vectors.
+        let mut wi = vec![f64::INFINITY];
+        wi.extend_from_slice(w);
+        let via = Quat::align_vectors(&a, &b, Some(&wi)).unwrap();
+        assert_eq!(via.rotation, fit.rotation);
+    }
+    let sens = block(&blocks, "sensitivity");
+    assert_eq!(sens.len(), 48);
+    for row in sens {
+        let n = row[0] as usize;
+        let a = vecs(&row[1..1 + 3 * n]);
+        let b = vecs(&row[1 + 3 * n..1 + 6 * n]);
+        let w = &row[1 + 6 * n..1 + 7 * n];
+        let q = quat(&row[1 + 7 * n..5 + 7 * n]);
+        let want = &row[6 + 7 * n..15 + 7 * n];
+        let (fit, s) = Quat::align_vectors_with_sensitivity(&a, &b, Some(w)).unwrap();
+        let got = s.to_rows_array().concat();
+        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        // Both are the Wahba optimum; they differ by rounding amplified by the conditioning,
+        // which the sensitivity measures.
+        let tol = 1e-14 * scale.max(1.0);
+        assert!(
+            fit.rotation.rotation_diff(q) <= tol,
+            "{row:?}: {fit:?} {s:?}"
+        );
+        for (g, x) in got.iter().zip(want) {
+            // Two pairs: B is rank two and s3 = 0, so zeta is a product of differences of
+            // eigenvalues, good to about 1e-15 relative to the largest.
+            assert!((g - x).abs() <= 1e-11 * scale, "{row:?}: {got:?}");
+        }
+    }
+}
+
+#[test]
+fn align_vectors_infinite_weight_errors() {
+    let v = [Vec3::X, Vec3::Y, Vec3::Z];
+    let inf = f64::INFINITY;
+    assert_eq!(
+        Quat::align_vectors(&v, &v, Some(&[inf, 1.0, inf])).unwrap_err(),
+        versor::Error::MultipleInfiniteWeights
+    );
+    assert_eq!(
+        Quat::align_vectors_with_sensitivity(&v, &v, Some(&[inf, 1.0, 1.0])).unwrap_err(),
+        versor::Error::NoSensitivity
+    );
+    assert_eq!(
+        Quat::align_vectors_with_sensitivity(&v[..1], &v[..1], None).unwrap_err(),
+        versor::Error::NoSensitivity
+    );
+    // Collinear data: the rotation about the line is free, no sensitivity.
+    let c = [Vec3::X, Vec3::X * 2.0];
+    assert_eq!(
+        Quat::align_vectors_with_sensitivity(&c, &c, None).unwrap_err(),
+        versor::Error::NoSensitivity
+    );
+    assert_eq!(
+        Quat::align_vectors_primary(Vec3::<f64>::ZERO, Vec3::X, &[], &[], None).unwrap_err(),
+        versor::Error::ZeroNorm
+    );
+    // Parallel and antiparallel single pairs: the minimal rotation (scipy's
+    // test_align_vectors_parallel), also as a primary.
+    let p = Quat::align_vectors_primary(Vec3::<f64>::X, Vec3::X, &[], &[], None).unwrap();
+    assert_eq!(p.rotation, Quat::IDENTITY);
+    let h = Quat::align_vectors_primary(-Vec3::<f64>::X, Vec3::X, &[], &[], None).unwrap();
+    assert_eq!(h.rotation.w, 0.0);
+    // Secondaries along the primary fix nothing: the shortest arc.
+    let s = Quat::align_vectors_primary(Vec3::Y, Vec3::X, &[Vec3::Y], &[Vec3::X], None).unwrap();
+    assert!(s
+        .rotation
+        .eq_rotation(Quat::from_rotation_z(core::f64::consts::FRAC_PI_2), 4e-16));
+}

@@ -173,9 +173,13 @@ impl<T: Real> Quat<T> {
     /// The residuals are computed directly (not from the eigenvalue, which would cancel). For
     /// a single pair the residual is `| |a| - |b| |`, where scipy reports 0.
     ///
+    /// One infinite weight (scipy's convention) makes that pair the primary one, aligned
+    /// exactly: see [`align_vectors_primary`](Self::align_vectors_primary).
+    ///
     /// # Errors
     /// [`Error::LengthMismatch`] if `a`, `b` (and `weights`) differ in length;
-    /// [`Error::EmptyInput`] without pairs; [`Error::NonFinite`] for a NaN or infinite number;
+    /// [`Error::EmptyInput`] without pairs; [`Error::NonFinite`] for a NaN or infinite number
+    /// (other than one `+inf` weight); [`Error::MultipleInfiniteWeights`];
     /// [`Error::NegativeWeight`] or [`Error::ZeroWeights`] for bad weights.
     ///
     /// ```
@@ -195,6 +199,9 @@ impl<T: Real> Quat<T> {
         b: &[Vec3<T>],
         weights: Option<&[T]>,
     ) -> Result<Alignment<T>, Error> {
+        if let Some(p) = primary_index(a, b, weights)? {
+            return align_with_primary_at(a, b, weights.unwrap_or(&[]), p);
+        }
         let inv_max = check_inputs(a, b, weights)?;
         let rotation = wahba(a.len(), |i| (weight(weights, i, inv_max), a[i], b[i])).canonical();
         let (rssd, rms) = residuals(a, b, weights, inv_max, |v| rotation.rotate(v));
@@ -251,6 +258,246 @@ impl<T: Real> RigidTransform<T> {
             rms,
             rssd,
         })
+    }
+}
+
+/// The index of the one `+inf` weight, if there is one.
+///
+/// # Errors
+/// [`Error::MultipleInfiniteWeights`] for two or more; [`Error::LengthMismatch`] as
+/// [`Quat::align_vectors`].
+fn primary_index<T: Real>(
+    a: &[Vec3<T>],
+    b: &[Vec3<T>],
+    weights: Option<&[T]>,
+) -> Result<Option<usize>, Error> {
+    let Some(w) = weights else { return Ok(None) };
+    if w.len() != a.len() || a.len() != b.len() {
+        return Err(Error::LengthMismatch);
+    }
+    let mut infinite = w
+        .iter()
+        .enumerate()
+        .filter(|(_, x)| !x.is_finite() && **x > T::ZERO);
+    match (infinite.next(), infinite.next()) {
+        (None, _) => Ok(None),
+        (Some((i, _)), None) => Ok(Some(i)),
+        (Some(_), Some(_)) => Err(Error::MultipleInfiniteWeights),
+    }
+}
+
+/// [`Quat::align_vectors`] with an infinite weight at index `p`: pair `p` is the primary one
+/// and the others, with their weights, the secondary ones.
+fn align_with_primary_at<T: Real>(
+    a: &[Vec3<T>],
+    b: &[Vec3<T>],
+    weights: &[T],
+    p: usize,
+) -> Result<Alignment<T>, Error> {
+    let others = |i: usize| i != p;
+    let w = |i: usize| weights.get(i).copied().unwrap_or(T::ONE);
+    align_constrained(a[p], b[p], a.len(), others, |i| (w(i), a[i], b[i]))
+}
+
+/// The align-constrain method (scipy's `_align_vectors_fixed`; Markley & Crassidis 2014,
+/// "Fundamentals of Spacecraft Attitude Determination and Control", section 5.4): the
+/// shortest arc `q1` taking `b_p` to `a_p`, then the rotation by `phi` about `a_p` that best
+/// aligns the secondary pairs, `phi = atan2(sum w_i (q1 b_i x a_i) . a_p, sum w_i (q1 b_i .
+/// a_i - (q1 b_i . a_p)(a_i . a_p)))`. `pair(i)` for the `i < n` with `use_pair(i)`.
+fn align_constrained<T: Real>(
+    a_primary: Vec3<T>,
+    b_primary: Vec3<T>,
+    n: usize,
+    use_pair: impl Fn(usize) -> bool,
+    pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>),
+) -> Result<Alignment<T>, Error> {
+    if !(a_primary.is_finite() && b_primary.is_finite()) {
+        return Err(Error::NonFinite);
+    }
+    let (ua, ub) = (a_primary.try_normalize()?, b_primary.try_normalize()?);
+    // Check the secondary pairs and find the scales that keep the sums in range.
+    let (mut sa, mut sb, mut sw) = (T::ZERO, T::ZERO, T::ZERO);
+    for i in (0..n).filter(|&i| use_pair(i)) {
+        let (w, a, b) = pair(i);
+        if !(w.is_finite() && a.is_finite() && b.is_finite()) {
+            return Err(Error::NonFinite);
+        }
+        if w < T::ZERO {
+            return Err(Error::NegativeWeight { index: i });
+        }
+        sa = sa.max(a.max_abs_element());
+        sb = sb.max(b.max_abs_element());
+        sw = sw.max(w);
+    }
+    let q1 = Quat::from_rotation_arc(ub, ua)?;
+    let (mut sin_sum, mut cos_sum, mut size) = (T::ZERO, T::ZERO, T::ZERO);
+    if sa > T::ZERO && sb > T::ZERO && sw > T::ZERO {
+        let (ia, ib, iw) = (T::ONE / sa, T::ONE / sb, T::ONE / sw);
+        for i in (0..n).filter(|&i| use_pair(i)) {
+            let (w, a, b) = pair(i);
+            let (w, a, c) = (w * iw, a * ia, q1.rotate(b * ib));
+            sin_sum += w * c.cross(a).dot(ua);
+            cos_sum += w * (c.dot(a) - c.dot(ua) * a.dot(ua));
+            size += w * a.length() * c.length();
+        }
+    }
+    // Secondary pairs along the primary axis (or none) fix nothing: both sums are rounding
+    // noise, below 16 eps of sum w |a| |c|, and the shortest arc alone is returned.
+    let informative = sin_sum.hypot(cos_sum) > T::from_f64(16.0) * T::EPSILON * size;
+    let phi = if informative {
+        sin_sum.atan2(cos_sum)
+    } else {
+        T::ZERO
+    };
+    let (s, c) = (phi * T::HALF).sin_cos();
+    let rotation = (Quat::from_parts(ua * s, c) * q1).canonical();
+    // Residuals of the secondary pairs (the primary's is zero by construction, as scipy).
+    let (mut scale, mut total) = (T::ZERO, T::ZERO);
+    for i in (0..n).filter(|&i| use_pair(i)) {
+        let (w, a, b) = pair(i);
+        scale = scale.max((a - rotation.rotate(b)).max_abs_element());
+        total += w;
+    }
+    let (mut rssd, mut rms) = (T::ZERO, T::ZERO);
+    if scale > T::ZERO && total > T::ZERO {
+        let (inv, iw) = (T::ONE / scale, T::ONE / sw);
+        let mut ssd = T::ZERO;
+        for i in (0..n).filter(|&i| use_pair(i)) {
+            let (w, a, b) = pair(i);
+            ssd += w * iw * ((a - rotation.rotate(b)) * inv).length_squared();
+        }
+        rssd = scale * (ssd * sw).sqrt();
+        rms = scale * (ssd / (total * iw)).sqrt();
+    }
+    Ok(Alignment {
+        rotation,
+        rms,
+        rssd,
+    })
+}
+
+impl<T: Real> Quat<T> {
+    /// The rotation that maps `b_primary` exactly onto the direction of `a_primary` and,
+    /// among those, best maps the secondary `b_i` onto the `a_i` (weights `w_i`): scipy's
+    /// `align_vectors` with an infinite weight on the primary pair, the align-constrain
+    /// method (Markley & Crassidis 2014, section 5.4).
+    ///
+    /// `R = R(a_p, phi) R1`, where `R1` is the shortest arc from `b_p` to `a_p`
+    /// ([`Quat::from_rotation_arc`]: an exact half turn for antiparallel vectors) and
+    ///
+    /// ```text
+    /// phi = atan2(sum w_i (c_i x a_i) . a_p, sum w_i (c_i . a_i - (c_i . a_p)(a_i . a_p))),
+    /// c_i = R1 b_i   (a_p, b_p normalised)
+    /// ```
+    ///
+    /// minimises `sum w_i |a_i - R b_i|^2` over the rotations about `a_p`. Without secondary
+    /// pairs, or when they fix nothing (all along the primary axis, or zero: both sums below
+    /// `16 eps sum w_i |a_i| |c_i|`), the shortest arc is returned. The
+    /// lengths of the primary vectors do not matter; `rms` and `rssd` are those of the
+    /// secondary pairs (0 without them), the primary's residual being zero by construction
+    /// (scipy forces it to zero too, whatever the lengths).
+    ///
+    /// # Errors
+    /// [`Error::ZeroNorm`] for a zero primary vector (scipy: "Cannot align zero length primary
+    /// vectors"); [`Error::NonFinite`], [`Error::LengthMismatch`], [`Error::NegativeWeight`]
+    /// as [`Quat::align_vectors`]. Zero weights for all secondary pairs are allowed.
+    ///
+    /// ```
+    /// use versor::{Quat, Vec3};
+    /// let r = Quat::from_axis_angle(Vec3::new(1.0, -1.0, 2.0), 0.9).unwrap();
+    /// let b = [Vec3::Y, Vec3::Z];
+    /// let a = b.map(|v| r * v + Vec3::new(0.0, 0.01, 0.0)); // noisy secondaries
+    /// let fit = Quat::align_vectors_primary(r * Vec3::X, Vec3::X, &a, &b, None).unwrap();
+    /// assert!((fit.rotation * Vec3::X).max_abs_diff(r * Vec3::X) < 1e-15); // exact
+    /// ```
+    pub fn align_vectors_primary(
+        a_primary: Vec3<T>,
+        b_primary: Vec3<T>,
+        a: &[Vec3<T>],
+        b: &[Vec3<T>],
+        weights: Option<&[T]>,
+    ) -> Result<Alignment<T>, Error> {
+        if a.len() != b.len() || weights.is_some_and(|w| w.len() != a.len()) {
+            return Err(Error::LengthMismatch);
+        }
+        let w = |i: usize| weights.map_or(T::ONE, |w| w[i]);
+        align_constrained(
+            a_primary,
+            b_primary,
+            a.len(),
+            |_| true,
+            |i| (w(i), a[i], b[i]),
+        )
+    }
+
+    /// [`Quat::align_vectors`] and scipy 1.17's sensitivity matrix
+    /// (`align_vectors(..., return_sensitivity=True)`):
+    ///
+    /// ```text
+    /// S = mean(w) / zeta (kappa I + B B^T),   B = sum_i w_i a_i b_i^T,
+    /// zeta = (s1 + s2)(s2 + s3)(s3 + s1),     kappa = s1 s2 + s2 s3 + s3 s1
+    /// ```
+    ///
+    /// with the singular values `s1 >= s2 >= s3` of `B` (`s3` negated when `det B < 0`),
+    /// read here from the eigenvalues `l1 >= ... >= l4` of Davenport's `K` matrix:
+    /// `s1 + s2 = (l1 - l4)/2`, `s2 + s3 = (l1 - l2)/2`, `s3 + s1 = (l1 - l3)/2`. As scipy's
+    /// docstring says, `S` is proportional to the covariance of the rotation error (a small
+    /// rotation vector in frame A) but is not the covariance itself: multiply it by the
+    /// harmonic mean of the observations' variances, with weights inversely proportional to
+    /// those variances (for equal weights and a common standard deviation `sigma`, by
+    /// `sigma^2`).
+    ///
+    /// # Errors
+    /// As [`Quat::align_vectors`], and [`Error::NoSensitivity`] for one pair, an infinite
+    /// weight, or `zeta <= 0` (a rotation that is not unique, such as collinear vectors).
+    pub fn align_vectors_with_sensitivity(
+        a: &[Vec3<T>],
+        b: &[Vec3<T>],
+        weights: Option<&[T]>,
+    ) -> Result<(Alignment<T>, Mat3<T>), Error> {
+        if primary_index(a, b, weights)?.is_some() || a.len() == 1 {
+            return Err(Error::NoSensitivity);
+        }
+        let fit = Self::align_vectors(a, b, weights)?;
+        let inv_max = check_inputs(a, b, weights)?;
+        let (mut sa, mut sb) = (T::ZERO, T::ZERO);
+        for i in 0..a.len() {
+            sa = sa.max(a[i].max_abs_element());
+            sb = sb.max(b[i].max_abs_element());
+        }
+        if sa == T::ZERO || sb == T::ZERO {
+            return Err(Error::NoSensitivity);
+        }
+        // B with the weights scaled by 1 / max w and the vectors by 1 / sa, 1 / sb; the
+        // sensitivity then scales by 1 / (sa sb).
+        let (ia, ib) = (T::ONE / sa, T::ONE / sb);
+        let (mut m, mut total) = (Mat3::ZERO, T::ZERO);
+        for i in 0..a.len() {
+            let w = weight(weights, i, inv_max);
+            m = m + Mat3::outer(a[i] * (w * ia), b[i] * ib);
+            total += w;
+        }
+        let (values, _) = sym_eigen4(quat_k_matrix(&m));
+        let mut l = values;
+        l.sort_unstable_by(|x, y| y.partial_cmp(x).unwrap_or(core::cmp::Ordering::Equal));
+        let (s12, s23, s31) = (
+            (l[0] - l[3]) * T::HALF,
+            (l[0] - l[1]) * T::HALF,
+            (l[0] - l[2]) * T::HALF,
+        );
+        let zeta = s12 * s23 * s31;
+        if !(zeta > T::ZERO) {
+            return Err(Error::NoSensitivity);
+        }
+        let sum = (s12 + s23 + s31) * T::HALF;
+        let (s1, s2, s3) = (sum - s23, sum - s31, sum - s12);
+        let kappa = s1 * s2 + s2 * s3 + s3 * s1;
+        let mean = total / T::from_f64(a.len() as f64);
+        let s = (Mat3::IDENTITY * kappa + m * m.transpose()) * (mean / zeta * ia * ib);
+        if !s.is_finite() {
+            return Err(Error::NoSensitivity);
+        }
+        Ok((fit, s))
     }
 }
 

@@ -223,6 +223,42 @@ def gen_reduce():
     )
 
 
+# --------------------------------------------------------------------------
+# estimation_primary.txt
+# --------------------------------------------------------------------------
+
+
+def gen_primary():
+    g = rng(4)
+    prim, sens = [], []
+    for k in range(60):
+        n = [1, 2, 3, 5, 8][k % 5]
+        r = Rotation.random(rng=g)
+        b = g.normal(size=(n, 3))
+        a = r.apply(b) + 0.05 * g.normal(size=(n, 3))
+        if k % 10 == 3:
+            a[0] = -b[0]  # antiparallel primary
+        w = g.uniform(0.1, 2.0, size=n)
+        wi = w.copy()
+        wi[0] = np.inf
+        q, rssd = Rotation.align_vectors(a, b, weights=wi)
+        prim.append([n] + list(a.ravel()) + list(b.ravel()) + list(w[1:]) + list(canon(q)) + [rssd])
+        if n >= 2:
+            q, rssd, s = Rotation.align_vectors(a, b, weights=w, return_sensitivity=True)
+            sens.append([n] + list(a.ravel()) + list(b.ravel()) + list(w) + list(canon(q)) + [rssd] + list(s.ravel()))
+    return write_file(
+        "estimation_primary.txt",
+        ["n", "a(3n)", "b(3n)", "weights", "x", "y", "z", "w", "rssd", "[S(9)]"],
+        [
+            ("primary: align_vectors(a, b, weights=[inf, w1, ...]): row n, a, b, the n - 1 "
+             "finite weights, canonical q, rssd (every 10th from k = 3 has a antiparallel "
+             "primary)", prim),
+            ("sensitivity: align_vectors(a, b, weights, return_sensitivity=True): row n, a, b, "
+             "the n weights, canonical q, rssd, S row-major", sens),
+        ],
+    )
+
+
 def main():
     counts = {}
     counts["wxyz.txt"] = gen_wxyz()
@@ -230,6 +266,7 @@ def main():
     counts["davenport.txt"] = gen_davenport()
     counts["groups.txt"] = gen_groups()
     counts["reduce.txt"] = gen_reduce()
+    counts["estimation_primary.txt"] = gen_primary()
     print(f"scipy {scipy.__version__}, numpy {np.__version__}")
     for name, n in counts.items():
         print(f"{name}: {n} rows")
