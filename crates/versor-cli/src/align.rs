@@ -15,10 +15,14 @@ use crate::numbers::format_numbers;
 /// `sqrt(sum w |a - R b|^2 / sum w)`. A single pair gives the shortest arc from `b` to `a`; a
 /// single antiparallel pair an exact half turn. Blank lines are skipped.
 ///
+/// With `primary`, the first line's pair is aligned exactly (scipy's infinite weight, its own
+/// weight ignored) and the others are fitted about it ([`Quat::align_vectors_primary`]); `rms`
+/// is then that of the other pairs (0 without them).
+///
 /// # Errors
-/// A line with other than 6 or 7 numbers, or a negative weight (its line); no pairs, or only
-/// zero weights (arguments); an I/O error.
-pub fn align<R: BufRead, W: Write>(input: R, out: &mut W) -> Result<(), Failure> {
+/// A line with other than 6 or 7 numbers, or a negative weight (its line); no pairs, only
+/// zero weights (without `primary`), or a zero primary vector (arguments); an I/O error.
+pub fn align<R: BufRead, W: Write>(primary: bool, input: R, out: &mut W) -> Result<(), Failure> {
     let (mut a, mut b, mut w) = (Vec::new(), Vec::new(), Vec::new());
     for_each_line(input, |n, v| {
         if v.is_empty() {
@@ -42,10 +46,20 @@ pub fn align<R: BufRead, W: Write>(input: R, out: &mut W) -> Result<(), Failure>
         w.push(weight);
         Ok(())
     })?;
-    let fit = Quat::align_vectors(&a, &b, Some(&w)).map_err(|e| match e {
+    let describe = |e: Error| match e {
         Error::EmptyInput => CliError::args("no vector pairs on standard input"),
+        Error::ZeroNorm => CliError::args("the primary pair (first line) has a zero vector"),
         other => CliError::args(other.to_string()),
-    })?;
+    };
+    let fit = if primary {
+        if a.is_empty() {
+            return Err(describe(Error::EmptyInput).into());
+        }
+        Quat::align_vectors_primary(a[0], b[0], &a[1..], &b[1..], Some(&w[1..]))
+    } else {
+        Quat::align_vectors(&a, &b, Some(&w))
+    }
+    .map_err(describe)?;
     let q = fit.rotation;
     writeln!(out, "{}", format_numbers(&[q.x, q.y, q.z, q.w, fit.rms]))?;
     Ok(())
@@ -57,7 +71,7 @@ mod tests {
 
     fn run(input: &str) -> Result<String, String> {
         let mut out = Vec::new();
-        match align(input.as_bytes(), &mut out) {
+        match align(false, input.as_bytes(), &mut out) {
             Ok(()) => Ok(String::from_utf8(out).unwrap()),
             Err(Failure::Input(e)) => Err(e.to_string()),
             Err(Failure::Io(e)) => Err(e.to_string()),
@@ -86,5 +100,30 @@ mod tests {
             run("1 0 0 1 0 0 0\n").unwrap_err(),
             "error: arguments: all weights are zero"
         );
+    }
+
+    #[test]
+    fn primary_pair_is_exact() {
+        let mut out = Vec::new();
+        // Primary x -> y exactly; the secondary (z -> z with noise) fixes the roll.
+        align(true, "0 1 0 1 0 0 5\n0.01 0 1 0 0 1\n".as_bytes(), &mut out).unwrap();
+        let v: Vec<f64> = String::from_utf8(out)
+            .unwrap()
+            .split_whitespace()
+            .map(|t| t.parse().unwrap())
+            .collect();
+        let q = Quat::new(v[0], v[1], v[2], v[3]);
+        assert!((q * Vec3::X).max_abs_diff(Vec3::Y) < 1e-15, "{v:?}");
+        let mut out = Vec::new();
+        match align(true, "0 0 0 1 0 0\n".as_bytes(), &mut out) {
+            Err(Failure::Input(e)) => assert_eq!(
+                e.to_string(),
+                "error: arguments: the primary pair (first line) has a zero vector"
+            ),
+            _ => panic!("zero primary accepted"),
+        }
+        let mut out = Vec::new();
+        align(true, "0 0 1 0 0 -1\n".as_bytes(), &mut out).unwrap();
+        assert!(String::from_utf8(out).unwrap().contains(" 0.0 0.0\n"));
     }
 }

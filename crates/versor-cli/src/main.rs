@@ -141,8 +141,14 @@ enum Command {
     /// `x y z w rms`, the rotation R minimising the weighted sum of |a - R b|^2 (so a ~ R b, as
     /// scipy's align_vectors(a, b)) as a canonical quaternion (w >= 0), and the weighted
     /// root-mean-square residual. A single pair gives the shortest arc from b to a; a single
-    /// antiparallel pair an exact half turn.
-    Align,
+    /// antiparallel pair an exact half turn. With --primary the first line's pair is aligned
+    /// exactly (scipy's infinite weight) and the rest fitted about it.
+    Align {
+        /// Align the first line's pair exactly (its weight is ignored); rms is that of the
+        /// other pairs.
+        #[arg(long)]
+        primary: bool,
+    },
     /// Draw pictures (SVG or PNG, by the output file's extension).
     Plot {
         #[command(subcommand)]
@@ -246,7 +252,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             interpolate::interpolate(method, &times, velocity, stdin, out)
         }
         Command::Mean { weighted } => versor_cli::mean::mean(weighted, stdin, out),
-        Command::Align => versor_cli::align::align(stdin, out),
+        Command::Align { primary } => versor_cli::align::align(primary, stdin, out),
         Command::Plot {
             what:
                 PlotCommand::Interpolate {

@@ -693,3 +693,36 @@ fn davenport_axes_in_show_and_errors() {
         assert!(r.stderr.starts_with(prefix) && r.stderr.contains(says), "{args:?}: {:?}", r.stderr);
     }
 }
+
+#[test]
+fn align_primary_end_to_end() {
+    // Primary x -> y exactly; secondaries disagree slightly about the roll.
+    let input = "0 1 0.1 1 0 0\n0.02 0 1 0 0 1\n-0.5 0 1 0 0 1 3\n";
+    let v = parse_line(ok(&["align", "--primary"], input).trim_end());
+    assert_eq!(v.len(), 5);
+    let m = quat_mat([v[0], v[1], v[2], v[3]]);
+    let n = 1.01f64.sqrt();
+    assert_close(
+        &[m[0][0], m[1][0], m[2][0]],
+        &[0.0, 1.0 / n, 0.1 / n],
+        1e-15,
+        "x -> a1",
+    );
+    // Without --primary the first pair is only fitted.
+    let w = parse_line(ok(&["align"], input).trim_end());
+    assert!(!close(&v[..4], &w[..4], 1e-9), "{v:?} {w:?}");
+    let r = run(&["align", "--primary"], "0 0 0 1 0 0\n");
+    assert_eq!(r.code, Some(1));
+    assert_eq!(
+        r.stderr,
+        "error: arguments: the primary pair (first line) has a zero vector\n"
+    );
+    // The parser refuses inf as a weight (use --primary instead).
+    let r = run(&["align"], "1 0 0 1 0 0 inf\n");
+    assert_eq!(r.code, Some(1));
+    assert!(
+        r.stderr.contains("NaN or infinity is not allowed"),
+        "{}",
+        r.stderr
+    );
+}

@@ -486,7 +486,7 @@ impl<T: Real> Quat<T> {
             (l[0] - l[2]) * T::HALF,
         );
         let zeta = s12 * s23 * s31;
-        if !(zeta > T::ZERO) {
+        if zeta.is_nan() || zeta <= T::ZERO {
             return Err(Error::NoSensitivity);
         }
         let sum = (s12 + s23 + s31) * T::HALF;
