@@ -152,7 +152,9 @@ pub use error::Error;
 pub use estimation::{Alignment, KarcherMean, KarcherOptions, RigidAlignment};
 pub use interpolation::Motion;
 #[cfg(feature = "alloc")]
-pub use interpolation::{BezierSpline, CumulativeBSpline, KeyframeTrack, RotationSpline, Squad};
+pub use interpolation::{
+    BezierSpline, CumulativeBSpline, Extrapolation, KeyframeTrack, RotationSpline, Squad,
+};
 pub use lie::Twist;
 pub use linear::{Mat3, Mat4, Shear, Vec3, Vec4};
 pub use rotation::{

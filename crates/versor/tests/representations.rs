@@ -8,7 +8,10 @@
 mod common;
 
 use common::read_reference;
-use versor::{Axis, DavenportAxes, Frame, Mrp, Quat, SymmetryGroup, Vec3};
+use versor::{
+    Axis, DavenportAxes, Extrapolation, Frame, KeyframeTrack, Mrp, Quat, RotationSpline,
+    SymmetryGroup, Vec3,
+};
 
 /// The f64 accuracy target: max element of the rotation matrix difference.
 const TARGET: f64 = 4e-15;
@@ -356,4 +359,67 @@ fn align_vectors_infinite_weight_errors() {
     assert!(s
         .rotation
         .eq_rotation(Quat::from_rotation_z(core::f64::consts::FRAC_PI_2), 4e-16));
+}
+
+#[test]
+fn spline_extrapolation_matches_scipy() {
+    let blocks = read_reference("interp_spline_extrapolate.txt");
+    let tracks: Vec<_> = blocks
+        .iter()
+        .filter(|b| b.name.starts_with("track"))
+        .collect();
+    assert_eq!(tracks.len(), 4);
+    for b in tracks {
+        let keys: Vec<&Vec<f64>> = b.rows.iter().filter(|r| r[0] == 0.0).collect();
+        let track = KeyframeTrack::new(
+            keys.iter().map(|r| r[1]).collect(),
+            keys.iter().map(|r| quat(&r[2..6])).collect(),
+        )
+        .unwrap();
+        let spline = RotationSpline::new(track).unwrap();
+        for r in b.rows.iter().filter(|r| r[0] == 1.0) {
+            let t = r[1];
+            assert!(spline.eval(t).is_err(), "the default stays OutOfRange");
+            assert!(spline.motion_with(t, Extrapolation::Error).is_err());
+            let m = spline.motion_with(t, Extrapolation::Continue).unwrap();
+            // scipy stops its fixed-point iteration for the knot rates at a relative change
+            // of 1e-9, versor at 1e-13: the knot rates, and so the continued polynomials,
+            // differ at that level (1e-11 here); the continuation itself is the same.
+            assert!(
+                m.rotation.rotation_diff(quat(&r[2..6])) <= 1e-9,
+                "{}: {r:?}: {m:?}",
+                b.name
+            );
+            let w = Vec3::new(r[6], r[7], r[8]);
+            let a = Vec3::new(r[9], r[10], r[11]);
+            assert!(
+                m.angular_velocity_body.max_abs_diff(w) <= 1e-9,
+                "{}: {r:?}: {m:?}",
+                b.name
+            );
+            assert!(
+                m.angular_acceleration_body.max_abs_diff(a) <= 1e-9,
+                "{}: {r:?}: {m:?}",
+                b.name
+            );
+            // World-frame rates are the body ones rotated.
+            assert!(
+                m.angular_velocity
+                    .max_abs_diff(m.rotation * m.angular_velocity_body)
+                    <= 1e-14
+            );
+            assert_eq!(
+                spline.eval_with(t, Extrapolation::Continue).unwrap(),
+                m.rotation
+            );
+        }
+    }
+    assert!(
+        RotationSpline::new(KeyframeTrack::new(vec![0.0], vec![Quat::IDENTITY]).unwrap())
+            .unwrap()
+            .motion_with(5.0, Extrapolation::Continue)
+            .unwrap()
+            .angular_velocity_body
+            == Vec3::ZERO
+    );
 }

@@ -23,7 +23,7 @@ pub use bezier::BezierSpline;
 pub use bspline::CumulativeBSpline;
 pub use motion::Motion;
 #[cfg(feature = "alloc")]
-pub use spline::RotationSpline;
+pub use spline::{Extrapolation, RotationSpline};
 #[cfg(feature = "alloc")]
 pub use squad::Squad;
 #[cfg(feature = "alloc")]

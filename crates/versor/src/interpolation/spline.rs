@@ -243,8 +243,60 @@ impl<T: Real> RotationSpline<T> {
     /// As [`eval`](Self::eval).
     pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
         let (i, _) = self.track.segment(t)?;
+        Ok(self.motion_on_segment(i, t))
+    }
+
+    /// The rotation at time `t` with the given [`Extrapolation`] outside the keys' times
+    /// ([`Extrapolation::Error`] is [`eval`](Self::eval)).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `t`; [`Error::OutOfRange`] outside the keys with
+    /// [`Extrapolation::Error`].
+    pub fn eval_with(&self, t: T, mode: Extrapolation) -> Result<Quat<T>, Error> {
+        Ok(self.motion_with(t, mode)?.rotation)
+    }
+
+    /// The rotation, angular velocity and acceleration at time `t` with the given
+    /// [`Extrapolation`] outside the keys' times. With [`Extrapolation::Continue`] the first
+    /// and last segments' cubic polynomials `theta(s)` are continued beyond their ends, as
+    /// scipy's `RotationSpline` does (its `PPoly` extrapolates): before the first key
+    /// `q_0 exp(theta_0(t - t_0))` with `t - t_0 < 0`, after the last `q_n-2 exp(theta_n-2(t -
+    /// t_n-2))`. A one-key spline stays at rest.
+    ///
+    /// The body-frame rates [`Motion::angular_velocity_body`] and
+    /// [`Motion::angular_acceleration_body`] are scipy's `spline(t, 1)` and `spline(t, 2)`
+    /// (its rotation is `r_k exp(r(t))`, so its rates are in the body frame); the world-frame
+    /// ones, which the command line prints, are [`Motion::angular_velocity`] and
+    /// [`Motion::angular_acceleration`].
+    ///
+    /// # Errors
+    /// As [`eval_with`](Self::eval_with).
+    ///
+    /// ```
+    /// use versor::{Extrapolation, KeyframeTrack, Quat, RotationSpline};
+    /// let keys = vec![Quat::IDENTITY, Quat::from_rotation_z(0.5), Quat::from_rotation_z(1.0)];
+    /// let s = RotationSpline::new(KeyframeTrack::new(vec![0.0, 1.0, 2.0], keys).unwrap()).unwrap();
+    /// assert!(s.eval(3.0).is_err()); // the default
+    /// // Constant rate 0.5 about z, continued.
+    /// let q = s.eval_with(3.0, Extrapolation::Continue).unwrap();
+    /// assert!(q.eq_rotation(Quat::from_rotation_z(1.5), 1e-14));
+    /// ```
+    pub fn motion_with(&self, t: T, mode: Extrapolation) -> Result<Motion<T>, Error> {
+        match (mode, self.track.segment(t)) {
+            (_, Ok((i, _))) => Ok(self.motion_on_segment(i, t)),
+            (Extrapolation::Continue, Err(Error::OutOfRange { .. })) => {
+                let last = self.track.len().saturating_sub(2);
+                let i = if t < self.track.start() { 0 } else { last };
+                Ok(self.motion_on_segment(i, t))
+            }
+            (_, Err(e)) => Err(e),
+        }
+    }
+
+    /// The motion on segment `i`'s polynomial at time `t` (also outside the segment).
+    fn motion_on_segment(&self, i: usize, t: T) -> Motion<T> {
         if self.track.len() == 1 {
-            return Ok(Motion::at_rest(self.track.rotations()[0]));
+            return Motion::at_rest(self.track.rotations()[0]);
         }
         let s = t - self.track.times()[i];
         let [c0, c1, c2] = self.coeffs[i];
@@ -256,8 +308,19 @@ impl<T: Real> RotationSpline<T> {
         let jr = right_jacobian(th);
         let wb = jr * dth;
         let ab = jr * ddth + accel_term(th, dth);
-        Ok(Motion::from_body_per_u(q, wb, ab, T::ONE))
+        Motion::from_body_per_u(q, wb, ab, T::ONE)
     }
+}
+
+/// What [`RotationSpline::motion_with`] does at a time outside the keyframes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Extrapolation {
+    /// [`Error::OutOfRange`] (the default, and what [`RotationSpline::eval`] does; scipy's
+    /// `Slerp` also raises outside its times).
+    #[default]
+    Error,
+    /// Continue the end segments' polynomials, as scipy's `RotationSpline`.
+    Continue,
 }
 
 /// Solves the block-tridiagonal system `sub_j x_j-1 + diag_j x_j + sup_j x_j+1 = b_j` (3x3

@@ -259,6 +259,42 @@ def gen_primary():
     )
 
 
+# --------------------------------------------------------------------------
+# interp_spline_extrapolate.txt
+# --------------------------------------------------------------------------
+
+
+def gen_spline_extrapolate():
+    from scipy.spatial.transform import RotationSpline
+    g = rng(5)
+    blocks = []
+    for k, n in enumerate([2, 3, 5, 8]):
+        times = np.cumsum(g.uniform(0.5, 1.5, size=n)) - 1.0
+        # Gentle steps (up to 0.6 rad), where scipy's 10 fixed-point passes converge.
+        rots = [Rotation.identity()]
+        for _ in range(n - 1):
+            rots.append(rots[-1] * Rotation.from_rotvec(0.35 * g.normal(size=3)))
+        rots = Rotation.concatenate(rots)
+        spline = RotationSpline(times, rots)
+        rows = [[0.0, t] + list(q) for t, q in zip(times, rots.as_quat(canonical=True))]
+        span = times[-1] - times[0]
+        ts = [times[0] - 0.7 * span, times[0] - 0.1, times[0] - 1e-9,
+              times[-1] + 1e-9, times[-1] + 0.1, times[-1] + 0.7 * span]
+        for t in ts:
+            q = spline(t).as_quat(canonical=True)
+            rows.append([1.0, t] + list(q) + list(spline(t, 1)) + list(spline(t, 2)))
+        blocks.append((f"track{k}: {n} keys (0 t x y z w), samples outside the key times "
+                       "(1 t x y z w wx wy wz ax ay az): spline(t), spline(t, 1), spline(t, 2)",
+                       rows))
+    return write_file(
+        "interp_spline_extrapolate.txt",
+        ["kind", "t", "x", "y", "z", "w", "[wx", "wy", "wz", "ax", "ay", "az]"],
+        blocks,
+        extra_header=["RotationSpline evaluated outside its times: scipy continues the end "
+                      "polynomials (PPoly extrapolate=True); rates are body-frame"],
+    )
+
+
 def main():
     counts = {}
     counts["wxyz.txt"] = gen_wxyz()
@@ -267,6 +303,7 @@ def main():
     counts["groups.txt"] = gen_groups()
     counts["reduce.txt"] = gen_reduce()
     counts["estimation_primary.txt"] = gen_primary()
+    counts["interp_spline_extrapolate.txt"] = gen_spline_extrapolate()
     print(f"scipy {scipy.__version__}, numpy {np.__version__}")
     for name, n in counts.items():
         print(f"{name}: {n} rows")
