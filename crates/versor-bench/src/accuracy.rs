@@ -245,6 +245,7 @@ pub fn measure<T: Precision>(sets: &InputSets, libraries: &[&dyn Library<T>]) ->
     let names: Vec<&'static str> = libraries.iter().map(|l| l.name()).collect();
     let mut tables = vec![general_table(sets, libraries, &names)];
     tables.extend(euler_tables(sets, libraries, &names));
+    tables.push(representations_table(sets, libraries, &names));
     tables
 }
 
@@ -409,4 +410,178 @@ fn euler_tables<T: Precision>(
             rows,
         })
         .collect()
+}
+
+/// The canonical MRP `v / (1 + w)` (`w >= 0`) of each quaternion, computed here in `f64`,
+/// rounded to `T`; reference the double-double matrix of the rounded parameters.
+pub fn prepare_mrps<T: Precision>(quats: &[[f64; 4]]) -> Prepared<Vec3a<T>> {
+    let inputs: Vec<Vec3a<T>> = quats
+        .iter()
+        .map(|q| {
+            let s = if q[3] < 0.0 { -1.0 } else { 1.0 };
+            let k = s / (1.0 + s * q[3]);
+            [q[0] * k, q[1] * k, q[2] * k].map(T::round_from_f64)
+        })
+        .collect();
+    let refs = inputs
+        .iter()
+        .map(|&p| reference::mat_from_mrp(widen(p)))
+        .collect();
+    Prepared { inputs, refs }
+}
+
+/// The Gibbs vector `v / w` of each quaternion with `w != 0`, computed here in `f64`, rounded
+/// to `T` (those that overflow in `T` are left out); reference the matrix of `(g, 1)`.
+pub fn prepare_gibbs<T: Precision>(quats: &[[f64; 4]]) -> Prepared<Vec3a<T>> {
+    let inputs: Vec<Vec3a<T>> = quats
+        .iter()
+        .filter(|q| q[3] != 0.0)
+        .map(|q| [q[0] / q[3], q[1] / q[3], q[2] / q[3]].map(T::round_from_f64))
+        .filter(|g| g.iter().all(|x| x.is_finite()))
+        .collect();
+    let refs = inputs
+        .iter()
+        .map(|&g| reference::mat_from_gibbs(widen(g)))
+        .collect();
+    Prepared { inputs, refs }
+}
+
+/// The first two columns of each exact rotation, rounded to `T`; reference their
+/// double-double Gram-Schmidt.
+pub fn prepare_6d<T: Precision>(mats: &[DdMat]) -> Prepared<[T; 6]> {
+    let inputs: Vec<[T; 6]> = mats
+        .iter()
+        .map(|m| {
+            let m = reference::mat_to_f64(m);
+            [m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1]].map(T::round_from_f64)
+        })
+        .collect();
+    let refs = inputs
+        .iter()
+        .map(|&v| reference::mat_from_6d(widen(v)))
+        .collect();
+    Prepared { inputs, refs }
+}
+
+/// The Davenport axis sets measured: a tilted third axis (extrinsic) and a skewed first axis
+/// (intrinsic), in `f64`.
+pub const DAVENPORT_AXES: [(&str, [[f64; 3]; 3], bool); 2] = [
+    (
+        "x, y, (x + z)/sqrt 2, extrinsic",
+        [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [
+                core::f64::consts::FRAC_1_SQRT_2,
+                0.0,
+                core::f64::consts::FRAC_1_SQRT_2,
+            ],
+        ],
+        true,
+    ),
+    (
+        "(0.6, 0, -0.8), y, z, intrinsic",
+        [[0.6, 0.0, -0.8], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        false,
+    ),
+];
+
+fn davenport_ref<T: Precision>(axes: [[f64; 3]; 3], extrinsic: bool, a: Vec3a<T>) -> DdMat {
+    reference::mat_from_davenport(axes.map(|e| e.map(Dd::new)), extrinsic, widen(a))
+}
+
+/// Davenport angle inputs (the rotation vectors' components, in `[-pi, pi]`, as angle triples)
+/// rounded to `T`; reference the product of the three axis rotations.
+fn prepare_davenport<T: Precision>(
+    triples: &[[f64; 3]],
+    axes: [[f64; 3]; 3],
+    extrinsic: bool,
+) -> Prepared<Vec3a<T>> {
+    let inputs: Vec<Vec3a<T>> = triples.iter().map(|a| a.map(T::round_from_f64)).collect();
+    let refs = inputs
+        .iter()
+        .map(|&a| davenport_ref(axes, extrinsic, a))
+        .collect();
+    Prepared { inputs, refs }
+}
+
+fn representations_table<T: Precision>(
+    sets: &InputSets,
+    libs: &[&dyn Library<T>],
+    names: &[&'static str],
+) -> Table {
+    let quats = [
+        &prepare_quats::<T>(&sets.random.quats),
+        &prepare_quats::<T>(&sets.special.quats),
+    ];
+    let mrps = [
+        &prepare_mrps::<T>(&sets.random.quats),
+        &prepare_mrps::<T>(&sets.special.quats),
+    ];
+    let gibbs = [
+        &prepare_gibbs::<T>(&sets.random.quats),
+        &prepare_gibbs::<T>(&sets.special.quats),
+    ];
+    let six = [
+        &prepare_6d::<T>(&sets.random.mats),
+        &prepare_6d::<T>(&sets.special.mats),
+    ];
+    let mut rows = vec![
+        row("quat -> MRP", libs, &quats, |l, q| {
+            l.quat_to_mrp(*q).map(|p| reference::mat_from_mrp(widen(p)))
+        }),
+        row("MRP -> quat", libs, &mrps, |l, p| {
+            l.mrp_to_quat(*p).map(from_quat)
+        }),
+        row("quat -> MRP -> quat", libs, &quats, |l, q| {
+            l.quat_to_mrp(*q)
+                .and_then(|p| l.mrp_to_quat(p))
+                .map(from_quat)
+        }),
+        row("quat -> Gibbs", libs, &quats, |l, q| {
+            l.quat_to_gibbs(*q)
+                .map(|g| reference::mat_from_gibbs(widen(g)))
+        }),
+        row("Gibbs -> quat", libs, &gibbs, |l, g| {
+            l.gibbs_to_quat(*g).map(from_quat)
+        }),
+        row("6D -> matrix", libs, &six, |l, v| {
+            l.six_d_to_matrix(*v).map(from_mat)
+        }),
+    ];
+    for (label, axes, extrinsic) in DAVENPORT_AXES {
+        let axes_t = axes.map(|e| e.map(T::round_from_f64));
+        let triples = [
+            &prepare_davenport::<T>(&sets.random.rotvecs, axes, extrinsic),
+            &prepare_davenport::<T>(&sets.special.rotvecs, axes, extrinsic),
+        ];
+        rows.push(row(
+            format!("Davenport ({label}) -> quat"),
+            libs,
+            &triples,
+            |l, a| l.davenport_to_quat(axes_t, extrinsic, *a).map(from_quat),
+        ));
+        rows.push(row(
+            format!("quat -> Davenport ({label})"),
+            libs,
+            &quats,
+            |l, q| {
+                l.quat_to_davenport(axes_t, extrinsic, *q)
+                    .map(|a| davenport_ref(axes, extrinsic, a))
+            },
+        ));
+    }
+    Table {
+        title: format!("MRP, Gibbs vector, 6D, Davenport angles ({})", T::NAME),
+        note: "Issue 16's representations. Inputs: the general sets' quaternions; MRPs \
+               (`v / (1 + w)`, `w >= 0`) and Gibbs vectors (`v / w`) computed from them in `f64`; \
+               the exact matrices' first two columns for 6D; the rotation vectors' components as \
+               Davenport angle triples. References: the double-double matrix of the input \
+               (quaternion `(2p, 1 - |p|^2)`, `(g, 1)`, Gram-Schmidt, the product of the three \
+               axis rotations). glam and nalgebra have none of these conversions."
+            .to_string(),
+        sets: GENERAL_SETS.to_vec(),
+        libraries: names.to_vec(),
+        rows,
+    }
 }

@@ -183,6 +183,55 @@ pub fn max_abs_diff(a: &DdMat, b: &DdMat) -> f64 {
     worst
 }
 
+/// The rotation of modified Rodrigues parameters: the matrix of the quaternion
+/// `(2 p, 1 - |p|^2)` (Shuster 1993, eq. 255, before its normalisation, which
+/// [`mat_from_quat`] does).
+pub fn mat_from_mrp(p: [Dd; 3]) -> DdMat {
+    let s = p[0].sqr() + p[1].sqr() + p[2].sqr();
+    mat_from_quat(&[p[0] * 2.0, p[1] * 2.0, p[2] * 2.0, Dd::ONE - s])
+}
+
+/// The rotation of a Gibbs vector: the matrix of the quaternion `(g, 1)`.
+pub fn mat_from_gibbs(g: [Dd; 3]) -> DdMat {
+    mat_from_quat(&[g[0], g[1], g[2], Dd::ONE])
+}
+
+/// The rotation of a 6D vector `[a1, a2]` (two columns) by Gram-Schmidt (Zhou et al. 2019).
+pub fn mat_from_6d(v: [Dd; 6]) -> DdMat {
+    let dot = |a: [Dd; 3], b: [Dd; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let unit = |a: [Dd; 3]| {
+        let n = dot(a, a).sqrt();
+        a.map(|x| x / n)
+    };
+    let b1 = unit([v[0], v[1], v[2]]);
+    let a2 = [v[3], v[4], v[5]];
+    let d = dot(b1, a2);
+    let b2 = unit([a2[0] - d * b1[0], a2[1] - d * b1[1], a2[2] - d * b1[2]]);
+    let b3 = [
+        b1[1] * b2[2] - b1[2] * b2[1],
+        b1[2] * b2[0] - b1[0] * b2[2],
+        b1[0] * b2[1] - b1[1] * b2[0],
+    ];
+    [
+        [b1[0], b2[0], b3[0]],
+        [b1[1], b2[1], b3[1]],
+        [b1[2], b2[2], b3[2]],
+    ]
+}
+
+/// The rotation of Davenport angles about `axes` (normalised here): `R_3(c) R_2(b) R_1(a)`
+/// (extrinsic) or `R_1(a) R_2(b) R_3(c)` (intrinsic).
+pub fn mat_from_davenport(axes: [[Dd; 3]; 3], extrinsic: bool, angles: [Dd; 3]) -> DdMat {
+    let r: Vec<DdMat> = (0..3)
+        .map(|i| mat_from_axis_angle(axes[i], angles[i]))
+        .collect();
+    if extrinsic {
+        mat_mul(&mat_mul(&r[2], &r[1]), &r[0])
+    } else {
+        mat_mul(&mat_mul(&r[0], &r[1]), &r[2])
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -523,10 +523,8 @@ fn compose_inverse_apply_with_the_new_reps() {
     let rx = "0.41421356237309503 0 0";
     let rz = "0 0 0.41421356237309503";
     let p = parse_line(ok(&["compose", "--from", "mrp", "--to", "quat", rx, rz], "").trim_end());
-    let want = quat_mul(
-        [0.7071067811865476, 0.0, 0.0, 0.7071067811865476],
-        [0.0, 0.0, 0.7071067811865476, 0.7071067811865476],
-    );
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let want = quat_mul([h, 0.0, 0.0, h], [0.0, 0.0, h, h]);
     assert_close(&p, &want, 1e-15, "compose mrp");
     // The same with Gibbs vectors and 6D in, 6D out.
     let g = ok(

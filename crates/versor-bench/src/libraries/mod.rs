@@ -89,6 +89,44 @@ pub trait Library<T> {
     fn matrix_to_axis_angle(&self, m: Mat33<T>) -> Option<(Vec3a<T>, T)> {
         None
     }
+    /// Unit quaternion to canonical modified Rodrigues parameters.
+    fn quat_to_mrp(&self, q: Quat4<T>) -> Option<Vec3a<T>> {
+        None
+    }
+    /// Modified Rodrigues parameters to unit quaternion.
+    fn mrp_to_quat(&self, p: Vec3a<T>) -> Option<Quat4<T>> {
+        None
+    }
+    /// Unit quaternion to Gibbs vector.
+    fn quat_to_gibbs(&self, q: Quat4<T>) -> Option<Vec3a<T>> {
+        None
+    }
+    /// Gibbs vector to unit quaternion.
+    fn gibbs_to_quat(&self, g: Vec3a<T>) -> Option<Quat4<T>> {
+        None
+    }
+    /// The 6D representation (two columns) to rotation matrix, by Gram-Schmidt.
+    fn six_d_to_matrix(&self, v: [T; 6]) -> Option<Mat33<T>> {
+        None
+    }
+    /// Davenport angles about `axes` (extrinsic or intrinsic) to unit quaternion.
+    fn davenport_to_quat(
+        &self,
+        axes: [Vec3a<T>; 3],
+        extrinsic: bool,
+        angles: Vec3a<T>,
+    ) -> Option<Quat4<T>> {
+        None
+    }
+    /// Unit quaternion to Davenport angles about `axes`.
+    fn quat_to_davenport(
+        &self,
+        axes: [Vec3a<T>; 3],
+        extrinsic: bool,
+        q: Quat4<T>,
+    ) -> Option<Vec3a<T>> {
+        None
+    }
 }
 
 /// The matrix transposed (row-major to column-major and back).

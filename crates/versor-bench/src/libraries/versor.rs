@@ -1,6 +1,9 @@
 //! [`Versor`]: the library under test.
 
-use versor::{AxisAngle, EulerConvention, Mat3, Quat, Real, RotationMatrix, RotationVector, Vec3};
+use versor::{
+    AxisAngle, DavenportAxes, EulerConvention, Frame, GibbsVector, Mat3, Mrp, Quat, Real,
+    RotationMatrix, RotationVector, Vec3,
+};
 
 use super::{Library, Mat33, Quat4, Vec3a};
 
@@ -83,4 +86,50 @@ impl<T: Real> Library<T> for Versor {
             axis_angle(AxisAngle::from_rotation_matrix(&r))
         }))
     }
+    fn quat_to_mrp(&self, q: Quat4<T>) -> Option<Vec3a<T>> {
+        Some(Mrp::from_quat(quat(q)).p.to_array())
+    }
+    fn mrp_to_quat(&self, p: Vec3a<T>) -> Option<Quat4<T>> {
+        Some(Mrp::new(vec(p)).to_quat().to_array())
+    }
+    fn quat_to_gibbs(&self, q: Quat4<T>) -> Option<Vec3a<T>> {
+        Some(GibbsVector::from_quat(quat(q)).map_or([T::NAN; 3], |g| g.g.to_array()))
+    }
+    fn gibbs_to_quat(&self, g: Vec3a<T>) -> Option<Quat4<T>> {
+        Some(
+            GibbsVector::new(vec(g))
+                .to_quat()
+                .map_or([T::NAN; 4], |q| q.to_array()),
+        )
+    }
+    fn six_d_to_matrix(&self, v: [T; 6]) -> Option<Mat33<T>> {
+        Some(RotationMatrix::from_6d(v).map_or([[T::NAN; 3]; 3], rows))
+    }
+    fn davenport_to_quat(
+        &self,
+        axes: [Vec3a<T>; 3],
+        extrinsic: bool,
+        angles: Vec3a<T>,
+    ) -> Option<Quat4<T>> {
+        let axes = davenport_axes(axes, extrinsic)?;
+        Some(Quat::from_davenport(&axes, angles).to_array())
+    }
+    fn quat_to_davenport(
+        &self,
+        axes: [Vec3a<T>; 3],
+        extrinsic: bool,
+        q: Quat4<T>,
+    ) -> Option<Vec3a<T>> {
+        let axes = davenport_axes(axes, extrinsic)?;
+        Some(quat(q).to_davenport(&axes).angles)
+    }
+}
+
+fn davenport_axes<T: Real>(axes: [Vec3a<T>; 3], extrinsic: bool) -> Option<DavenportAxes<T>> {
+    let frame = if extrinsic {
+        Frame::Extrinsic
+    } else {
+        Frame::Intrinsic
+    };
+    DavenportAxes::new(frame, axes.map(vec)).ok()
 }
