@@ -31,7 +31,8 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Print one rotation in every representation: quaternion, matrix, rotation vector,
-    /// axis-angle and all 24 Euler conventions (gimbal lock marked).
+    /// axis-angle, scalar-first quaternion, MRPs, Gibbs vector, 6D (columns and rows), all 24
+    /// Euler conventions (gimbal lock marked), and Davenport angles with --davenport.
     #[command(allow_negative_numbers = true)]
     Show {
         /// The representation of VALUES.
