@@ -522,6 +522,14 @@ fn representations_table<T: Precision>(
         &prepare_gibbs::<T>(&sets.random.quats),
         &prepare_gibbs::<T>(&sets.special.quats),
     ];
+    // The Gibbs vector of an exact half turn is a named error (`Error::HalfTurn`), not an
+    // inaccuracy: those inputs are left out of quat -> Gibbs.
+    let not_half_turn =
+        |qs: &[[f64; 4]]| -> Vec<[f64; 4]> { qs.iter().filter(|q| q[3] != 0.0).copied().collect() };
+    let gibbs_quats = [
+        &prepare_quats::<T>(&not_half_turn(&sets.random.quats)),
+        &prepare_quats::<T>(&not_half_turn(&sets.special.quats)),
+    ];
     let six = [
         &prepare_6d::<T>(&sets.random.mats),
         &prepare_6d::<T>(&sets.special.mats),
@@ -538,7 +546,7 @@ fn representations_table<T: Precision>(
                 .and_then(|p| l.mrp_to_quat(p))
                 .map(from_quat)
         }),
-        row("quat -> Gibbs", libs, &quats, |l, q| {
+        row("quat -> Gibbs", libs, &gibbs_quats, |l, q| {
             l.quat_to_gibbs(*q)
                 .map(|g| reference::mat_from_gibbs(widen(g)))
         }),
@@ -574,7 +582,8 @@ fn representations_table<T: Precision>(
     Table {
         title: format!("MRP, Gibbs vector, 6D, Davenport angles ({})", T::NAME),
         note: "Issue 16's representations. Inputs: the general sets' quaternions; MRPs \
-               (`v / (1 + w)`, `w >= 0`) and Gibbs vectors (`v / w`) computed from them in `f64`; \
+               (`v / (1 + w)`, `w >= 0`) and Gibbs vectors (`v / w`) computed from them in `f64` (quat -> Gibbs leaves out the exact \
+               half turns, `w = 0`, where versor returns `Error::HalfTurn`); \
                the exact matrices' first two columns for 6D; the rotation vectors' components as \
                Davenport angle triples. References: the double-double matrix of the input \
                (quaternion `(2p, 1 - |p|^2)`, `(g, 1)`, Gram-Schmidt, the product of the three \
