@@ -396,7 +396,11 @@ fn functions() -> String {
          `UnitQuaternion::euler_angles` (xyz, ZYX) |\n\
          | matrix -> Euler | `RotationMatrix::to_euler` | `Mat3::to_euler` | \
          `Rotation3::euler_angles_ordered` (12 Tait-Bryan); `(alt)` rows: \
-         `Rotation3::euler_angles` (xyz, ZYX) |\n\n\
+         `Rotation3::euler_angles` (xyz, ZYX) |\n\
+         | quat -> MRP, MRP -> quat | `Mrp::from_quat`, `Mrp::to_quat` | - | - |\n\
+         | quat -> Gibbs, Gibbs -> quat | `GibbsVector::from_quat`, `GibbsVector::to_quat` | - | - |\n\
+         | 6D -> matrix | `RotationMatrix::from_6d` | - | - |\n\
+         | Davenport -> quat, quat -> Davenport | `Quat::from_davenport`, `Quat::to_davenport` | - | - |\n\n\
          Round trips compose the same library's two conversions. glam's `EulerRot::XYZ` is \
          intrinsic `R_x(a) R_y(b) R_z(c)` and `XYZEx` extrinsic `R_z(c) R_y(b) R_x(a)`, the same \
          as versor's `XYZ` and `xyz`; nalgebra's roll-pitch-yaw is `R_z(yaw) R_y(pitch) \
