@@ -300,7 +300,8 @@ fn align_with_primary_at<T: Real>(
 }
 
 /// The align-constrain method (scipy's `_align_vectors_fixed`; Markley & Crassidis 2014,
-/// "Fundamentals of Spacecraft Attitude Determination and Control", section 5.4): the
+/// "Fundamentals of Spacecraft Attitude Determination and Control", chapter 5; scipy's
+/// docstring calls it align-constrain): the
 /// shortest arc `q1` taking `b_p` to `a_p`, then the rotation by `phi` about `a_p` that best
 /// aligns the secondary pairs, `phi = atan2(sum w_i (q1 b_i x a_i) . a_p, sum w_i (q1 b_i .
 /// a_i - (q1 b_i . a_p)(a_i . a_p)))`. `pair(i)` for the `i < n` with `use_pair(i)`.
@@ -380,7 +381,7 @@ impl<T: Real> Quat<T> {
     /// The rotation that maps `b_primary` exactly onto the direction of `a_primary` and,
     /// among those, best maps the secondary `b_i` onto the `a_i` (weights `w_i`): scipy's
     /// `align_vectors` with an infinite weight on the primary pair, the align-constrain
-    /// method (Markley & Crassidis 2014, section 5.4).
+    /// method (Markley & Crassidis 2014, chapter 5).
     ///
     /// `R = R(a_p, phi) R1`, where `R1` is the shortest arc from `b_p` to `a_p`
     /// ([`Quat::from_rotation_arc`]: an exact half turn for antiparallel vectors) and

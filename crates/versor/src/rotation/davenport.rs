@@ -161,7 +161,7 @@ impl<T: Real> Quat<T> {
 
     /// The Davenport angles of this unit quaternion about `axes`: the threshold-free method of
     /// Bernardes & Viollet (2022, "Quaternion to Euler angles conversion: a direct, general
-    /// and computationally efficient method", PLoS ONE 17(11), section 3), which covers
+    /// and computationally efficient method", PLoS ONE 17(11)), which covers
     /// Davenport axes, reduced to Euler angles about coordinate axes by a change of frame.
     ///
     /// # Method
@@ -170,7 +170,7 @@ impl<T: Real> Quat<T> {
     /// `n = (e1, e2, e3)` and angles `(a, b, c)`; an intrinsic sequence is the extrinsic one
     /// of the reversed axes `(e3, e2, e1)` with `(c, b, a)`. Let
     /// `lambda = atan2(n3 . (n1 x n2), n3 . n1)`, the angle from `n1` to `n3` about `n2`
-    /// (B&V eq. 20); if it is negative, `n2` and `lambda` change sign (and so does `t2` at
+    /// (B&V's `lambda`); if it is negative, `n2` and `lambda` change sign (and so does `t2` at
     /// the end), so `lambda` is in `[0, pi]`, as scipy does. In the frame
     /// `C = [n1 | n2 | n1 x n2]`, `n3` is `R_y(-lambda) x`, so
     ///

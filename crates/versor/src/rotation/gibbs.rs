@@ -4,12 +4,11 @@ use crate::{Error, Quat, Real, RotationMatrix, Vec3};
 
 /// The Gibbs vector, or classical Rodrigues parameters: the rotation by `theta` about the unit
 /// `axis` as `g = axis tan(theta/2)` (Shuster 1993, "A survey of attitude representations",
-/// J. Astronautical Sciences 41(4), section 6).
+/// J. Astronautical Sciences 41(4), its section on the Gibbs vector).
 ///
 /// # Formula
 ///
-/// From the unit quaternion `q = (v, w)`, the gnomonic projection, and back (Shuster eqs. 220
-/// and 222):
+/// From the unit quaternion `q = (v, w)`, the gnomonic projection, and back (Shuster 1993):
 ///
 /// ```text
 /// g = v / w            q = (g, 1) / sqrt(1 + |g|^2)
@@ -122,7 +121,7 @@ impl<T: Real> GibbsVector<T> {
     /// g = (g1 + g2 + g1 x g2) / (1 - g1 . g2)
     /// ```
     ///
-    /// (Shuster eq. 225 is the passive form, with the opposite sign on the cross product.)
+    /// (Shuster 1993 gives the passive form, with the opposite sign on the cross product.)
     ///
     /// # Errors
     /// [`Error::HalfTurn`] if the product is a half turn (`g1 . g2 = 1`, or so close that the

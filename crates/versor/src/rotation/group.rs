@@ -117,7 +117,7 @@ const OCTAHEDRAL_EXTRA: [[f64; 4]; 12] = {
 
 /// The 48 elements I adds to T, in scipy's order (`_rotation_groups.icosahedral`): the even
 /// permutations of `(+-1/2, +-1/(2 phi), +-phi/2, 0)` (Conway & Smith 2003, "On Quaternions
-/// and Octonions", section 3.5).
+/// and Octonions", chapter 3).
 const ICOSAHEDRAL_EXTRA: [[f64; 4]; 48] = {
     let (a, b, c) = (0.5, HALF_INV_PHI, HALF_PHI);
     [

@@ -4,12 +4,12 @@ use crate::{Error, Quat, Real, RotationMatrix, Vec3};
 
 /// Modified Rodrigues parameters (MRPs): the rotation by `theta` about the unit `axis` as the
 /// 3-vector `p = axis tan(theta/4)` (Shuster 1993, "A survey of attitude representations",
-/// J. Astronautical Sciences 41(4), section 7).
+/// J. Astronautical Sciences 41(4), its section on the modified Rodrigues parameters).
 ///
 /// # Formula
 ///
 /// From the unit quaternion `q = (v, w)` (vector part `v`, scalar `w`), the stereographic
-/// projection from `-1`, and back (Shuster eqs. 253 and 255):
+/// projection from `-1`, and back (Shuster 1993):
 ///
 /// ```text
 /// p = v / (1 + w)            q = (2 p, 1 - |p|^2) / (1 + |p|^2)
@@ -88,7 +88,7 @@ impl<T: Real> Mrp<T> {
         }
     }
 
-    /// The unit quaternion `(2 p, 1 - |p|^2) / (1 + |p|^2)` (Shuster eq. 255), for any finite
+    /// The unit quaternion `(2 p, 1 - |p|^2) / (1 + |p|^2)` (Shuster 1993), for any finite
     /// `p`, canonical or shadow (the result has `w < 0` for `|p| > 1`).
     ///
     /// Vectors so long that `|p|^2` overflows (`|p| > 1e154` in f64) give the quaternion of
@@ -123,7 +123,7 @@ impl<T: Real> Mrp<T> {
     }
 
     /// The shadow parameters `-p / |p|^2`: the same rotation, from the other quaternion sign
-    /// (Schaub & Junkins, "Analytical Mechanics of Space Systems", eq. 3.154).
+    /// (Schaub & Junkins, "Analytical Mechanics of Space Systems", section on MRPs).
     ///
     /// # Errors
     /// [`Error::ZeroNorm`] for `p = 0` (its shadow is the point at infinity, the full turn),
@@ -171,7 +171,7 @@ impl<T: Real> Mrp<T> {
     /// The composition `self * other`: first `other`, then `self`, as for quaternions and
     /// matrices (Hamilton product, active rotations), returned canonical (`|p| <= 1`).
     ///
-    /// Shuster (1993, eq. 256) writes the product of passive rotations in the other order,
+    /// Shuster (1993) writes the product of passive rotations in the other order,
     /// `p'' = [(1 - |p|^2) p' + (1 - |p'|^2) p - 2 p' x p] / (1 + |p|^2 |p'|^2 - 2 p . p')`.
     /// Substituting `q_i = (2 p_i, 1 - |p_i|^2) / (1 + |p_i|^2)` into the Hamilton product
     /// `q1 q2 = (w1 v2 + w2 v1 + v1 x v2, w1 w2 - v1 . v2)` and `p = v / (1 + w)` gives, with

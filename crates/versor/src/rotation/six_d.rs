@@ -3,7 +3,7 @@
 
 use crate::{Error, Mat3, Quat, Real, RotationMatrix, Vec3};
 
-/// Gram-Schmidt of Zhou et al. (2019), eq. 16: `b1 = N(a1)`, `b2 = N(a2 - (b1 . a2) b1)`,
+/// Gram-Schmidt of Zhou et al. (2019, section 4.2): `b1 = N(a1)`, `b2 = N(a2 - (b1 . a2) b1)`,
 /// `b3 = b1 x b2`.
 fn gram_schmidt<T: Real>(a1: Vec3<T>, a2: Vec3<T>) -> Result<[Vec3<T>; 3], Error> {
     if !(a1.is_finite() && a2.is_finite()) {
@@ -51,7 +51,7 @@ impl<T: Real> RotationMatrix<T> {
     }
 
     /// The rotation of a 6D vector `[a1, a2]` read as two columns (Zhou et al. 2019), by
-    /// Gram-Schmidt (their eq. 16):
+    /// Gram-Schmidt (their section 4.2):
     ///
     /// ```text
     /// b1 = a1 / |a1|,   b2 = N(a2 - (b1 . a2) b1),   b3 = b1 x b2,   R = [b1 | b2 | b3]
