@@ -73,11 +73,15 @@ pub struct Reduction<T> {
 }
 
 /// `sqrt(2) / 2`, `phi / 2` and `1 / (2 phi)`, correctly rounded to f64.
+#[cfg(feature = "alloc")]
 const HALF_SQRT_2: f64 = core::f64::consts::FRAC_1_SQRT_2;
+#[cfg(feature = "alloc")]
 const HALF_PHI: f64 = 0.809_016_994_374_947_5;
+#[cfg(feature = "alloc")]
 const HALF_INV_PHI: f64 = 0.309_016_994_374_947_45;
 
 /// scipy's T, as `[x, y, z, w]` (`_rotation_groups.tetrahedral`).
+#[cfg(feature = "alloc")]
 const TETRAHEDRAL: [[f64; 4]; 12] = {
     let c = 0.5;
     [
@@ -97,6 +101,7 @@ const TETRAHEDRAL: [[f64; 4]; 12] = {
 };
 
 /// The 12 elements O adds to T, in scipy's order.
+#[cfg(feature = "alloc")]
 const OCTAHEDRAL_EXTRA: [[f64; 4]; 12] = {
     let c = HALF_SQRT_2;
     [
@@ -118,6 +123,7 @@ const OCTAHEDRAL_EXTRA: [[f64; 4]; 12] = {
 /// The 48 elements I adds to T, in scipy's order (`_rotation_groups.icosahedral`): the even
 /// permutations of `(+-1/2, +-1/(2 phi), +-phi/2, 0)` (Conway & Smith 2003, "On Quaternions
 /// and Octonions", chapter 3).
+#[cfg(feature = "alloc")]
 const ICOSAHEDRAL_EXTRA: [[f64; 4]; 48] = {
     let (a, b, c) = (0.5, HALF_INV_PHI, HALF_PHI);
     [
@@ -235,6 +241,7 @@ impl SymmetryGroup {
 
 /// `sin(pi k / n), cos(pi k / n)` for `0 <= k < n`, exact at `k / n` in `{0, 1/2}` and
 /// symmetric about `1/2` (so `cos` is exactly the negated value at `n - k`).
+#[cfg(feature = "alloc")]
 fn half_angle_sin_cos(k: u32, n: u32) -> (f64, f64) {
     if k == 0 {
         return (0.0, 1.0);
