@@ -14,8 +14,12 @@ use versor_cli::{apply, compose, convert, interpolate, plot, show};
 /// See one rotation in every representation, and convert streams of them.
 ///
 /// REP is quat (x y z w), matrix (9 numbers, row-major), rotvec (x y z), axis-angle
-/// (x y z angle) or euler:SEQ (three angles; SEQ as in scipy: lower case extrinsic, e.g.
-/// euler:xyz, upper case intrinsic, e.g. euler:ZYX). Numbers are separated by spaces and/or
+/// (x y z angle), euler:SEQ (three angles; SEQ as in scipy: lower case extrinsic, e.g.
+/// euler:xyz, upper case intrinsic, e.g. euler:ZYX), quat-wxyz (w x y z), mrp (x y z, modified
+/// Rodrigues parameters), gibbs (x y z, undefined at a half turn), 6d (the first two matrix
+/// columns), 6d-rows (the first two rows, PyTorch3D) or davenport:FRAME:AX1:AX2:AX3 (three
+/// angles about unit axes, FRAME intrinsic or extrinsic, each AX three comma-separated
+/// numbers, consecutive axes perpendicular). Numbers are separated by spaces and/or
 /// commas. Angles are radians unless --degrees. Conventions: Hamilton quaternions, active
 /// rotations, column vectors, right-handed frames.
 #[derive(Parser, Debug)]
@@ -28,7 +32,8 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Print one rotation in every representation: quaternion, matrix, rotation vector,
-    /// axis-angle and all 24 Euler conventions (gimbal lock marked).
+    /// axis-angle, scalar-first quaternion, MRPs, Gibbs vector, 6D (columns and rows), all 24
+    /// Euler conventions (gimbal lock marked), and Davenport angles with --davenport.
     #[command(allow_negative_numbers = true)]
     Show {
         /// The representation of VALUES.
@@ -43,6 +48,11 @@ enum Command {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// Also print the Davenport angles about these axes: FRAME:AX1:AX2:AX3, FRAME
+        /// intrinsic or extrinsic, each AX three comma-separated numbers (e.g.
+        /// extrinsic:1,0,0:0,1,0:0,0,1).
+        #[arg(long, value_name = "FRAME:AX1:AX2:AX3", allow_hyphen_values = true)]
+        davenport: Option<String>,
     },
     /// Convert one rotation (VALUES), or one rotation per line of standard input, from one
     /// representation to another. Streams: one output line per input line.
@@ -154,8 +164,14 @@ enum Command {
     /// `x y z w rms`, the rotation R minimising the weighted sum of |a - R b|^2 (so a ~ R b, as
     /// scipy's align_vectors(a, b)) as a canonical quaternion (w >= 0), and the weighted
     /// root-mean-square residual. A single pair gives the shortest arc from b to a; a single
-    /// antiparallel pair an exact half turn.
-    Align,
+    /// antiparallel pair an exact half turn. With --primary the first line's pair is aligned
+    /// exactly (scipy's infinite weight) and the rest fitted about it.
+    Align {
+        /// Align the first line's pair exactly (its weight is ignored); rms is that of the
+        /// other pairs.
+        #[arg(long)]
+        primary: bool,
+    },
     /// Serve the local web explorer: converter, 3D view, Euler, interpolation and
     /// representation-space labs (one page, offline; prints its URL).
     Serve {
@@ -228,8 +244,16 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             values,
             opts,
             json,
+            davenport,
             frames,
-        } => show::show(rep(&r)?, &values, opts, json, frames.change()?, out),
+        } => {
+            let axes = davenport
+                .as_deref()
+                .map(versor_cli::rep::parse_davenport)
+                .transpose()
+                .map_err(|e| Failure::Input(e.at(Location::Option("--davenport"))))?;
+            show::show(rep(&r)?, &values, opts, json, axes, frames.change()?, out)
+        }
         Command::Convert {
             from,
             to,
@@ -296,7 +320,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             interpolate::interpolate(method, &times, velocity, stdin, out)
         }
         Command::Mean { weighted } => versor_cli::mean::mean(weighted, stdin, out),
-        Command::Align => versor_cli::align::align(stdin, out),
+        Command::Align { primary } => versor_cli::align::align(primary, stdin, out),
         Command::Serve {
             port,
             bind,

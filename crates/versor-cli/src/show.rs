@@ -3,12 +3,12 @@
 use std::io::Write;
 
 use serde_json::json;
-use versor::{EulerConvention, Frame, Quat};
+use versor::{DavenportAxes, EulerConvention, Frame, Quat};
 
 use crate::error::{CliError, Failure};
 use crate::frames::FrameChange;
 use crate::numbers::{format_numbers, parse_numbers};
-use crate::rep::{Options, Rep};
+use crate::rep::{davenport_spec, Options, Rep};
 
 /// Everything `show` prints about one rotation.
 struct Shown {
@@ -16,20 +16,31 @@ struct Shown {
     matrix: Vec<f64>,
     rotvec: Vec<f64>,
     axis_angle: Vec<f64>,
+    quat_wxyz: Vec<f64>,
+    mrp: Vec<f64>,
+    /// `None` at a half turn, where the Gibbs vector is infinite.
+    gibbs: Option<Vec<f64>>,
+    six_d: Vec<f64>,
+    six_d_rows: Vec<f64>,
     euler: Vec<(EulerConvention, Vec<f64>, bool)>,
 }
 
 fn collect(q: Quat<f64>, opts: Options) -> Shown {
-    let get = |rep: Rep| {
+    let try_get = |rep: Rep| {
         let mut v = Vec::new();
-        rep.write(q, opts, &mut v);
-        v
+        rep.write(q, opts, &mut v).ok().map(|_| v)
     };
+    let get = |rep: Rep| try_get(rep).expect("only the Gibbs vector can be undefined");
     Shown {
         quat: get(Rep::Quat),
         matrix: get(Rep::Matrix),
         rotvec: get(Rep::Rotvec),
         axis_angle: get(Rep::AxisAngle),
+        quat_wxyz: get(Rep::QuatWxyz),
+        mrp: get(Rep::Mrp),
+        gibbs: try_get(Rep::Gibbs),
+        six_d: get(Rep::SixD),
+        six_d_rows: get(Rep::SixDRows),
         euler: EulerConvention::ALL
             .into_iter()
             .map(|c| (c, get(Rep::Euler(c)), q.to_euler(c).is_gimbal_locked()))
@@ -42,23 +53,50 @@ fn collect(q: Quat<f64>, opts: Options) -> Shown {
 ///
 /// Keys: `input` (`rep`, `values`), `angle_unit` (`"degrees"` or `"radians"`), then one key per
 /// representation: `quat` (x y z w, canonical), `matrix` (three rows), `rotvec`, `axis_angle`
-/// (`axis`, `angle`) and `euler` (24 objects: `sequence`, `frame`, `angles`, `gimbal_lock`).
+/// (`axis`, `angle`), `euler` (24 objects: `sequence`, `frame`, `angles`, `gimbal_lock`),
+/// `quat_wxyz`, `mrp`, `gibbs` (`null` at a half turn), `6d` and `6d_rows` (two 3-vectors each),
+/// and `davenport` (`frame`, `axes`, `angles`, `gimbal_lock`) when Davenport axes are given.
 ///
 /// # Errors
 /// The numbers do not make a rotation in `rep` (the location is the arguments).
 pub fn show_json(rep: Rep, numbers: &[f64], opts: Options) -> Result<serde_json::Value, CliError> {
     let q = rep.read(numbers, opts)?;
-    Ok(json_of(rep, numbers, q, opts))
+    Ok(json_of(rep, numbers, q, opts, None))
 }
 
-fn json_of(rep: Rep, numbers: &[f64], q: Quat<f64>, opts: Options) -> serde_json::Value {
+/// The Davenport angles of `q` about `axes`, in the output unit, and whether they are locked.
+fn davenport_of(
+    q: Quat<f64>,
+    axes: Option<DavenportAxes<f64>>,
+    opts: Options,
+) -> Option<(DavenportAxes<f64>, [f64; 3], bool)> {
+    let angle = |a: f64| if opts.degrees { a.to_degrees() } else { a };
+    axes.map(|axes| {
+        let d = q.to_davenport(&axes);
+        (axes, d.angles.map(|a| angle(a) + 0.0), d.gimbal_lock)
+    })
+}
+
+fn json_of(
+    rep: Rep,
+    numbers: &[f64],
+    q: Quat<f64>,
+    opts: Options,
+    davenport: Option<DavenportAxes<f64>>,
+) -> serde_json::Value {
     let mut s = collect(q, opts);
+    let dav = davenport_of(q, davenport, opts);
     // JSON writes -0.0 as "-0.0"; print zeros as the table does.
     let clean = |v: &mut Vec<f64>| v.iter_mut().for_each(|x| *x += 0.0);
     clean(&mut s.quat);
     clean(&mut s.matrix);
     clean(&mut s.rotvec);
     clean(&mut s.axis_angle);
+    clean(&mut s.quat_wxyz);
+    clean(&mut s.mrp);
+    s.gibbs.iter_mut().for_each(clean);
+    clean(&mut s.six_d);
+    clean(&mut s.six_d_rows);
     s.euler.iter_mut().for_each(|(_, a, _)| clean(a));
     let euler: Vec<_> = s
         .euler
@@ -72,7 +110,7 @@ fn json_of(rep: Rep, numbers: &[f64], q: Quat<f64>, opts: Options) -> serde_json
             })
         })
         .collect();
-    json!({
+    let mut doc = json!({
         "input": { "rep": rep.to_string(), "values": numbers },
         "angle_unit": if opts.degrees { "degrees" } else { "radians" },
         "quat": s.quat,
@@ -80,11 +118,26 @@ fn json_of(rep: Rep, numbers: &[f64], q: Quat<f64>, opts: Options) -> serde_json
         "rotvec": s.rotvec,
         "axis_angle": { "axis": &s.axis_angle[..3], "angle": s.axis_angle[3] },
         "euler": euler,
-    })
+        "quat_wxyz": s.quat_wxyz,
+        "mrp": s.mrp,
+        "gibbs": s.gibbs,
+        "6d": [&s.six_d[..3], &s.six_d[3..]],
+        "6d_rows": [&s.six_d_rows[..3], &s.six_d_rows[3..]],
+    });
+    if let Some((axes, angles, lock)) = &dav {
+        doc["davenport"] = json!({
+            "frame": match axes.frame() { Frame::Intrinsic => "intrinsic", Frame::Extrinsic => "extrinsic" },
+            "axes": axes.axes().map(|a| a.to_array().map(|c| c + 0.0)),
+            "angles": angles,
+            "gimbal_lock": lock,
+        });
+    }
+    doc
 }
 
-/// Prints the rotation given by `values` in `rep` in every representation, after moving it into
-/// the output axis conventions (`frames`).
+/// Prints the rotation given by `values` in `rep` in every representation, and its Davenport
+/// angles about `davenport` if given, after moving it into the output axis conventions
+/// (`frames`).
 ///
 /// # Errors
 /// Bad input values (located at the arguments), or a write error.
@@ -93,6 +146,7 @@ pub fn show<W: Write>(
     values: &[String],
     opts: Options,
     as_json: bool,
+    davenport: Option<DavenportAxes<f64>>,
     frames: FrameChange,
     out: &mut W,
 ) -> Result<(), Failure> {
@@ -100,7 +154,7 @@ pub fn show<W: Write>(
     parse_numbers(&values.join(" "), &mut numbers)?;
     let q = frames.rotation(rep.read(&numbers, opts)?);
     if as_json {
-        let doc = json_of(rep, &numbers, q, opts);
+        let doc = json_of(rep, &numbers, q, opts, davenport);
         writeln!(
             out,
             "{}",
@@ -109,6 +163,7 @@ pub fn show<W: Write>(
         return Ok(());
     }
     let s = collect(q, opts);
+    let dav = davenport_of(q, davenport, opts);
     let unit = if opts.degrees { "degrees" } else { "radians" };
     writeln!(
         out,
@@ -138,6 +193,30 @@ pub fn show<W: Write>(
         "axis-angle    x y z angle    {}",
         format_numbers(&s.axis_angle)
     )?;
+    writeln!(
+        out,
+        "quat-wxyz     w x y z        {}",
+        format_numbers(&s.quat_wxyz)
+    )?;
+    writeln!(
+        out,
+        "mrp           x y z          {}",
+        format_numbers(&s.mrp)
+    )?;
+    match &s.gibbs {
+        Some(g) => writeln!(out, "gibbs         x y z          {}", format_numbers(g))?,
+        None => writeln!(out, "gibbs         x y z          undefined (half turn)")?,
+    }
+    writeln!(
+        out,
+        "6d            columns 0, 1   {}",
+        format_numbers(&s.six_d)
+    )?;
+    writeln!(
+        out,
+        "6d-rows       rows 0, 1      {}",
+        format_numbers(&s.six_d_rows)
+    )?;
     for (i, (c, a, lock)) in s.euler.iter().enumerate() {
         let label = if i == 0 { "euler" } else { "" };
         let frame = match c.frame() {
@@ -154,6 +233,19 @@ pub fn show<W: Write>(
             "{label:<14}{:<5}{frame:<10}{}{mark}",
             c.name(),
             format_numbers(a)
+        )?;
+    }
+    if let Some((axes, angles, lock)) = &dav {
+        let mark = if *lock {
+            "   gimbal lock: third angle set to 0"
+        } else {
+            ""
+        };
+        writeln!(
+            out,
+            "davenport     {}   {}{mark}",
+            davenport_spec(axes),
+            format_numbers(angles)
         )?;
     }
     Ok(())

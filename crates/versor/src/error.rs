@@ -88,6 +88,24 @@ pub enum Error {
     DisconnectedFrames,
     /// A frame needed an axis convention (to rename its axes) and has none.
     MissingAxes,
+    /// The rotation is a half turn (angle pi), where the Gibbs vector `axis tan(theta/2)` is
+    /// infinite (or it is so close to one that the vector overflows).
+    HalfTurn,
+    /// Two vectors that must span a plane (the two columns of a 6D representation) are zero or
+    /// parallel to within the tolerance, so the second axis is undefined.
+    ParallelVectors,
+    /// More than one weight of a vector alignment is infinite (at most one pair can be aligned
+    /// exactly, as scipy's primary vector).
+    MultipleInfiniteWeights,
+    /// The sensitivity matrix of a vector alignment is undefined: one vector pair, an
+    /// infinite weight (a primary vector), or data whose rotation is not unique.
+    NoSensitivity,
+    /// Two consecutive Davenport axes are not perpendicular: `|e1 . e2|` or `|e2 . e3|`
+    /// exceeds 1e-7 (after normalisation). A zero axis is [`Error::ZeroNorm`].
+    NotPerpendicular {
+        /// The largest `|e_i . e_(i+1)|` found.
+        dot: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -150,6 +168,21 @@ impl fmt::Display for Error {
                 f.write_str("the frames are in different trees (no path joins them)")
             }
             Error::MissingAxes => f.write_str("the frame has no axis convention"),
+            Error::MultipleInfiniteWeights => f.write_str("more than one weight is infinite"),
+            Error::NoSensitivity => f.write_str(
+                "sensitivity matrix undefined (one vector pair, a primary vector, or a \
+                 non-unique rotation)",
+            ),
+            Error::HalfTurn => {
+                f.write_str("rotation is a half turn (the Gibbs vector is infinite)")
+            }
+            Error::ParallelVectors => {
+                f.write_str("the two vectors are zero or parallel (they span no plane)")
+            }
+            Error::NotPerpendicular { dot } => write!(
+                f,
+                "consecutive axes are not perpendicular (|e_i . e_i+1| = {dot:.3e} > 1e-7)"
+            ),
         }
     }
 }

@@ -2,10 +2,12 @@
 //!
 //! 3D transformations and orientation, for graphics, animation and robotics programmers,
 //! scientists, and people learning the subject: homogeneous transforms with shears, every
-//! rotation representation (quaternion, rotation matrix, 24 Euler conventions, rotation
-//! vector, axis-angle, swing-twist), conversions accurate to machine precision everywhere,
-//! also at gimbal lock and at a half turn, interpolation with angular velocity, SO(3) and
-//! SE(3) tools, and estimation from data, in `f32` and `f64`.
+//! rotation representation (quaternion in either component order, rotation matrix, 24 Euler
+//! conventions, Davenport angles about any perpendicular axes, rotation vector, axis-angle,
+//! modified Rodrigues parameters, the Gibbs vector, the 6D representation, swing-twist,
+//! symmetry groups), conversions accurate to machine precision everywhere, also at gimbal lock
+//! and at a half turn, interpolation with angular velocity, SO(3) and SE(3) tools, axis
+//! conventions, and estimation from data, in `f32` and `f64`.
 //!
 //! versor follows a lecture on 3D transforms (`shared/seed/000_2b33c407ec2c540f.txt` in the
 //! repository; "the lecture" in these docs): homogeneous 4x4 transforms, rotations, Euler
@@ -170,11 +172,15 @@ pub use frames::{
 };
 pub use interpolation::Motion;
 #[cfg(feature = "alloc")]
-pub use interpolation::{BezierSpline, CumulativeBSpline, KeyframeTrack, RotationSpline, Squad};
+pub use interpolation::{
+    BezierSpline, CumulativeBSpline, Extrapolation, KeyframeTrack, RotationSpline, Squad,
+};
 pub use lie::Twist;
 pub use linear::{Mat3, Mat4, Shear, Vec3, Vec4};
 pub use rotation::{
-    Axis, AxisAngle, EulerAngles, EulerConvention, Frame, Quat, RotationMatrix, RotationVector,
+    Axis, AxisAngle, AxisRotationSteps, DavenportAngles, DavenportAxes, EulerAngles,
+    EulerConvention, Frame, GibbsVector, Mrp, Quat, Reduction, RotationMatrix, RotationVector,
+    SymmetryGroup,
 };
 pub use scalar::Real;
 pub use transform::{Affine3, Decomposition, DualQuat, RigidTransform};

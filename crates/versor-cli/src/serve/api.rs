@@ -438,6 +438,7 @@ mod tests {
                 nearest: false,
             },
             true,
+            None,
             crate::frames::FrameChange::NONE,
             &mut cli,
         )
@@ -506,12 +507,17 @@ mod tests {
             "matrix",
             "rotvec",
             "axis-angle",
+            "quat-wxyz",
+            "mrp",
+            "gibbs",
+            "6d",
+            "6d-rows",
             "euler:ZYX",
             "euler:xyz",
         ] {
             assert!(reps.contains(&r), "{r}");
         }
-        assert_eq!(reps.len(), 4 + 24);
+        assert_eq!(reps.len(), 9 + 24);
         assert_eq!(m["methods"].as_array().unwrap().len(), 6);
         assert_eq!(conventions().len(), 24);
     }
