@@ -1,0 +1,595 @@
+//! The native half of the `versor` Python package: batch kernels over contiguous `(N, k)`
+//! float64 arrays, each a loop over versor's public functions, with the GIL released and, for
+//! long batches, the rows split over rayon's thread pool.
+//!
+//! The Python front-end (`python/versor/transform/`) does the argument handling, the shapes
+//! and the messages; every function here takes flat row arrays (quaternions `(N, 4)` scalar
+//! last, matrices `(N, 9)` row-major, vectors `(N, 3)`) and checks their shapes itself, so a
+//! wrong call raises `ValueError` instead of panicking. Quaternion signs follow scipy's
+//! formulas wherever scipy is not canonical (see [`scipy_sign`]).
+
+use numpy::ndarray::{Array1, Array2, Array3};
+use numpy::{
+    IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2,
+    PyUntypedArrayMethods,
+};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use versor::{EulerConvention, Mat3, Quat, RotationMatrix, Vec3};
+
+/// Rows per rayon task; shorter batches run on the calling thread.
+const PAR_ROWS: usize = 1 << 14;
+
+/// The rows of a contiguous `(N, K)` array as fixed-size arrays.
+fn rows<'a, const K: usize>(
+    a: &'a PyReadonlyArray2<'_, f64>,
+    name: &str,
+) -> PyResult<&'a [[f64; K]]> {
+    let shape = a.shape();
+    if shape[1] != K {
+        return Err(PyValueError::new_err(format!(
+            "Expected `{name}` to have shape (N, {K}), got {shape:?}."
+        )));
+    }
+    let flat = a
+        .as_slice()
+        .map_err(|_| PyValueError::new_err(format!("`{name}` must be C-contiguous.")))?;
+    Ok(bytemuck::cast_slice(flat))
+}
+
+/// A contiguous 1-D array as a slice.
+fn slice1<'a>(a: &'a PyReadonlyArray1<'_, f64>, name: &str) -> PyResult<&'a [f64]> {
+    a.as_slice()
+        .map_err(|_| PyValueError::new_err(format!("`{name}` must be C-contiguous.")))
+}
+
+/// `out[i] = f(i)` for every row, in parallel for long batches.
+fn fill<const O: usize>(out: &mut [[f64; O]], f: impl Fn(usize) -> [f64; O] + Sync) {
+    if out.len() < PAR_ROWS {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = f(i);
+        }
+    } else {
+        out.par_chunks_mut(PAR_ROWS)
+            .enumerate()
+            .for_each(|(c, chunk)| {
+                for (j, o) in chunk.iter_mut().enumerate() {
+                    *o = f(c * PAR_ROWS + j);
+                }
+            });
+    }
+}
+
+/// Runs `f` for `n` output rows of width `O` with the GIL released: the rows, flat.
+fn compute<const O: usize>(
+    py: Python<'_>,
+    n: usize,
+    f: impl Fn(usize) -> [f64; O] + Sync + Send,
+) -> Vec<f64> {
+    py.detach(|| {
+        let mut out = vec![0.0; n * O];
+        fill(bytemuck::cast_slice_mut(&mut out), f);
+        out
+    })
+}
+
+/// [`compute`] as an `(n, O)` array.
+fn batch<'py, const O: usize>(
+    py: Python<'py>,
+    n: usize,
+    f: impl Fn(usize) -> [f64; O] + Sync + Send,
+) -> Bound<'py, PyArray2<f64>> {
+    let flat = compute(py, n, f);
+    Array2::from_shape_vec((n, O), flat)
+        .expect("n * O elements")
+        .into_pyarray(py)
+}
+
+/// [`compute`] with one value per row, as an `(n,)` array.
+fn batch1<'py>(
+    py: Python<'py>,
+    n: usize,
+    f: impl Fn(usize) -> f64 + Sync + Send,
+) -> Bound<'py, PyArray1<f64>> {
+    Array1::from_vec(compute(py, n, |i| [f(i)])).into_pyarray(py)
+}
+
+fn quat(r: &[f64; 4]) -> Quat<f64> {
+    Quat::new(r[0], r[1], r[2], r[3])
+}
+
+fn arr(q: Quat<f64>) -> [f64; 4] {
+    [q.x, q.y, q.z, q.w]
+}
+
+/// A rotation matrix's elements, row-major.
+fn rows_of(m: &RotationMatrix<f64>) -> [f64; 9] {
+    let r = m.as_mat3().to_rows_array();
+    [
+        r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
+    ]
+}
+
+fn vec3(r: &[f64; 3]) -> Vec3<f64> {
+    Vec3::new(r[0], r[1], r[2])
+}
+
+/// The length of a broadcast between row counts `n` and `m` (equal, or one of them 1).
+fn broadcast_len(n: usize, m: usize) -> PyResult<usize> {
+    if n == m || m == 1 {
+        Ok(n)
+    } else if n == 1 {
+        Ok(m)
+    } else {
+        Err(PyValueError::new_err(format!(
+            "Cannot broadcast {n} rows to {m} rows."
+        )))
+    }
+}
+
+/// Index `i` of a broadcast operand with `n` rows.
+#[inline(always)]
+fn bi(i: usize, n: usize) -> usize {
+    if n == 1 {
+        0
+    } else {
+        i
+    }
+}
+
+/// `q / |q|`, the quaternion norm computed as numpy does (`sqrt` of the sum of squares).
+#[inline(always)]
+fn normalized(q: [f64; 4]) -> [f64; 4] {
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    q.map(|c| c / n)
+}
+
+/// scipy's sign for a rotation given by its matrix `m` (row-major): the quaternion component
+/// that `scipy.spatial.transform.Rotation.from_matrix` solves for (the largest of `m00`, `m11`,
+/// `m22` and the trace, first among ties, picks `x`, `y`, `z` or `w`) is positive, so `q` or
+/// `-q` is returned accordingly.
+#[inline(always)]
+fn scipy_sign(m: &[f64; 9], q: [f64; 4]) -> [f64; 4] {
+    let decision = [m[0], m[4], m[8], m[0] + m[4] + m[8]];
+    let mut choice = 0;
+    for k in 1..4 {
+        if decision[k] > decision[choice] {
+            choice = k;
+        }
+    }
+    if q[choice] < 0.0 {
+        q.map(|c| -c)
+    } else {
+        q
+    }
+}
+
+/// Normalises quaternions (rows `x, y, z, w`).
+///
+/// # Errors
+/// `ValueError` (scipy's message) if any quaternion has zero norm.
+#[pyfunction]
+pub fn quat_normalize<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let q = rows::<4>(&q, "quat")?;
+    if q.iter().any(|r| r.iter().all(|&c| c == 0.0)) {
+        return Err(PyValueError::new_err(
+            "Found zero norm quaternions in `quat`.",
+        ));
+    }
+    Ok(batch(py, q.len(), |i| normalized(q[i])))
+}
+
+/// Rotation matrices `(N, 3, 3)` of unit quaternions, by [`Quat::to_rotation_matrix`].
+#[pyfunction]
+pub fn quat_to_matrix<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let q = rows::<4>(&q, "quat")?;
+    let n = q.len();
+    let flat = compute(py, n, |i| rows_of(&quat(&q[i]).to_rotation_matrix()));
+    Ok(Array3::from_shape_vec((n, 3, 3), flat)
+        .expect("9 n elements")
+        .into_pyarray(py))
+}
+
+/// Quaternions of matrices (rows of 9, row-major) with scipy's sign ([`scipy_sign`]).
+///
+/// Unless `assume_valid`, a matrix with a non-positive determinant is reported by its index
+/// (the second result, -1 when there is none; the front-end raises scipy's `ValueError`), and
+/// a matrix that is not orthogonal to scipy's tolerance (every element of `m m^T` within
+/// `1e-12 + 1e-5 |I|` of the identity's) is replaced by its nearest rotation
+/// ([`RotationMatrix::from_mat3_nearest`], the SVD solution scipy uses). Orthogonal matrices
+/// go through [`RotationMatrix::to_quat`].
+#[pyfunction]
+pub fn matrix_to_quat<'py>(
+    py: Python<'py>,
+    m: PyReadonlyArray2<'py, f64>,
+    assume_valid: bool,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, i64)> {
+    let m = rows::<9>(&m, "matrix")?;
+    let mat = |r: &[f64; 9]| {
+        Mat3::from_cols(
+            Vec3::new(r[0], r[3], r[6]),
+            Vec3::new(r[1], r[4], r[7]),
+            Vec3::new(r[2], r[5], r[8]),
+        )
+    };
+    if !assume_valid {
+        if let Some(i) = m.iter().position(|r| mat(r).determinant() <= 0.0) {
+            return Ok((PyArray2::zeros(py, [0, 4], false), i as i64));
+        }
+    }
+    let out = batch(py, m.len(), |i| {
+        let r = &m[i];
+        let a = mat(r);
+        let orthogonal = assume_valid || {
+            let g = a * a.transpose();
+            (0..9).all(|k| {
+                let e = if k % 4 == 0 { 1.0 } else { 0.0 };
+                (g.get(k / 3, k % 3) - e).abs() <= 1e-12 + 1e-5 * e
+            })
+        };
+        if orthogonal {
+            // Any finite matrix passes an infinite tolerance; the checks above are scipy's.
+            match RotationMatrix::from_mat3_with_tolerance(a, f64::INFINITY) {
+                Ok(rm) => scipy_sign(r, arr(rm.to_quat())),
+                Err(_) => [f64::NAN; 4],
+            }
+        } else {
+            match RotationMatrix::from_mat3_nearest(a) {
+                Ok(rm) => scipy_sign(&rows_of(&rm), arr(rm.to_quat())),
+                Err(_) => [f64::NAN; 4],
+            }
+        }
+    });
+    Ok((out, -1))
+}
+
+/// Quaternions of rotation vectors scaled by `scale` (1, or pi/180 for degrees), by
+/// [`Quat::from_rotation_vector`] (`w = cos(|r|/2)`, negative beyond a half turn, as scipy).
+#[pyfunction]
+pub fn rotvec_to_quat<'py>(
+    py: Python<'py>,
+    v: PyReadonlyArray2<'py, f64>,
+    scale: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let v = rows::<3>(&v, "rotvec")?;
+    Ok(batch(py, v.len(), |i| {
+        arr(Quat::from_rotation_vector(vec3(&v[i]) * scale))
+    }))
+}
+
+/// Rotation vectors (`|r| <= pi`) of unit quaternions, scaled by `scale`, by
+/// [`Quat::to_rotation_vector`].
+#[pyfunction]
+pub fn quat_to_rotvec<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+    scale: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let q = rows::<4>(&q, "quat")?;
+    Ok(batch(py, q.len(), |i| {
+        let r = quat(&q[i]).to_rotation_vector().r * scale;
+        [r.x, r.y, r.z]
+    }))
+}
+
+/// A three-axis convention for scipy's sequence `seq` (one to three letters, all lower case
+/// for extrinsic or all upper case for intrinsic, consecutive axes distinct, checked by the
+/// front-end): shorter sequences are padded with axes whose angles are zero.
+fn convention(seq: &str) -> PyResult<EulerConvention> {
+    let bad = || PyValueError::new_err(format!("Invalid Euler sequence {seq:?}."));
+    let lower = seq.to_ascii_lowercase();
+    let mut s: Vec<char> = lower.chars().collect();
+    if s.is_empty() || s.len() > 3 || s.iter().any(|c| !"xyz".contains(*c)) {
+        return Err(bad());
+    }
+    while s.len() < 3 {
+        let last = s[s.len() - 1];
+        let next = "xyz".chars().find(|c| *c != last).ok_or_else(bad)?;
+        s.push(next);
+    }
+    let name: String = if seq.chars().all(|c| c.is_ascii_uppercase()) {
+        s.iter().collect::<String>().to_ascii_uppercase()
+    } else {
+        s.iter().collect()
+    };
+    name.parse().map_err(|_| bad())
+}
+
+/// Quaternions of Euler angles `(N, k)` (`k` = the length of `seq`) scaled by `scale`, by
+/// [`Quat::from_euler`]: the product of the axis quaternions, with the sign of that formula.
+#[pyfunction]
+pub fn euler_to_quat<'py>(
+    py: Python<'py>,
+    seq: &str,
+    angles: PyReadonlyArray2<'py, f64>,
+    scale: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let conv = convention(seq)?;
+    let k = seq.len();
+    if angles.shape()[1] != k {
+        return Err(PyValueError::new_err("angles do not match the sequence"));
+    }
+    let a = angles
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("`angles` must be C-contiguous."))?;
+    let n = angles.shape()[0];
+    Ok(batch(py, n, |i| {
+        let mut t = [0.0; 3];
+        for j in 0..k {
+            t[j] = a[i * k + j] * scale;
+        }
+        arr(Quat::from_euler(conv, t))
+    }))
+}
+
+/// Euler angles of unit quaternions in the three-axis sequence `seq`, scaled by `scale`, by
+/// [`Quat::to_euler`], with the number of rotations within 1e-7 of gimbal lock (where scipy
+/// warns). Angles are in scipy's ranges: first and third in [-pi, pi) (versor's +pi is
+/// reported as -pi), middle in [-pi/2, pi/2] or [0, pi].
+#[pyfunction]
+pub fn quat_to_euler<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+    seq: &str,
+    scale: f64,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, usize)> {
+    let q = rows::<4>(&q, "quat")?;
+    if seq.len() != 3 {
+        return Err(PyValueError::new_err(format!(
+            "Expected 3 axes, got {seq}."
+        )));
+    }
+    let conv = convention(seq)?;
+    let proper = seq.as_bytes()[0].eq_ignore_ascii_case(&seq.as_bytes()[2]);
+    let (pi, half) = (core::f64::consts::PI, core::f64::consts::FRAC_PI_2);
+    let locked = AtomicUsize::new(0);
+    // scipy's ranges: versor's +pi for the outer angles is scipy's -pi.
+    let wrap = |x: f64| if x >= pi { x - 2.0 * pi } else { x };
+    let out = batch(py, q.len(), |i| {
+        let [a, b, c] = quat(&q[i]).to_euler(conv).angles;
+        let near = if proper {
+            b.abs() <= 1e-7 || (b - pi).abs() <= 1e-7
+        } else {
+            (b.abs() - half).abs() <= 1e-7
+        };
+        if near {
+            locked.fetch_add(1, Ordering::Relaxed);
+        }
+        [wrap(a) * scale, b * scale, wrap(c) * scale]
+    });
+    Ok((out, locked.into_inner()))
+}
+
+/// Hamilton products `p * q`, normalised, broadcasting a single row against many.
+#[pyfunction]
+pub fn quat_compose<'py>(
+    py: Python<'py>,
+    p: PyReadonlyArray2<'py, f64>,
+    q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (p, q) = (rows::<4>(&p, "p")?, rows::<4>(&q, "q")?);
+    let n = broadcast_len(p.len(), q.len())?;
+    Ok(batch(py, n, |i| {
+        normalized(arr(quat(&p[bi(i, p.len())]) * quat(&q[bi(i, q.len())])))
+    }))
+}
+
+/// Rotated vectors `q v q*` (or `q* v q` when `inverse`), broadcasting a single rotation or a
+/// single vector.
+#[pyfunction]
+pub fn quat_apply<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+    v: PyReadonlyArray2<'py, f64>,
+    inverse: bool,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (q, v) = (rows::<4>(&q, "quat")?, rows::<3>(&v, "vectors")?);
+    let n = broadcast_len(q.len(), v.len())?;
+    if q.len() == 1 {
+        // One rotation: its matrix once, as scipy (and as fast as a product can be).
+        let mut r = quat(&q[0]);
+        if inverse {
+            r = r.conjugate();
+        }
+        let m = r.to_rotation_matrix();
+        return Ok(batch(py, n, |i| {
+            let o = m * vec3(&v[bi(i, v.len())]);
+            [o.x, o.y, o.z]
+        }));
+    }
+    Ok(batch(py, n, |i| {
+        let mut r = quat(&q[i]);
+        if inverse {
+            r = r.conjugate();
+        }
+        let o = r.to_rotation_matrix() * vec3(&v[bi(i, v.len())]);
+        [o.x, o.y, o.z]
+    }))
+}
+
+/// Conjugates (the inverse rotations).
+#[pyfunction]
+pub fn quat_inv<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let q = rows::<4>(&q, "quat")?;
+    Ok(batch(py, q.len(), |i| arr(quat(&q[i]).conjugate())))
+}
+
+/// Rotation angles in [0, pi], by [`Quat::angle`].
+#[pyfunction]
+pub fn quat_magnitude<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let q = rows::<4>(&q, "quat")?;
+    Ok(batch1(py, q.len(), |i| quat(&q[i]).angle()))
+}
+
+/// The angles of `q * p^-1` (scipy's `approx_equal` measure), broadcasting.
+#[pyfunction]
+pub fn quat_angle_between<'py>(
+    py: Python<'py>,
+    p: PyReadonlyArray2<'py, f64>,
+    q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let (p, q) = (rows::<4>(&p, "p")?, rows::<4>(&q, "q")?);
+    let n = broadcast_len(p.len(), q.len())?;
+    Ok(batch1(py, n, |i| {
+        (quat(&q[bi(i, q.len())]) * quat(&p[bi(i, p.len())]).conjugate()).angle()
+    }))
+}
+
+/// `q^n` as `exp(n log q)`: the rotation vector scaled by `n` (scipy's definition).
+#[pyfunction]
+pub fn quat_pow<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+    n: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let q = rows::<4>(&q, "quat")?;
+    Ok(batch(py, q.len(), |i| {
+        arr(Quat::from_rotation_vector(
+            quat(&q[i]).to_rotation_vector().r * n,
+        ))
+    }))
+}
+
+/// Chordal means of `groups` consecutive groups of equal size, optionally weighted, by
+/// [`Quat::chordal_mean`].
+///
+/// # Errors
+/// `ValueError` for versor's errors (empty groups, non-finite input, negative weights).
+#[pyfunction]
+#[pyo3(signature = (q, groups, weights=None))]
+pub fn quat_mean<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+    groups: usize,
+    weights: Option<PyReadonlyArray1<'py, f64>>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let q = rows::<4>(&q, "quat")?;
+    let w = match &weights {
+        Some(w) => Some(slice1(w, "weights")?),
+        None => None,
+    };
+    if groups == 0 || q.len() % groups != 0 || w.is_some_and(|w| w.len() != q.len()) {
+        return Err(PyValueError::new_err("mean: inconsistent group sizes"));
+    }
+    let k = q.len() / groups;
+    let quats: Vec<Quat<f64>> = q.iter().map(quat).collect();
+    let means: Vec<Result<[f64; 4], versor::Error>> = py.detach(|| {
+        (0..groups)
+            .map(|g| {
+                let ws = w.map(|w| &w[g * k..(g + 1) * k]);
+                let all_zero = ws.is_some_and(|ws| ws.iter().all(|&x| x == 0.0));
+                if all_zero {
+                    // scipy's eigenvector of the zero matrix.
+                    return Ok([0.0, 0.0, 0.0, 1.0]);
+                }
+                Quat::chordal_mean(&quats[g * k..(g + 1) * k], ws).map(arr)
+            })
+            .collect()
+    });
+    let mut flat = Vec::with_capacity(groups * 4);
+    for m in means {
+        flat.extend_from_slice(&m.map_err(|e| PyValueError::new_err(e.to_string()))?);
+    }
+    Ok(Array2::from_shape_vec((groups, 4), flat)
+        .expect("4 groups elements")
+        .into_pyarray(py))
+}
+
+/// Spherical linear interpolation along a keyframe sequence: for each time `t`, the segment
+/// `i` with `times[i] <= t <= times[i+1]` (the first one for `t = times[0]`) and
+/// `keys[i].slerp(keys[i+1], alpha)` ([`Quat::slerp`], the shorter arc, which is scipy's
+/// `keys[i] * exp(alpha log(keys[i]^-1 keys[i+1]))` with its sign). Times outside the keys'
+/// range give NaN rows (the front-end raises before calling).
+#[pyfunction]
+pub fn slerp_eval<'py>(
+    py: Python<'py>,
+    keys: PyReadonlyArray2<'py, f64>,
+    times: PyReadonlyArray1<'py, f64>,
+    t: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let keys = rows::<4>(&keys, "keys")?;
+    let times = slice1(&times, "times")?;
+    let t = slice1(&t, "t")?;
+    if times.len() != keys.len() || keys.len() < 2 {
+        return Err(PyValueError::new_err(
+            "slerp: keys and times differ in length",
+        ));
+    }
+    let last = times.len() - 1;
+    Ok(batch(py, t.len(), |j| {
+        let tj = t[j];
+        if !(tj >= times[0] && tj <= times[last]) {
+            return [f64::NAN; 4];
+        }
+        // The segment: the last key time strictly below t (or the first segment).
+        let i = times
+            .partition_point(|&x| x < tj)
+            .saturating_sub(1)
+            .min(last - 1);
+        let alpha = (tj - times[i]) / (times[i + 1] - times[i]);
+        arr(quat(&keys[i]).slerp(quat(&keys[i + 1]), alpha))
+    }))
+}
+
+/// The rotation best mapping vectors `b` onto `a` (Wahba's problem, [`Quat::align_vectors`]),
+/// with scipy's sign ([`scipy_sign`] of its matrix) and the root sum of squared distances.
+///
+/// # Errors
+/// `ValueError` for versor's errors (non-finite input, bad weights).
+#[pyfunction]
+#[pyo3(signature = (a, b, weights=None))]
+pub fn align_vectors<'py>(
+    py: Python<'py>,
+    a: PyReadonlyArray2<'py, f64>,
+    b: PyReadonlyArray2<'py, f64>,
+    weights: Option<PyReadonlyArray1<'py, f64>>,
+) -> PyResult<(Bound<'py, PyArray1<f64>>, f64)> {
+    let a: Vec<Vec3<f64>> = rows::<3>(&a, "a")?.iter().map(vec3).collect();
+    let b: Vec<Vec3<f64>> = rows::<3>(&b, "b")?.iter().map(vec3).collect();
+    let w = match &weights {
+        Some(w) => Some(slice1(w, "weights")?),
+        None => None,
+    };
+    let fit = py
+        .detach(|| Quat::align_vectors(&a, &b, w))
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let q = arr(fit.rotation);
+    let q = scipy_sign(&rows_of(&fit.rotation.to_rotation_matrix()), q);
+    Ok((Array1::from_vec(q.to_vec()).into_pyarray(py), fit.rssd))
+}
+
+/// The extension module `versor._native`.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(quat_normalize, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(matrix_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(rotvec_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(euler_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_compose, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_inv, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_magnitude, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_angle_between, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_pow, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_mean, m)?)?;
+    m.add_function(wrap_pyfunction!(slerp_eval, m)?)?;
+    m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
+    Ok(())
+}
