@@ -572,6 +572,67 @@ pub fn align_vectors<'py>(
     Ok((Array1::from_vec(q.to_vec()).into_pyarray(py), fit.rssd))
 }
 
+/// A fitted [`versor::RotationSpline`] with the input quaternions, whose signs the results
+/// follow (scipy multiplies its segment's input rotation by the interpolated rotation).
+#[pyclass(frozen)]
+pub struct Spline {
+    spline: versor::RotationSpline<f64>,
+    inputs: Vec<Quat<f64>>,
+}
+
+#[pymethods]
+impl Spline {
+    /// Fits the spline to keyframes at strictly increasing `times`.
+    ///
+    /// # Errors
+    /// `ValueError` for versor's errors (non-finite or unsorted times, zero quaternions).
+    #[new]
+    pub fn new(times: PyReadonlyArray1<'_, f64>, quats: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
+        let t = slice1(&times, "times")?.to_vec();
+        let inputs: Vec<Quat<f64>> = rows::<4>(&quats, "quat")?.iter().map(quat).collect();
+        let track = versor::KeyframeTrack::new(t, inputs.clone())
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let spline =
+            versor::RotationSpline::new(track).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        Ok(Self { spline, inputs })
+    }
+
+    /// Rotations (`order` 0, rows of 4), body angular velocities (1) or accelerations (2),
+    /// rows of 3 padded to 4, at times within the keys' range; other times give NaN rows
+    /// (the front-end refuses them first).
+    pub fn eval<'py>(
+        &self,
+        py: Python<'py>,
+        t: PyReadonlyArray1<'py, f64>,
+        order: u8,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let t = slice1(&t, "times")?;
+        let (spline, inputs) = (&self.spline, &self.inputs);
+        Ok(batch(py, t.len(), |j| {
+            let Ok(m) = spline.motion(t[j]) else {
+                return [f64::NAN; 4];
+            };
+            match order {
+                0 => {
+                    let i = spline.track().segment(t[j]).map(|s| s.0).unwrap_or(0);
+                    let i = i.min(inputs.len().saturating_sub(2));
+                    let key = spline.track().rotations()[i];
+                    let q = if key.dot(inputs[i]) < 0.0 { -m.rotation } else { m.rotation };
+                    arr(q)
+                }
+                1 => {
+                    let w = m.angular_velocity_body;
+                    [w.x, w.y, w.z, 0.0]
+                }
+                _ => {
+                    let a = m.angular_acceleration_body;
+                    [a.x, a.y, a.z, 0.0]
+                }
+            }
+        }))
+    }
+}
+
 /// The extension module `versor._native`.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -591,5 +652,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quat_mean, m)?)?;
     m.add_function(wrap_pyfunction!(slerp_eval, m)?)?;
     m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
+    m.add_class::<Spline>()?;
     Ok(())
 }

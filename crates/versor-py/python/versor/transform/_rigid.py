@@ -1,0 +1,5 @@
+"""``RigidTransform`` placeholder."""
+
+
+class RigidTransform:
+    pass
