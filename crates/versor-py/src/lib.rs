@@ -166,6 +166,41 @@ fn scipy_sign(m: &[f64; 9], q: [f64; 4]) -> [f64; 4] {
     }
 }
 
+/// A row-major 3x3 as a [`Mat3`].
+fn mat(r: &[f64; 9]) -> Mat3<f64> {
+    Mat3::from_cols(
+        Vec3::new(r[0], r[3], r[6]),
+        Vec3::new(r[1], r[4], r[7]),
+        Vec3::new(r[2], r[5], r[8]),
+    )
+}
+
+/// scipy's `from_matrix` for one matrix with a positive determinant: orthogonal matrices (to
+/// scipy's tolerance: every element of `m m^T` within `1e-12 + 1e-5 |I|` of the identity's)
+/// through [`RotationMatrix::to_quat`], others through their nearest rotation
+/// ([`RotationMatrix::from_mat3_nearest`], the SVD solution scipy uses); scipy's sign.
+fn scipy_matrix_quat(r: &[f64; 9], assume_valid: bool) -> [f64; 4] {
+    let a = mat(r);
+    let orthogonal = assume_valid || {
+        let g = a * a.transpose();
+        (0..9).all(|k| {
+            let e = if k % 4 == 0 { 1.0 } else { 0.0 };
+            (g.get(k / 3, k % 3) - e).abs() <= 1e-12 + 1e-5 * e
+        })
+    };
+    let rm = if orthogonal {
+        // Any finite matrix passes an infinite tolerance; the checks above are scipy's.
+        RotationMatrix::from_mat3_with_tolerance(a, f64::INFINITY)
+    } else {
+        RotationMatrix::from_mat3_nearest(a)
+    };
+    match rm {
+        Ok(rm) if orthogonal => scipy_sign(r, arr(rm.to_quat())),
+        Ok(rm) => scipy_sign(&rows_of(&rm), arr(rm.to_quat())),
+        Err(_) => [f64::NAN; 4],
+    }
+}
+
 /// Normalises quaternions (rows `x, y, z, w`).
 ///
 /// # Errors
@@ -213,41 +248,12 @@ pub fn matrix_to_quat<'py>(
     assume_valid: bool,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, i64)> {
     let m = rows::<9>(&m, "matrix")?;
-    let mat = |r: &[f64; 9]| {
-        Mat3::from_cols(
-            Vec3::new(r[0], r[3], r[6]),
-            Vec3::new(r[1], r[4], r[7]),
-            Vec3::new(r[2], r[5], r[8]),
-        )
-    };
     if !assume_valid {
         if let Some(i) = m.iter().position(|r| mat(r).determinant() <= 0.0) {
             return Ok((PyArray2::zeros(py, [0, 4], false), i as i64));
         }
     }
-    let out = batch(py, m.len(), |i| {
-        let r = &m[i];
-        let a = mat(r);
-        let orthogonal = assume_valid || {
-            let g = a * a.transpose();
-            (0..9).all(|k| {
-                let e = if k % 4 == 0 { 1.0 } else { 0.0 };
-                (g.get(k / 3, k % 3) - e).abs() <= 1e-12 + 1e-5 * e
-            })
-        };
-        if orthogonal {
-            // Any finite matrix passes an infinite tolerance; the checks above are scipy's.
-            match RotationMatrix::from_mat3_with_tolerance(a, f64::INFINITY) {
-                Ok(rm) => scipy_sign(r, arr(rm.to_quat())),
-                Err(_) => [f64::NAN; 4],
-            }
-        } else {
-            match RotationMatrix::from_mat3_nearest(a) {
-                Ok(rm) => scipy_sign(&rows_of(&rm), arr(rm.to_quat())),
-                Err(_) => [f64::NAN; 4],
-            }
-        }
-    });
+    let out = batch(py, m.len(), |i| scipy_matrix_quat(&m[i], assume_valid));
     Ok((out, -1))
 }
 
@@ -587,7 +593,10 @@ impl Spline {
     /// # Errors
     /// `ValueError` for versor's errors (non-finite or unsorted times, zero quaternions).
     #[new]
-    pub fn new(times: PyReadonlyArray1<'_, f64>, quats: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
+    pub fn new(
+        times: PyReadonlyArray1<'_, f64>,
+        quats: PyReadonlyArray2<'_, f64>,
+    ) -> PyResult<Self> {
         let t = slice1(&times, "times")?.to_vec();
         let inputs: Vec<Quat<f64>> = rows::<4>(&quats, "quat")?.iter().map(quat).collect();
         let track = versor::KeyframeTrack::new(t, inputs.clone())
@@ -617,7 +626,11 @@ impl Spline {
                     let i = spline.track().segment(t[j]).map(|s| s.0).unwrap_or(0);
                     let i = i.min(inputs.len().saturating_sub(2));
                     let key = spline.track().rotations()[i];
-                    let q = if key.dot(inputs[i]) < 0.0 { -m.rotation } else { m.rotation };
+                    let q = if key.dot(inputs[i]) < 0.0 {
+                        -m.rotation
+                    } else {
+                        m.rotation
+                    };
                     arr(q)
                 }
                 1 => {
@@ -631,6 +644,170 @@ impl Spline {
             }
         }))
     }
+}
+
+/// The rotation block (row-major 3x3) of a row-major 4x4.
+fn block(m: &[f64; 16]) -> [f64; 9] {
+    [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]
+}
+
+/// A row-major 4x4 from a rotation block and a translation.
+fn rigid(r: &[f64; 9], t: Vec3<f64>) -> [f64; 16] {
+    [
+        r[0], r[1], r[2], t.x, r[3], r[4], r[5], t.y, r[6], r[7], r[8], t.z, 0.0, 0.0, 0.0, 1.0,
+    ]
+}
+
+/// scipy's `RigidTransform` normalisation of 4x4 matrices (rows of 16, row-major): the last
+/// row must be exactly `[0, 0, 0, 1]` and the rotation block have a positive determinant
+/// (otherwise the index of the first offender is returned: `(index, -1)` or `(-1, index)`);
+/// the block is replaced by the matrix of its quaternion ([`scipy_matrix_quat`]), as scipy.
+#[pyfunction]
+pub fn rigid_normalize<'py>(
+    py: Python<'py>,
+    m: PyReadonlyArray2<'py, f64>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, i64, i64)> {
+    let m = rows::<16>(&m, "matrix")?;
+    if let Some(i) = m.iter().position(|r| r[12..] != [0.0, 0.0, 0.0, 1.0]) {
+        return Ok((PyArray2::zeros(py, [0, 16], false), i as i64, -1));
+    }
+    if let Some(i) = m.iter().position(|r| mat(&block(r)).determinant() <= 0.0) {
+        return Ok((PyArray2::zeros(py, [0, 16], false), -1, i as i64));
+    }
+    let out = batch(py, m.len(), |i| {
+        let r = &m[i];
+        let q = quat(&scipy_matrix_quat(&block(r), false));
+        rigid(
+            &rows_of(&q.to_rotation_matrix()),
+            Vec3::new(r[3], r[7], r[11]),
+        )
+    });
+    Ok((out, -1, -1))
+}
+
+/// Products of 4x4 matrices (rows of 16), broadcasting a single one against many.
+#[pyfunction]
+pub fn rigid_compose<'py>(
+    py: Python<'py>,
+    a: PyReadonlyArray2<'py, f64>,
+    b: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (a, b) = (rows::<16>(&a, "a")?, rows::<16>(&b, "b")?);
+    let n = broadcast_len(a.len(), b.len())?;
+    Ok(batch(py, n, |i| {
+        let (x, y) = (&a[bi(i, a.len())], &b[bi(i, b.len())]);
+        let mut o = [0.0; 16];
+        for r in 0..4 {
+            for c in 0..4 {
+                o[4 * r + c] = (0..4).map(|k| x[4 * r + k] * y[4 * k + c]).sum();
+            }
+        }
+        o
+    }))
+}
+
+/// Transformed points `R p + t` (or `R^T (p - t)` when `inverse`), broadcasting.
+#[pyfunction]
+pub fn rigid_apply<'py>(
+    py: Python<'py>,
+    m: PyReadonlyArray2<'py, f64>,
+    v: PyReadonlyArray2<'py, f64>,
+    inverse: bool,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (m, v) = (rows::<16>(&m, "matrix")?, rows::<3>(&v, "vector")?);
+    let n = broadcast_len(m.len(), v.len())?;
+    Ok(batch(py, n, |i| {
+        let (x, p) = (&m[bi(i, m.len())], vec3(&v[bi(i, v.len())]));
+        let r = mat(&block(x));
+        let t = Vec3::new(x[3], x[7], x[11]);
+        let o = if inverse {
+            let rt = r.transpose();
+            rt * p - rt * t
+        } else {
+            r * p + t
+        };
+        [o.x, o.y, o.z]
+    }))
+}
+
+/// Inverse transforms `[R^T | -R^T t]`.
+#[pyfunction]
+pub fn rigid_inv<'py>(
+    py: Python<'py>,
+    m: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let m = rows::<16>(&m, "matrix")?;
+    Ok(batch(py, m.len(), |i| {
+        let x = &m[i];
+        let rt = mat(&block(x)).transpose();
+        let t = -(rt * Vec3::new(x[3], x[7], x[11]));
+        let r = rt.to_rows_array();
+        rigid(
+            &[
+                r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
+            ],
+            t,
+        )
+    }))
+}
+
+/// Transforms from exponential coordinates `[theta, rho]` (scipy's order: rotation vector
+/// first), by [`versor::RigidTransform::exp`].
+#[pyfunction]
+pub fn rigid_exp<'py>(
+    py: Python<'py>,
+    c: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let c = rows::<6>(&c, "exp_coords")?;
+    Ok(batch(py, c.len(), |i| {
+        let r = &c[i];
+        let tw = versor::Twist::new(Vec3::new(r[3], r[4], r[5]), Vec3::new(r[0], r[1], r[2]));
+        let x = versor::RigidTransform::exp(tw);
+        rigid(&rows_of(&x.rotation.to_rotation_matrix()), x.translation)
+    }))
+}
+
+/// Exponential coordinates `[theta, rho]` of transforms, by [`versor::RigidTransform::log`]
+/// of the rotation block's quaternion (scipy's `from_matrix` without re-orthogonalising).
+#[pyfunction]
+pub fn rigid_log<'py>(
+    py: Python<'py>,
+    m: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let m = rows::<16>(&m, "matrix")?;
+    Ok(batch(py, m.len(), |i| {
+        let r = &m[i];
+        let q = quat(&scipy_matrix_quat(&block(r), true));
+        let tw = versor::RigidTransform::new(q, Vec3::new(r[3], r[7], r[11])).log();
+        let (a, l) = (tw.angular, tw.linear);
+        [a.x, a.y, a.z, l.x, l.y, l.z]
+    }))
+}
+
+/// Hamilton products `p * q` without normalisation (dual-quaternion parts), broadcasting.
+#[pyfunction]
+pub fn quat_mul_raw<'py>(
+    py: Python<'py>,
+    p: PyReadonlyArray2<'py, f64>,
+    q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (p, q) = (rows::<4>(&p, "p")?, rows::<4>(&q, "q")?);
+    let n = broadcast_len(p.len(), q.len())?;
+    Ok(batch(py, n, |i| {
+        arr(quat(&p[bi(i, p.len())]) * quat(&q[bi(i, q.len())]))
+    }))
+}
+
+/// Quaternions of rotation blocks of 4x4 matrices as scipy's `_from_matrix_orthogonal`.
+#[pyfunction]
+pub fn rigid_quat<'py>(
+    py: Python<'py>,
+    m: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let m = rows::<16>(&m, "matrix")?;
+    Ok(batch(py, m.len(), |i| {
+        scipy_matrix_quat(&block(&m[i]), true)
+    }))
 }
 
 /// The extension module `versor._native`.
@@ -653,5 +830,13 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slerp_eval, m)?)?;
     m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
     m.add_class::<Spline>()?;
+    m.add_function(wrap_pyfunction!(rigid_normalize, m)?)?;
+    m.add_function(wrap_pyfunction!(rigid_compose, m)?)?;
+    m.add_function(wrap_pyfunction!(rigid_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(rigid_inv, m)?)?;
+    m.add_function(wrap_pyfunction!(rigid_exp, m)?)?;
+    m.add_function(wrap_pyfunction!(rigid_log, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_mul_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(rigid_quat, m)?)?;
     Ok(())
 }

@@ -17,7 +17,6 @@ substitute does; they are counted separately (``PRIVATE_HELPERS``) in the summar
 from __future__ import annotations
 
 import collections
-import re
 
 import pytest
 
@@ -30,9 +29,59 @@ SCIPY_INTERNALS = {
         "checks scipy's private `_backend` attribute (Cython vs array-API backend)",
 }
 
-# Tests needing features versor issue 16 adds to the Rust library (MRP, Davenport angles,
-# groups, reduce, align_vectors primary vector and sensitivity, spline extrapolation).
-PENDING_ISSUE_16: dict[str, str] = {}
+# Tests needing features versor issue 16 adds to the Rust library; each name covers all of
+# its parametrisations. Remove an entry when its feature lands (strict: a pass fails CI).
+PENDING_ISSUE_16 = {
+    "test_rotation::test_align_vectors_antiparallel": "align_vectors with an infinite weight (primary vector)",
+    "test_rotation::test_align_vectors_near_inf": "align_vectors with an infinite weight (primary vector)",
+    "test_rotation::test_align_vectors_parallel": "align_vectors with an infinite weight (primary vector)",
+    "test_rotation::test_align_vectors_align_constrain": "align_vectors with an infinite weight (primary vector)",
+    "test_rotation::test_align_vectors_rssd_sensitivity": "align_vectors(return_sensitivity=True)",
+    "test_rotation::test_align_vectors_scaled_weights": "align_vectors(return_sensitivity=True)",
+    "test_rotation::test_align_vectors_noise": "align_vectors(return_sensitivity=True)",
+    "test_rotation::test_as_davenport": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_as_davenport_degenerate": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_as_davenport_nd": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_compare_as_davenport_as_euler": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_compare_from_davenport_from_euler": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_from_davenport_array_like": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_from_davenport_broadcast": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_from_davenport_invalid_input": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_from_davenport_one_or_two_axes": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_from_davenport_shapes": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_from_davenport_single_rotation": "Davenport angles (from_davenport / as_davenport)",
+    "test_rotation::test_zero_rotation_construction": "Davenport angles (from_davenport / as_davenport) and MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_as_generic_mrp": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_as_mrp_single_nd_input": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_from_generic_mrp": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_from_mrp_array_like": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_from_mrp_int_dtype": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_from_mrp_single_nd_input": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_malformed_nd_from_mrp": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_mrp_calc_pipeline": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_past_180_degree_rotation": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_zero_rotation_representation": "MRP (Rotation.from_mrp / as_mrp)",
+    "test_rotation::test_reduction_no_indices": "Rotation.reduce",
+    "test_rotation::test_reduction_none_indices": "Rotation.reduce",
+    "test_rotation::test_reduction_scalar_calculation": "Rotation.reduce",
+    "test_rotation_spline::test_spline_2_rotations": "RotationSpline extrapolation beyond the key times",
+    "test_rotation_spline::test_constant_attitude": "RotationSpline extrapolation beyond the key times",
+    "test_rotation_spline::test_spline_properties": "RotationSpline extrapolation beyond the key times (evaluates at key times +- 1e-8)",
+    "test_rotation_groups::test_axis_valid": "Rotation.create_group",
+    "test_rotation_groups::test_cyclic": "Rotation.create_group",
+    "test_rotation_groups::test_dicyclic": "Rotation.create_group",
+    "test_rotation_groups::test_group_name": "Rotation.create_group",
+    "test_rotation_groups::test_group_no_duplicates": "Rotation.create_group",
+    "test_rotation_groups::test_group_order_positive": "Rotation.create_group",
+    "test_rotation_groups::test_group_sizes": "Rotation.create_group",
+    "test_rotation_groups::test_group_symmetry": "Rotation.create_group",
+    "test_rotation_groups::test_group_type": "Rotation.create_group",
+    "test_rotation_groups::test_icosahedral": "Rotation.create_group",
+    "test_rotation_groups::test_octahedral": "Rotation.create_group",
+    "test_rotation_groups::test_tetrahedral": "Rotation.create_group",
+    "test_rotation_groups::test_reduction": "Rotation.create_group and Rotation.reduce",
+    "test_rotation_groups::test_single_reduction": "Rotation.create_group and Rotation.reduce",
+}
 
 # Front-end gaps of this package (not issue 16): to fix here.
 NOT_YET: dict[str, str] = {}
@@ -46,21 +95,7 @@ PRIVATE_HELPERS = {
     "test_rigid_transform::test_normalize_dual_quaternion",
 }
 
-_PATTERNS = {
-    "pending issue 16": [
-        # name regex (module::test[params]) -> reason
-        (r"test_rotation::.*(mrp|davenport|Davenport)", "MRP / Davenport angles"),
-        (r"test_rotation::.*reduce", "Rotation.reduce"),
-        (r"test_rotation::.*(group|Group)", "Rotation.create_group"),
-        (r"test_rotation_groups::", "Rotation.create_group"),
-        (r"test_rotation::.*(align_vectors.*(primary|inf|sensitivity|single|noise_primary|"
-         r"one_pair|antiparallel|parallel|near_inf))",
-         "align_vectors with a primary vector or the sensitivity matrix"),
-    ],
-}
-
-
-def _key(item) -> str:
+def _key(item) -> tuple[str, str]:
     mod = str(item.fspath).rsplit("/", 1)[-1].removesuffix(".py")
     return f"{mod}::{item.name}", f"{mod}::{getattr(item, 'originalname', item.name)}"
 
@@ -111,11 +146,6 @@ def pytest_collection_modifyitems(config, items):
             cat = "xfail: scipy internals"
         if cat is None:
             reason = _lookup(PENDING_ISSUE_16, keys)
-            if reason is None:
-                for regex, why in _PATTERNS["pending issue 16"]:
-                    if re.search(regex, keys[0]):
-                        reason = why
-                        break
             if reason:
                 cat = "xfail: pending issue 16"
         if cat is None:

@@ -397,6 +397,8 @@ class Rotation:
                              "or one vector pair")
         if return_sensitivity:
             raise pending("Rotation.align_vectors(return_sensitivity=True)")
+        if n == 1 and (np.linalg.norm(a2[0]) == 0 or np.linalg.norm(b2[0]) == 0):
+            raise ValueError("Cannot align zero length primary vectors")
         if n_inf and not (n == 1 and np.isfinite(w[0])):
             raise pending("Rotation.align_vectors with a primary vector (one pair or an "
                           "infinite weight)")
