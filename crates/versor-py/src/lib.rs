@@ -204,14 +204,17 @@ fn scipy_matrix_quat(r: &[f64; 9], assume_valid: bool) -> [f64; 4] {
 /// Normalises quaternions (rows `x, y, z, w`).
 ///
 /// # Errors
-/// `ValueError` (scipy's message) if any quaternion has zero norm.
+/// `ValueError` (scipy's message) if any quaternion has zero or NaN norm.
 #[pyfunction]
 pub fn quat_normalize<'py>(
     py: Python<'py>,
     q: PyReadonlyArray2<'py, f64>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let q = rows::<4>(&q, "quat")?;
-    if q.iter().any(|r| r.iter().all(|&c| c == 0.0)) {
+    // `!(n > 0)`: zero and NaN norms, as scipy's check.
+    if q.iter()
+        .any(|r| !(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3] > 0.0))
+    {
         return Err(PyValueError::new_err(
             "Found zero norm quaternions in `quat`.",
         ));
@@ -233,7 +236,16 @@ pub fn quat_to_matrix<'py>(
         .into_pyarray(py))
 }
 
+/// The error for a matrix with a NaN or infinite element (scipy's SVD fails on NaN and does
+/// not return on infinity).
+fn non_finite_matrix(i: usize) -> PyErr {
+    PyValueError::new_err(format!("Found non-finite elements in rotation matrix {i}."))
+}
+
 /// Quaternions of matrices (rows of 9, row-major) with scipy's sign ([`scipy_sign`]).
+///
+/// # Errors
+/// `ValueError` for a matrix with a NaN or infinite element.
 ///
 /// Unless `assume_valid`, a matrix with a non-positive determinant is reported by its index
 /// (the second result, -1 when there is none; the front-end raises scipy's `ValueError`), and
@@ -248,6 +260,9 @@ pub fn matrix_to_quat<'py>(
     assume_valid: bool,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, i64)> {
     let m = rows::<9>(&m, "matrix")?;
+    if let Some(i) = m.iter().position(|r| r.iter().any(|c| !c.is_finite())) {
+        return Err(non_finite_matrix(i));
+    }
     if !assume_valid {
         if let Some(i) = m.iter().position(|r| mat(r).determinant() <= 0.0) {
             return Ok((PyArray2::zeros(py, [0, 4], false), i as i64));
@@ -662,6 +677,9 @@ fn rigid(r: &[f64; 9], t: Vec3<f64>) -> [f64; 16] {
 /// row must be exactly `[0, 0, 0, 1]` and the rotation block have a positive determinant
 /// (otherwise the index of the first offender is returned: `(index, -1)` or `(-1, index)`);
 /// the block is replaced by the matrix of its quaternion ([`scipy_matrix_quat`]), as scipy.
+///
+/// # Errors
+/// `ValueError` for a rotation block with a NaN or infinite element.
 #[pyfunction]
 pub fn rigid_normalize<'py>(
     py: Python<'py>,
@@ -670,6 +688,12 @@ pub fn rigid_normalize<'py>(
     let m = rows::<16>(&m, "matrix")?;
     if let Some(i) = m.iter().position(|r| r[12..] != [0.0, 0.0, 0.0, 1.0]) {
         return Ok((PyArray2::zeros(py, [0, 16], false), i as i64, -1));
+    }
+    if let Some(i) = m
+        .iter()
+        .position(|r| block(r).iter().any(|c| !c.is_finite()))
+    {
+        return Err(non_finite_matrix(i));
     }
     if let Some(i) = m.iter().position(|r| mat(&block(r)).determinant() <= 0.0) {
         return Ok((PyArray2::zeros(py, [0, 16], false), -1, i as i64));

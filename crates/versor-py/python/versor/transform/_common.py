@@ -18,17 +18,18 @@ def pending(what: str):
 
 
 def promote(x) -> np.ndarray:
-    """``x`` as a floating array, as scipy's ``_promote``: integers and float32 become
-    float64; object arrays are refused with scipy's ``TypeError``/``ValueError`` from numpy."""
+    """``x`` as a float64 array, as scipy's ``_promote`` (integers, booleans and float32
+    become float64). Refused: ``None``, complex, string and other non-numeric arrays
+    (``TypeError``) and object arrays (``ValueError``, as scipy's Cython entry points)."""
+    if x is None:
+        raise TypeError("expected an array of numbers, got None")
     a = np.asarray(x)
     if a.dtype == object:
-        # scipy's promotion fails on these too; converting gives numpy's error for
-        # non-numbers and a float array for numbers.
-        a = np.asarray(a.tolist(), dtype=np.float64)
+        raise ValueError("object arrays are not supported: convert to a float64 array")
     if a.dtype.kind == "c":
         raise TypeError("complex input is not supported")
     if a.dtype.kind not in "fiub":
-        a = a.astype(np.float64)
+        raise TypeError(f"expected an array of numbers, got dtype {a.dtype}")
     return np.asarray(a, dtype=np.float64)
 
 

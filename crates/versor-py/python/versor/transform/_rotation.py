@@ -325,7 +325,10 @@ class Rotation:
         axis = tuple(sorted(set(x % nd for x in axis)))
         w = None
         if weights is not None:
-            w = np.asarray(weights, dtype=np.float64)
+            w = promote(weights)
+            if q.ndim == 2 and w.ndim != 1:
+                raise ValueError(
+                    f"Expected `weights` to be 1 dimensional, got {w.shape}.")
             if np.any(w < 0):
                 raise ValueError("`weights` must be non-negative.")
             if not broadcastable(q.shape[:-1], w.shape):
@@ -402,9 +405,10 @@ class Rotation:
         if n_inf and not (n == 1 and np.isfinite(w[0])):
             raise pending("Rotation.align_vectors with a primary vector (one pair or an "
                           "infinite weight)")
-        if np.any(~np.isfinite(a2)) or np.any(~np.isfinite(b2)) or np.any(np.isnan(w)):
-            q = np.full(4, np.nan)
-            return Rotation._from_raw_quat(q), np.nan
+        if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))) or np.any(np.isnan(w)):
+            raise ValueError("Found non-finite values in `a`, `b` or `weights`.")
+        if n == 0:
+            return Rotation.identity(), np.float64(0.0)
         q, rssd = _native.align_vectors(rows(a2, 3), rows(b2, 3),
                                         np.ascontiguousarray(w, dtype=np.float64))
         return Rotation._from_raw_quat(q), np.float64(rssd)
@@ -537,7 +541,7 @@ class Slerp:
         single = t.ndim == 0
         t = np.ascontiguousarray(np.atleast_1d(t))
         lo, hi = self.times[0], self.times[-1]
-        if np.any((t < lo) | (t > hi)):
+        if not np.all((t >= lo) & (t <= hi)):
             raise ValueError(f"Interpolation times must be within the range [{lo}, {hi}], "
                              "both inclusive.")
         q = _native.slerp_eval(self._keys, np.ascontiguousarray(self.times), t)

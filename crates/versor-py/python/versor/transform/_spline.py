@@ -45,6 +45,8 @@ class RotationSpline:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = times.ndim == 0
         times = np.ascontiguousarray(np.atleast_1d(times))
+        if np.any(np.isnan(times)):
+            raise ValueError("`times` must not contain NaN.")
         if np.any((times < self.times[0]) | (times > self.times[-1])):
             raise pending("RotationSpline extrapolation outside the keys' times")
         out = self._spline.eval(times, int(order))
