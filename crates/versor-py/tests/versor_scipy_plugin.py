@@ -17,6 +17,7 @@ substitute does; they are counted separately (``PRIVATE_HELPERS``) in the summar
 from __future__ import annotations
 
 import collections
+import os
 
 import pytest
 
@@ -173,6 +174,18 @@ def pytest_runtest_logreport(report):
         else:
             outcome = "FAILED"
         _counts[mod][outcome] += 1
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """With ``VERSOR_MIN_PASSED="test_rotation=250,..."``, fail a session in which a module
+    has fewer versor passes (private-helper passes not counted)."""
+    spec = os.environ.get("VERSOR_MIN_PASSED", "")
+    for part in filter(None, spec.split(",")):
+        mod, _, n = part.partition("=")
+        got = _counts.get(mod, {}).get("passed", 0)
+        if got < int(n):
+            print(f"\nversor: {mod} has {got} passes, expected at least {n}")
+            session.exitstatus = 1
 
 
 def pytest_terminal_summary(terminalreporter):
