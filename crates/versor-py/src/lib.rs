@@ -8,9 +8,9 @@
 //! wrong call raises `ValueError` instead of panicking. Quaternion signs follow scipy's
 //! formulas wherever scipy is not canonical (see [`scipy_sign`]).
 
-use numpy::ndarray::{Array1, Array2, Array3};
+use numpy::ndarray::{Array1, Array2};
 use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2,
+    IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
     PyUntypedArrayMethods,
 };
 use pyo3::exceptions::PyValueError;
@@ -62,38 +62,39 @@ fn fill<const O: usize>(out: &mut [[f64; O]], f: impl Fn(usize) -> [f64; O] + Sy
     }
 }
 
-/// Runs `f` for `n` output rows of width `O` with the GIL released: the rows, flat.
-fn compute<const O: usize>(
-    py: Python<'_>,
-    n: usize,
+/// Fills a fresh numpy array with rows of width `O` (`out[i] = f(i)`), the GIL released.
+///
+/// The array is numpy's own allocation, which asks the kernel for huge pages for large
+/// buffers; a `Vec` handed to numpy would take a page fault every 4 KiB.
+fn fill_array<'py, D: numpy::ndarray::Dimension, const O: usize>(
+    py: Python<'py>,
+    out: Bound<'py, numpy::PyArray<f64, D>>,
     f: impl Fn(usize) -> [f64; O] + Sync + Send,
-) -> Vec<f64> {
-    py.detach(|| {
-        let mut out = vec![0.0; n * O];
-        fill(bytemuck::cast_slice_mut(&mut out), f);
-        out
-    })
+) -> Bound<'py, numpy::PyArray<f64, D>> {
+    {
+        let mut rw = out.readwrite();
+        let flat = rw.as_slice_mut().expect("a fresh array is C-contiguous");
+        py.detach(|| fill(bytemuck::cast_slice_mut(flat), f));
+    }
+    out
 }
 
-/// [`compute`] as an `(n, O)` array.
+/// `n` rows of width `O`, `out[i] = f(i)`, as an `(n, O)` array.
 fn batch<'py, const O: usize>(
     py: Python<'py>,
     n: usize,
     f: impl Fn(usize) -> [f64; O] + Sync + Send,
 ) -> Bound<'py, PyArray2<f64>> {
-    let flat = compute(py, n, f);
-    Array2::from_shape_vec((n, O), flat)
-        .expect("n * O elements")
-        .into_pyarray(py)
+    fill_array(py, PyArray2::zeros(py, [n, O], false), f)
 }
 
-/// [`compute`] with one value per row, as an `(n,)` array.
+/// One value per row, as an `(n,)` array.
 fn batch1<'py>(
     py: Python<'py>,
     n: usize,
     f: impl Fn(usize) -> f64 + Sync + Send,
 ) -> Bound<'py, PyArray1<f64>> {
-    Array1::from_vec(compute(py, n, |i| [f(i)])).into_pyarray(py)
+    fill_array(py, PyArray1::zeros(py, [n], false), |i| [f(i)])
 }
 
 fn quat(r: &[f64; 4]) -> Quat<f64> {
@@ -212,9 +213,10 @@ pub fn quat_normalize<'py>(
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let q = rows::<4>(&q, "quat")?;
     // `!(n > 0)`: zero and NaN norms, as scipy's check.
-    if q.iter()
-        .any(|r| !(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3] > 0.0))
-    {
+    if q.iter().any(|r| {
+        (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]).partial_cmp(&0.0)
+            != Some(core::cmp::Ordering::Greater)
+    }) {
         return Err(PyValueError::new_err(
             "Found zero norm quaternions in `quat`.",
         ));
@@ -230,10 +232,9 @@ pub fn quat_to_matrix<'py>(
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let q = rows::<4>(&q, "quat")?;
     let n = q.len();
-    let flat = compute(py, n, |i| rows_of(&quat(&q[i]).to_rotation_matrix()));
-    Ok(Array3::from_shape_vec((n, 3, 3), flat)
-        .expect("9 n elements")
-        .into_pyarray(py))
+    Ok(fill_array(py, PyArray3::zeros(py, [n, 3, 3], false), |i| {
+        rows_of(&quat(&q[i]).to_rotation_matrix_unit())
+    }))
 }
 
 /// The error for a matrix with a NaN or infinite element (scipy's SVD fails on NaN and does
@@ -420,7 +421,7 @@ pub fn quat_apply<'py>(
         if inverse {
             r = r.conjugate();
         }
-        let m = r.to_rotation_matrix();
+        let m = r.to_rotation_matrix_unit();
         return Ok(batch(py, n, |i| {
             let o = m * vec3(&v[bi(i, v.len())]);
             [o.x, o.y, o.z]
@@ -431,7 +432,7 @@ pub fn quat_apply<'py>(
         if inverse {
             r = r.conjugate();
         }
-        let o = r.to_rotation_matrix() * vec3(&v[bi(i, v.len())]);
+        let o = r.to_rotation_matrix_unit() * vec3(&v[bi(i, v.len())]);
         [o.x, o.y, o.z]
     }))
 }
