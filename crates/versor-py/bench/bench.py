@@ -45,7 +45,7 @@ def cases(mod, n: int):
     slerp = mod.Slerp(ktimes, keys)
     spline = mod.RotationSpline(ktimes, keys)
     t = np.sort(rng.uniform(0, KEYS - 1, size=n))
-    nk = max(n, 2)
+    nk = min(max(n, 2), 100_000)  # scipy's build at 1e6 keys takes minutes here
     sk = R.from_quat(rng.normal(size=(nk, 4)))
     stimes = np.arange(nk, dtype=float)
     b = rng.normal(size=(max(n, 2), 3))
@@ -63,7 +63,7 @@ def cases(mod, n: int):
         "inv": lambda: r.inv(),
         "mean": lambda: r.mean(),
         "Slerp eval (1000 keys)": lambda: slerp(t),
-        "RotationSpline build (N keys)": lambda: mod.RotationSpline(stimes, sk),
+        "RotationSpline build (N keys, at most 1e5)": lambda: mod.RotationSpline(stimes, sk),
         "RotationSpline eval (1000 keys)": lambda: spline(t),
         "align_vectors (N pairs)": lambda: R.align_vectors(a, b),
     }

@@ -233,7 +233,7 @@ pub fn quat_to_matrix<'py>(
     let q = rows::<4>(&q, "quat")?;
     let n = q.len();
     Ok(fill_array(py, PyArray3::zeros(py, [n, 3, 3], false), |i| {
-        rows_of(&quat(&q[i]).to_rotation_matrix_unit())
+        rows_of(&quat(&q[i]).to_rotation_matrix())
     }))
 }
 
@@ -421,7 +421,7 @@ pub fn quat_apply<'py>(
         if inverse {
             r = r.conjugate();
         }
-        let m = r.to_rotation_matrix_unit();
+        let m = r.to_rotation_matrix();
         return Ok(batch(py, n, |i| {
             let o = m * vec3(&v[bi(i, v.len())]);
             [o.x, o.y, o.z]
@@ -432,7 +432,7 @@ pub fn quat_apply<'py>(
         if inverse {
             r = r.conjugate();
         }
-        let o = r.to_rotation_matrix_unit() * vec3(&v[bi(i, v.len())]);
+        let o = r.to_rotation_matrix() * vec3(&v[bi(i, v.len())]);
         [o.x, o.y, o.z]
     }))
 }
