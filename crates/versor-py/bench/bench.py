@@ -169,12 +169,14 @@ def main():
     import numpy
     import scipy
     n_met = sum(ok for _, ok, *_ in met)
+    load = os.getloadavg()[0]
     text = "\n".join([
         MARK_BEGIN,
         "## Python: versor.transform against scipy.spatial.transform",
         "",
         f"`python crates/versor-py/bench/bench.py --write BENCHMARKS.md` on this machine "
-        f"({os.cpu_count()} cores shared with other builds, {platform.python_version()}, "
+        f"({os.cpu_count()} cores shared with other builds, load average {load:.1f} at the "
+        f"end of the run, Python {platform.python_version()}, "
         f"numpy {numpy.__version__}, scipy {scipy.__version__}): the same inputs, versor and "
         "scipy timed alternately, best of the rounds; versor with its default rayon pool "
         "(both cores for batches of 16384 rows and more) and, in the single-thread column, "

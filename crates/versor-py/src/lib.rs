@@ -212,16 +212,40 @@ pub fn quat_normalize<'py>(
     q: PyReadonlyArray2<'py, f64>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let q = rows::<4>(&q, "quat")?;
-    // `!(n > 0)`: zero and NaN norms, as scipy's check.
-    if q.iter().any(|r| {
-        (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]).partial_cmp(&0.0)
-            != Some(core::cmp::Ordering::Greater)
-    }) {
+    let bad = Flag::new();
+    let out = batch(py, q.len(), |i| {
+        let r = q[i];
+        let n2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+        // Zero and NaN norms, as scipy's check.
+        if n2.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+            bad.set(i);
+        }
+        normalized(r)
+    });
+    if bad.get().is_some() {
         return Err(PyValueError::new_err(
             "Found zero norm quaternions in `quat`.",
         ));
     }
-    Ok(batch(py, q.len(), |i| normalized(q[i])))
+    Ok(out)
+}
+
+/// The first row index at which a check failed, recorded from parallel loops.
+struct Flag(AtomicUsize);
+
+impl Flag {
+    fn new() -> Self {
+        Self(AtomicUsize::new(usize::MAX))
+    }
+
+    fn set(&self, i: usize) {
+        self.0.fetch_min(i, Ordering::Relaxed);
+    }
+
+    fn get(&self) -> Option<usize> {
+        let i = self.0.load(Ordering::Relaxed);
+        (i != usize::MAX).then_some(i)
+    }
 }
 
 /// Rotation matrices `(N, 3, 3)` of unit quaternions, by [`Quat::to_rotation_matrix`].
@@ -261,16 +285,23 @@ pub fn matrix_to_quat<'py>(
     assume_valid: bool,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, i64)> {
     let m = rows::<9>(&m, "matrix")?;
-    if let Some(i) = m.iter().position(|r| r.iter().any(|c| !c.is_finite())) {
+    let (non_finite, bad_det) = (Flag::new(), Flag::new());
+    let out = batch(py, m.len(), |i| {
+        let r = &m[i];
+        if r.iter().any(|c| !c.is_finite()) {
+            non_finite.set(i);
+            return [f64::NAN; 4];
+        }
+        if !assume_valid && mat(r).determinant() <= 0.0 {
+            bad_det.set(i);
+            return [f64::NAN; 4];
+        }
+        scipy_matrix_quat(r, assume_valid)
+    });
+    if let Some(i) = non_finite.get() {
         return Err(non_finite_matrix(i));
     }
-    if !assume_valid {
-        if let Some(i) = m.iter().position(|r| mat(r).determinant() <= 0.0) {
-            return Ok((PyArray2::zeros(py, [0, 4], false), i as i64));
-        }
-    }
-    let out = batch(py, m.len(), |i| scipy_matrix_quat(&m[i], assume_valid));
-    Ok((out, -1))
+    Ok((out, bad_det.get().map_or(-1, |i| i as i64)))
 }
 
 /// Quaternions of rotation vectors scaled by `scale` (1, or pi/180 for degrees), by
@@ -690,24 +721,28 @@ pub fn rigid_normalize<'py>(
     if let Some(i) = m.iter().position(|r| r[12..] != [0.0, 0.0, 0.0, 1.0]) {
         return Ok((PyArray2::zeros(py, [0, 16], false), i as i64, -1));
     }
-    if let Some(i) = m
-        .iter()
-        .position(|r| block(r).iter().any(|c| !c.is_finite()))
-    {
-        return Err(non_finite_matrix(i));
-    }
-    if let Some(i) = m.iter().position(|r| mat(&block(r)).determinant() <= 0.0) {
-        return Ok((PyArray2::zeros(py, [0, 16], false), -1, i as i64));
-    }
+    let (non_finite, bad_det) = (Flag::new(), Flag::new());
     let out = batch(py, m.len(), |i| {
         let r = &m[i];
-        let q = quat(&scipy_matrix_quat(&block(r), false));
+        let b = block(r);
+        if b.iter().any(|c| !c.is_finite()) {
+            non_finite.set(i);
+            return [f64::NAN; 16];
+        }
+        if mat(&b).determinant() <= 0.0 {
+            bad_det.set(i);
+            return [f64::NAN; 16];
+        }
+        let q = quat(&scipy_matrix_quat(&b, false));
         rigid(
             &rows_of(&q.to_rotation_matrix()),
             Vec3::new(r[3], r[7], r[11]),
         )
     });
-    Ok((out, -1, -1))
+    if let Some(i) = non_finite.get() {
+        return Err(non_finite_matrix(i));
+    }
+    Ok((out, -1, bad_det.get().map_or(-1, |i| i as i64)))
 }
 
 /// Products of 4x4 matrices (rows of 16), broadcasting a single one against many.
