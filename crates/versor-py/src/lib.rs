@@ -22,6 +22,10 @@ use versor::{EulerConvention, Mat3, Quat, RotationMatrix, Vec3};
 /// Rows per rayon task; shorter batches run on the calling thread.
 const PAR_ROWS: usize = 1 << 14;
 
+/// Batches of at least this many rows run with the GIL released (for shorter ones releasing
+/// and re-taking it costs more than it lets other threads do).
+const GIL_ROWS: usize = 1 << 10;
+
 /// The rows of a contiguous `(N, K)` array as fixed-size arrays.
 fn rows<'a, const K: usize>(
     a: &'a PyReadonlyArray2<'_, f64>,
@@ -62,7 +66,8 @@ fn fill<const O: usize>(out: &mut [[f64; O]], f: impl Fn(usize) -> [f64; O] + Sy
     }
 }
 
-/// Fills a fresh numpy array with rows of width `O` (`out[i] = f(i)`), the GIL released.
+/// Fills a fresh numpy array with rows of width `O` (`out[i] = f(i)`), the GIL released for
+/// long batches.
 ///
 /// The array is numpy's own allocation, which asks the kernel for huge pages for large
 /// buffers; a `Vec` handed to numpy would take a page fault every 4 KiB.
@@ -73,8 +78,13 @@ fn fill_array<'py, D: numpy::ndarray::Dimension, const O: usize>(
 ) -> Bound<'py, numpy::PyArray<f64, D>> {
     {
         let mut rw = out.readwrite();
-        let flat = rw.as_slice_mut().expect("a fresh array is C-contiguous");
-        py.detach(|| fill(bytemuck::cast_slice_mut(flat), f));
+        let flat: &mut [[f64; O]] =
+            bytemuck::cast_slice_mut(rw.as_slice_mut().expect("a fresh array is C-contiguous"));
+        if flat.len() < GIL_ROWS {
+            fill(flat, f);
+        } else {
+            py.detach(|| fill(flat, f));
+        }
     }
     out
 }

@@ -35,6 +35,8 @@ def promote(x) -> np.ndarray:
 
 def rows(a: np.ndarray, k: int) -> np.ndarray:
     """``a`` (shape ``(..., k)``) as a C-contiguous float64 ``(N, k)`` array."""
+    if type(a) is np.ndarray and a.dtype == np.float64 and a.flags.c_contiguous:
+        return a.reshape(-1, k)  # the common case: a view, no copy
     return np.ascontiguousarray(np.asarray(a, dtype=np.float64).reshape(-1, k))
 
 
