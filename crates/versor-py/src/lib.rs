@@ -6,7 +6,7 @@
 //! and the messages; every function here takes flat row arrays (quaternions `(N, 4)` scalar
 //! last, matrices `(N, 9)` row-major, vectors `(N, 3)`) and checks their shapes itself, so a
 //! wrong call raises `ValueError` instead of panicking. Quaternion signs follow scipy's
-//! formulas wherever scipy is not canonical (see [`scipy_sign`]).
+//! formulas wherever scipy is not canonical (see `scipy_sign`).
 
 use numpy::ndarray::{Array1, Array2};
 use numpy::{
@@ -277,7 +277,7 @@ fn non_finite_matrix(i: usize) -> PyErr {
     PyValueError::new_err(format!("Found non-finite elements in rotation matrix {i}."))
 }
 
-/// Quaternions of matrices (rows of 9, row-major) with scipy's sign ([`scipy_sign`]).
+/// Quaternions of matrices (rows of 9, row-major) with scipy's sign (`scipy_sign`).
 ///
 /// # Errors
 /// `ValueError` for a matrix with a NaN or infinite element.
@@ -609,7 +609,7 @@ pub fn slerp_eval<'py>(
 }
 
 /// The rotation best mapping vectors `b` onto `a` (Wahba's problem, [`Quat::align_vectors`]),
-/// with scipy's sign ([`scipy_sign`] of its matrix) and the root sum of squared distances.
+/// with scipy's sign (`scipy_sign` of its matrix) and the root sum of squared distances.
 ///
 /// # Errors
 /// `ValueError` for versor's errors (non-finite input, bad weights).
@@ -718,7 +718,7 @@ fn rigid(r: &[f64; 9], t: Vec3<f64>) -> [f64; 16] {
 /// scipy's `RigidTransform` normalisation of 4x4 matrices (rows of 16, row-major): the last
 /// row must be exactly `[0, 0, 0, 1]` and the rotation block have a positive determinant
 /// (otherwise the index of the first offender is returned: `(index, -1)` or `(-1, index)`);
-/// the block is replaced by the matrix of its quaternion ([`scipy_matrix_quat`]), as scipy.
+/// the block is replaced by the matrix of its quaternion (`scipy_matrix_quat`), as scipy.
 ///
 /// # Errors
 /// `ValueError` for a rotation block with a NaN or infinite element.
