@@ -1,0 +1,67 @@
+"""Argument handling shared by the compatible classes: float64 promotion, flat row views.
+
+Every array handed to ``versor._native`` goes through :func:`rows`, which makes it a
+C-contiguous ``(N, k)`` float64 array (copying only when the input is not one already), so the
+Rust side never sees a strided, read-only-by-accident or object array.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+PENDING_16 = "(needs versor issue 16)"
+
+
+def pending(what: str):
+    """The exception for a feature the Rust library does not have yet."""
+    return NotImplementedError(f"{what} is not implemented in versor yet {PENDING_16}")
+
+
+def promote(x) -> np.ndarray:
+    """``x`` as a float64 array, as scipy's ``_promote`` (integers, booleans and float32
+    become float64). Refused: ``None``, complex, string and other non-numeric arrays
+    (``TypeError``) and object arrays (``ValueError``, as scipy's Cython entry points)."""
+    if x is None:
+        raise TypeError("expected an array of numbers, got None")
+    a = np.asarray(x)
+    if a.dtype == object:
+        raise ValueError("object arrays are not supported: convert to a float64 array")
+    if a.dtype.kind == "c":
+        raise TypeError("complex input is not supported")
+    if a.dtype.kind not in "fiub":
+        raise TypeError(f"expected an array of numbers, got dtype {a.dtype}")
+    return np.asarray(a, dtype=np.float64)
+
+
+def rows(a: np.ndarray, k: int) -> np.ndarray:
+    """``a`` (shape ``(..., k)``) as a C-contiguous float64 ``(N, k)`` array."""
+    if type(a) is np.ndarray and a.dtype == np.float64 and a.flags.c_contiguous:
+        return a.reshape(-1, k)  # the common case: a view, no copy
+    return np.ascontiguousarray(np.asarray(a, dtype=np.float64).reshape(-1, k))
+
+
+def broadcastable(a: tuple, b: tuple) -> bool:
+    try:
+        np.broadcast_shapes(a, b)
+    except ValueError:
+        return False
+    return True
+
+
+def deg2rad(x):
+    return x * (np.pi / 180.0)
+
+
+def rad2deg(x):
+    return x * (180.0 / np.pi)
+
+
+def check_random_state(seed):
+    """numpy's legacy seeding rules (scipy's ``check_random_state``)."""
+    if seed is None or seed is np.random:
+        return np.random.mtrand._rand
+    if isinstance(seed, (int, np.integer)):
+        return np.random.RandomState(seed)
+    if isinstance(seed, (np.random.RandomState, np.random.Generator)):
+        return seed
+    raise ValueError(f"'{seed}' cannot be used to seed a numpy.random.RandomState instance")
