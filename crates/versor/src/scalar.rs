@@ -97,6 +97,30 @@ pub(crate) mod sealed {
     hooks!(f64);
 }
 
+/// The Euclidean length `sqrt(v_0^2 + ... + v_(N-1)^2)` of the coordinates `v` (a vector's or
+/// a quaternion's), without overflow or underflow: the plain formula when the sum of squares is
+/// finite and normal, otherwise the coordinates are divided by the largest `|v_i|` first and
+/// the result scaled back, so tiny (subnormal) and huge inputs keep about one ulp of relative
+/// error. Returns 0 for all zeros, infinity when a coordinate is infinite (and none NaN), and
+/// NaN when one is NaN.
+#[inline]
+pub(crate) fn scaled_length<T: Real, const N: usize>(v: [T; N]) -> T {
+    let sum_of_squares = |v: [T; N]| v[1..].iter().fold(v[0] * v[0], |s, &x| s + x * x);
+    let s = sum_of_squares(v);
+    if s.is_finite() && s >= T::MIN_POSITIVE {
+        return s.sqrt();
+    }
+    let m = v[1..].iter().fold(v[0].abs(), |m, &x| m.max(x.abs()));
+    if m == T::ZERO || !m.is_finite() {
+        return if v.iter().any(|x| x.is_nan()) {
+            T::NAN
+        } else {
+            m
+        };
+    }
+    m * sum_of_squares(v.map(|x| x / m)).sqrt()
+}
+
 /// A floating-point scalar: `f32` or `f64`.
 ///
 /// Sealed: only the two IEEE binary floating-point types implement it. The methods are the

@@ -134,16 +134,7 @@ impl<T: Real> Vec3<T> {
     /// is `1e-200` and `Vec3::splat(1e300).length()` is finite. Relative error about one ulp.
     #[inline]
     pub fn length(self) -> T {
-        let s = self.length_squared();
-        if s.is_finite() && s >= T::MIN_POSITIVE {
-            return s.sqrt();
-        }
-        let m = self.max_abs_element();
-        if m == T::ZERO || !m.is_finite() {
-            return if self.is_nan() { T::NAN } else { m };
-        }
-        let v = self / m;
-        m * v.length_squared().sqrt()
+        crate::scalar::scaled_length(self.to_array())
     }
 
     /// The largest absolute coordinate `max(|x|, |y|, |z|)` (the infinity norm).

@@ -183,16 +183,7 @@ impl<T: Real> Quat<T> {
     /// for any finite quaternion.
     #[inline]
     pub fn length(self) -> T {
-        let s = self.length_squared();
-        if s.is_finite() && s >= T::MIN_POSITIVE {
-            return s.sqrt();
-        }
-        let m = self.max_abs_element();
-        if m == T::ZERO || !m.is_finite() {
-            return if self.is_nan() { T::NAN } else { m };
-        }
-        let q = Self::new(self.x / m, self.y / m, self.z / m, self.w / m);
-        m * q.length_squared().sqrt()
+        crate::scalar::scaled_length(self.to_array())
     }
 
     /// The four-dimensional dot product `x1 x2 + y1 y2 + z1 z2 + w1 w2`. For unit quaternions it
@@ -250,10 +241,6 @@ impl<T: Real> Quat<T> {
         }
         if !self.is_finite() {
             return Err(Error::NonFinite);
-        }
-        let s = self.length_squared();
-        if s.is_finite() && s >= T::MIN_POSITIVE {
-            return Ok(self * (T::ONE / s.sqrt()));
         }
         // Tiny (subnormal) or huge: scale by the largest coefficient first, dividing rather
         // than multiplying by a reciprocal that would overflow.
