@@ -34,11 +34,13 @@
 //! - [`axis_conventions`]: ROS, OpenCV, OpenGL, Unity, Unreal, glTF, ENU and NED axes, with
 //!   a picture of each, and exact conversions between them.
 //! - The types: [`Quat`], [`RotationMatrix`], [`EulerAngles`] with [`EulerConvention`],
-//!   [`RotationVector`], [`AxisAngle`] for rotations; [`Vec3`], [`Mat3`], [`Mat4`], [`Affine3`],
+//!   [`DavenportAngles`], [`RotationVector`], [`AxisAngle`], [`Mrp`], [`GibbsVector`] and
+//!   [`SymmetryGroup`] for rotations; [`Vec3`], [`Mat3`], [`Mat4`], [`Affine3`],
 //!   [`RigidTransform`], [`DualQuat`] for transforms; [`Quat::slerp`], [`Squad`],
 //!   [`BezierSpline`], [`CumulativeBSpline`], [`RotationSpline`] and [`KeyframeTrack`] for
 //!   interpolation; [`Twist`] and the `exp` / `log` methods for SO(3) and SE(3);
-//!   [`KarcherMean`] and [`Alignment`] for estimation.
+//!   [`KarcherMean`] and [`Alignment`] for estimation; [`AxisConvention`] and
+//!   [`FrameGraph`] for axis conventions and frame trees.
 //! ## Conventions
 //!
 //! Written once here and in the README, and tested (`tests/conventions.rs`):
