@@ -635,6 +635,254 @@ pub fn align_vectors<'py>(
     Ok((Array1::from_vec(q.to_vec()).into_pyarray(py), fit.rssd))
 }
 
+/// The elements of a rotation group (scipy's `Rotation.create_group`) in scipy's order, by
+/// [`versor::SymmetryGroup::elements`]: `kind` is `"I"`, `"O"`, `"T"`, `"C"` or `"D"`, `n` the
+/// order of the cyclic part (ignored for I, O, T), `axis` 0, 1 or 2 for x, y, z.
+///
+/// # Errors
+/// `ValueError` for an unknown kind, `n = 0` or an axis outside 0..3.
+#[pyfunction]
+pub fn group_elements<'py>(
+    py: Python<'py>,
+    kind: &str,
+    n: u32,
+    axis: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let axis = [versor::Axis::X, versor::Axis::Y, versor::Axis::Z]
+        .get(axis)
+        .copied()
+        .ok_or_else(|| PyValueError::new_err("`axis` must be one of x, y, z, X, Y, Z"))?;
+    let group = match kind {
+        "I" => versor::SymmetryGroup::Icosahedral,
+        "O" => versor::SymmetryGroup::Octahedral,
+        "T" => versor::SymmetryGroup::Tetrahedral,
+        "C" => versor::SymmetryGroup::Cyclic { n, axis },
+        "D" => versor::SymmetryGroup::Dihedral { n, axis },
+        _ => {
+            return Err(PyValueError::new_err(
+                "`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'",
+            ))
+        }
+    };
+    let el = group
+        .elements::<f64>()
+        .map_err(|_| PyValueError::new_err("Group order must be positive"))?;
+    Ok(batch(py, el.len(), |i| arr(el[i])))
+}
+
+/// scipy's `Rotation.reduce`: for each rotation `p`, the pair `(l, r)` from `left` and
+/// `right` giving the smallest `l p r`, chosen by [`Quat::reduce`], and the product
+/// `l p r` itself with the sign of the product (scipy does not make it canonical).
+///
+/// # Errors
+/// `ValueError` if `left` or `right` is empty.
+#[pyfunction]
+#[allow(clippy::type_complexity)]
+pub fn quat_reduce<'py>(
+    py: Python<'py>,
+    p: PyReadonlyArray2<'py, f64>,
+    left: PyReadonlyArray2<'py, f64>,
+    right: PyReadonlyArray2<'py, f64>,
+) -> PyResult<(
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<i64>>,
+    Bound<'py, PyArray1<i64>>,
+)> {
+    let p = rows::<4>(&p, "quat")?;
+    let left: Vec<Quat<f64>> = rows::<4>(&left, "left")?.iter().map(quat).collect();
+    let right: Vec<Quat<f64>> = rows::<4>(&right, "right")?.iter().map(quat).collect();
+    if left.is_empty() || right.is_empty() {
+        return Err(PyValueError::new_err(
+            "`left` and `right` must not be empty.",
+        ));
+    }
+    let (left, right) = (&left, &right);
+    let one = |r: &[f64; 4]| {
+        let pq = quat(r);
+        let red = pq.reduce(left, right).expect("non-empty groups");
+        let q = normalized(arr(left[red.left] * (pq * right[red.right])));
+        (q, red.left as i64, red.right as i64)
+    };
+    let res: Vec<([f64; 4], i64, i64)> = if p.len() < GIL_ROWS {
+        p.iter().map(one).collect()
+    } else {
+        py.detach(|| p.par_iter().map(one).collect())
+    };
+    let flat: Vec<f64> = res.iter().flat_map(|r| r.0).collect();
+    let out = Array2::from_shape_vec((res.len(), 4), flat)
+        .expect("4 per row")
+        .into_pyarray(py);
+    let li: Vec<i64> = res.iter().map(|r| r.1).collect();
+    let ri: Vec<i64> = res.iter().map(|r| r.2).collect();
+    Ok((out, li.into_pyarray(py), ri.into_pyarray(py)))
+}
+
+/// Quaternions of modified Rodrigues parameters, by [`Quat::from_mrp`]
+/// (`(2 p, 1 - |p|^2) / (1 + |p|^2)`, `w < 0` for `|p| > 1`, as scipy).
+#[pyfunction]
+pub fn mrp_to_quat<'py>(
+    py: Python<'py>,
+    p: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let p = rows::<3>(&p, "mrp")?;
+    Ok(batch(py, p.len(), |i| arr(Quat::from_mrp(vec3(&p[i])))))
+}
+
+/// Modified Rodrigues parameters (`|p| <= 1`) of unit quaternions, by [`Quat::to_mrp`]. At
+/// the half turn, where both `p` and `-p` are canonical, scipy's choice: the sign of
+/// the given quaternion's vector part (flipped when `w < 0`), where versor's tie rule
+/// depends only on the rotation.
+#[pyfunction]
+pub fn quat_to_mrp<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let q = rows::<4>(&q, "quat")?;
+    Ok(batch(py, q.len(), |i| {
+        let r = quat(&q[i]);
+        let mut p = r.to_mrp().p;
+        let v = if r.w < 0.0 { -r.vector() } else { r.vector() };
+        if p.dot(v) < 0.0 {
+            p = -p;
+        }
+        [p.x, p.y, p.z]
+    }))
+}
+
+/// Davenport axes from `k` rows of 3 (one to three axes; shorter sequences padded with axes
+/// whose angles the caller sets to zero: a perpendicular second axis, the first as third).
+fn davenport_axes(ax: &[f64], intrinsic: bool) -> Result<versor::DavenportAxes<f64>, String> {
+    let e = |i: usize| Vec3::new(ax[3 * i], ax[3 * i + 1], ax[3 * i + 2]);
+    let k = ax.len() / 3;
+    let e1 = e(0);
+    let e2 = if k > 1 { e(1) } else { e1.any_orthonormal() };
+    let e3 = if k > 2 { e(2) } else { e1 };
+    let frame = if intrinsic {
+        versor::Frame::Intrinsic
+    } else {
+        versor::Frame::Extrinsic
+    };
+    versor::DavenportAxes::new(frame, [e1, e2, e3]).map_err(|e| match e {
+        versor::Error::NotPerpendicular { .. } => "Consecutive axes must be orthogonal.".into(),
+        e => format!("Invalid Davenport axes: {e}."),
+    })
+}
+
+/// Checked Davenport axes for `m` rows of `k` axes (rows of `3 k`).
+fn davenport_axes_rows(
+    axes: &PyReadonlyArray2<'_, f64>,
+    k: usize,
+    intrinsic: bool,
+) -> PyResult<Vec<versor::DavenportAxes<f64>>> {
+    if !(1..=3).contains(&k) || axes.shape()[1] != 3 * k {
+        return Err(PyValueError::new_err(
+            "Expected `angles` to match the number of axes.",
+        ));
+    }
+    let flat = axes
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("`axes` must be C-contiguous."))?;
+    flat.chunks_exact(3 * k)
+        .map(|r| davenport_axes(r, intrinsic).map_err(PyValueError::new_err))
+        .collect()
+}
+
+/// Quaternions of Davenport angles `(N, k)` about `k` axes (`(M, 3 k)` rows of axes, `M` 1
+/// or `N`, `k` of 1 to 3), by [`Quat::from_davenport`] (the product of the axis quaternions,
+/// with its sign).
+///
+/// # Errors
+/// `ValueError` for axes that are zero, non-finite or not consecutively perpendicular
+/// (`|e_i . e_i+1| > 1e-7`, scipy's tolerance).
+#[pyfunction]
+pub fn davenport_to_quat<'py>(
+    py: Python<'py>,
+    axes: PyReadonlyArray2<'py, f64>,
+    intrinsic: bool,
+    angles: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let k = angles.shape()[1];
+    let axes = davenport_axes_rows(&axes, k, intrinsic)?;
+    let a = angles
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("`angles` must be C-contiguous."))?;
+    let n = broadcast_len(angles.shape()[0], axes.len())?;
+    let na = angles.shape()[0];
+    Ok(batch(py, n, |i| {
+        let r = bi(i, na);
+        let mut t = [0.0; 3];
+        t[..k].copy_from_slice(&a[r * k..(r + 1) * k]);
+        arr(Quat::from_davenport(&axes[bi(i, axes.len())], t))
+    }))
+}
+
+/// Davenport angles of unit quaternions about three axes (`(M, 9)` rows of axes, `M` 1 or
+/// `N`), by [`Quat::to_davenport`], with the number of rotations within 1e-7 of gimbal lock
+/// (the middle angle within 1e-7 of an end of its range, where scipy warns).
+///
+/// # Errors
+/// As [`davenport_to_quat`].
+#[pyfunction]
+pub fn quat_to_davenport<'py>(
+    py: Python<'py>,
+    q: PyReadonlyArray2<'py, f64>,
+    axes: PyReadonlyArray2<'py, f64>,
+    intrinsic: bool,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, usize)> {
+    let q = rows::<4>(&q, "quat")?;
+    let axes = davenport_axes_rows(&axes, 3, intrinsic)?;
+    let n = broadcast_len(q.len(), axes.len())?;
+    let pi = core::f64::consts::PI;
+    let locked = AtomicUsize::new(0);
+    let out = batch(py, n, |i| {
+        let ax = &axes[bi(i, axes.len())];
+        let d = quat(&q[bi(i, q.len())]).to_davenport(ax);
+        let [a, b, c] = d.angles;
+        // The middle angle's range is [-lambda, pi - lambda] (negated when the middle axis
+        // is flipped), lambda the angle from the first to the last extrinsic axis about it.
+        let [e1, e2, e3] = ax.axes();
+        let (n1, n3) = if intrinsic { (e3, e1) } else { (e1, e3) };
+        let lambda = n3.dot(n1.cross(e2)).atan2(n3.dot(n1));
+        let beta = if lambda < 0.0 { -lambda - b } else { b + lambda };
+        if d.gimbal_lock || beta.abs() <= 1e-7 || (beta - pi).abs() <= 1e-7 {
+            locked.fetch_add(1, Ordering::Relaxed);
+        }
+        [a, b, c]
+    });
+    Ok((out, locked.into_inner()))
+}
+
+/// [`Quat::align_vectors_with_sensitivity`]: the rotation (scipy's sign), the root sum of
+/// squared distances and scipy's sensitivity matrix (row-major 3x3).
+///
+/// # Errors
+/// `ValueError` for versor's errors (including no unique rotation).
+#[pyfunction]
+#[pyo3(signature = (a, b, weights=None))]
+#[allow(clippy::type_complexity)]
+pub fn align_vectors_sensitivity<'py>(
+    py: Python<'py>,
+    a: PyReadonlyArray2<'py, f64>,
+    b: PyReadonlyArray2<'py, f64>,
+    weights: Option<PyReadonlyArray1<'py, f64>>,
+) -> PyResult<(Bound<'py, PyArray1<f64>>, f64, Bound<'py, PyArray2<f64>>)> {
+    let a: Vec<Vec3<f64>> = rows::<3>(&a, "a")?.iter().map(vec3).collect();
+    let b: Vec<Vec3<f64>> = rows::<3>(&b, "b")?.iter().map(vec3).collect();
+    let w = match &weights {
+        Some(w) => Some(slice1(w, "weights")?),
+        None => None,
+    };
+    let (fit, s) = py
+        .detach(|| Quat::align_vectors_with_sensitivity(&a, &b, w))
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let q = scipy_sign(&rows_of(&fit.rotation.to_rotation_matrix()), arr(fit.rotation));
+    let r = s.to_rows_array();
+    let sens = Array2::from_shape_vec((3, 3), r.iter().flatten().copied().collect())
+        .expect("3x3")
+        .into_pyarray(py);
+    Ok((Array1::from_vec(q.to_vec()).into_pyarray(py), fit.rssd, sens))
+}
+
 /// A fitted [`versor::RotationSpline`] with the input quaternions, whose signs the results
 /// follow (scipy multiplies its segment's input rotation by the interpolated rotation).
 #[pyclass(frozen)]
@@ -664,8 +912,9 @@ impl Spline {
     }
 
     /// Rotations (`order` 0, rows of 4), body angular velocities (1) or accelerations (2),
-    /// rows of 3 padded to 4, at times within the keys' range; other times give NaN rows
-    /// (the front-end refuses them first).
+    /// rows of 3 padded to 4. Outside the keys' range the end segments' polynomials are
+    /// continued ([`versor::Extrapolation::Continue`], as scipy's `PPoly`); non-finite
+    /// times give NaN rows.
     pub fn eval<'py>(
         &self,
         py: Python<'py>,
@@ -674,13 +923,19 @@ impl Spline {
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let t = slice1(&t, "times")?;
         let (spline, inputs) = (&self.spline, &self.inputs);
+        let track = spline.track();
+        let last = track.len().saturating_sub(2);
         Ok(batch(py, t.len(), |j| {
-            let Ok(m) = spline.motion(t[j]) else {
+            let Ok(m) = spline.motion_with(t[j], versor::Extrapolation::Continue) else {
                 return [f64::NAN; 4];
             };
             match order {
                 0 => {
-                    let i = spline.track().segment(t[j]).map(|s| s.0).unwrap_or(0);
+                    // The segment whose polynomial gave the rotation (the end ones outside).
+                    let i = track.segment(t[j]).map_or_else(
+                        |_| if t[j] < track.start() { 0 } else { last },
+                        |s| s.0,
+                    );
                     let i = i.min(inputs.len().saturating_sub(2));
                     let key = spline.track().rotations()[i];
                     let q = if key.dot(inputs[i]) < 0.0 {
@@ -900,6 +1155,13 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slerp_eval, m)?)?;
     m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
     m.add_class::<Spline>()?;
+    m.add_function(wrap_pyfunction!(group_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_reduce, m)?)?;
+    m.add_function(wrap_pyfunction!(mrp_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(davenport_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(align_vectors_sensitivity, m)?)?;
     m.add_function(wrap_pyfunction!(rigid_normalize, m)?)?;
     m.add_function(wrap_pyfunction!(rigid_compose, m)?)?;
     m.add_function(wrap_pyfunction!(rigid_apply, m)?)?;

@@ -19,8 +19,8 @@ from ._common import (
     broadcastable,
     check_random_state,
     deg2rad,
-    pending,
     promote,
+    rad2deg,
     rows,
 )
 
@@ -52,6 +52,17 @@ def _check_seq(seq: str, exact3: bool) -> bool:
     if any(seq[i] == seq[i + 1] for i in range(n - 1)):
         raise ValueError(f"Expected consecutive axes to be different, got {seq}")
     return intrinsic
+
+
+def _davenport_order(order) -> bool:
+    """scipy's check of a Davenport ``order``; returns whether it is intrinsic."""
+    if order in ("e", "extrinsic"):
+        return False
+    if order in ("i", "intrinsic"):
+        return True
+    raise ValueError(
+        "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for "
+        f"intrinsic sequences, got {order}")
 
 
 def _normalize(quat: np.ndarray) -> np.ndarray:
@@ -157,11 +168,39 @@ class Rotation:
 
     @staticmethod
     def from_mrp(mrp) -> "Rotation":
-        raise pending("Rotation.from_mrp")
+        mrp = promote(mrp)
+        if mrp.ndim == 0 or mrp.shape[-1] != 3:
+            raise ValueError(f"Expected `mrp` to have shape (..., 3), got {mrp.shape}")
+        quat = _native.mrp_to_quat(rows(mrp, 3))
+        return Rotation._from_raw_quat(quat.reshape(mrp.shape[:-1] + (4,)))
 
     @staticmethod
     def from_davenport(axes, order: str, angles, degrees: bool = False) -> "Rotation":
-        raise pending("Rotation.from_davenport")
+        intrinsic = _davenport_order(order)
+        axes = promote(axes)
+        if axes.ndim == 0 or axes.shape[-1] != 3:
+            raise ValueError("Axes must be vectors of length 3.")
+        axes = np.atleast_2d(axes)
+        angles = np.atleast_1d(promote(angles))
+        k = axes.shape[-2]
+        if k < 1 or k > 3:
+            raise ValueError(f"Expected up to 3 axes, got {k}")
+        if not broadcastable(axes.shape[:-1], angles.shape) or angles.shape[-1] != k:
+            raise ValueError(
+                f"Expected `angles` to match number of axes, got {angles.shape} angles "
+                f"and {axes.shape} axes.")
+        if degrees:
+            angles = deg2rad(angles)
+        shape = np.broadcast_shapes(axes.shape[:-2], angles.shape[:-1])
+        ax = axes.reshape(axes.shape[:-2] + (3 * k,))
+        n_ax, n_an = ax.size // (3 * k), angles.size // k
+        if ax.shape[:-1] != angles.shape[:-1] and n_ax != 1 and n_an != 1:
+            ax = np.broadcast_to(ax, shape + (3 * k,))
+            angles = np.broadcast_to(angles, shape + (k,))
+        if n_an == 0:
+            ax = ax.reshape(-1, 3 * k)[:1]
+        quat = _native.davenport_to_quat(rows(ax, 3 * k), intrinsic, rows(angles, k))
+        return Rotation._from_raw_quat(quat.reshape(shape + (4,)))
 
     # ---- conversions --------------------------------------------------------------------
     def _out(self, a):
@@ -202,11 +241,36 @@ class Rotation:
         return self._out(angles.reshape(self._quat.shape[:-1] + (3,)))
 
     def as_mrp(self) -> np.ndarray:
-        raise pending("Rotation.as_mrp")
+        p = _native.quat_to_mrp(rows(self._quat, 4))
+        return self._out(p.reshape(self._quat.shape[:-1] + (3,)))
 
     def as_davenport(self, axes, order: str, degrees: bool = False, *,
                      suppress_warnings: bool = False) -> np.ndarray:
-        raise pending("Rotation.as_davenport")
+        intrinsic = _davenport_order(order)
+        axes = promote(axes)
+        if axes.ndim < 2 or axes.shape[-2] != 3:
+            raise ValueError(f"Expected 3 axes, got {axes.shape}.")
+        if axes.shape[-1] != 3:
+            raise ValueError("Axes must be vectors of length 3.")
+        q = self._quat if not self._single else self._quat[0]
+        if not broadcastable(axes.shape[:-2], q.shape[:-1]):
+            raise ValueError(
+                f"Expected `axes` to match number of rotations, got {axes.shape} axes "
+                f"and {q.shape} rotations.")
+        shape = np.broadcast_shapes(axes.shape[:-2], q.shape[:-1])
+        ax = axes.reshape(axes.shape[:-2] + (9,))
+        n_ax, n_q = ax.size // 9, q.size // 4
+        if ax.shape[:-1] != q.shape[:-1] and n_ax != 1 and n_q != 1:
+            ax = np.broadcast_to(ax, shape + (9,))
+            q = np.broadcast_to(q, shape + (4,))
+        if n_q == 0:
+            ax = ax.reshape(-1, 9)[:1]
+        angles, locked = _native.quat_to_davenport(rows(q, 4), rows(ax, 9), intrinsic)
+        if locked and not suppress_warnings:
+            warnings.warn(_GIMBAL_MESSAGE, UserWarning, stacklevel=2)
+        if degrees:
+            angles = rad2deg(angles)
+        return angles.reshape(shape + (3,))
 
     # ---- algebra ------------------------------------------------------------------------
     @staticmethod
@@ -354,11 +418,41 @@ class Rotation:
         return Rotation._from_raw_quat(out)
 
     def reduce(self, left=None, right=None, return_indices: bool = False):
-        raise pending("Rotation.reduce")
+        identity = np.array([[0.0, 0.0, 0.0, 1.0]])
+        lq = identity if left is None else rows(left._quat, 4)
+        rq = identity if right is None else rows(right._quat, 4)
+        if lq.shape[0] == 0 or rq.shape[0] == 0:
+            raise ValueError("`left` and `right` must not be empty.")
+        q = self._quat
+        reduced, li, ri = _native.quat_reduce(rows(q, 4), lq, rq)
+        reduced = reduced.reshape(q.shape)
+        li, ri = li.reshape(q.shape[:-1]), ri.reshape(q.shape[:-1])
+        rot = Rotation._from_raw_quat(reduced[0] if self._single else reduced)
+        if return_indices:
+            return (rot, li if left is not None else None,
+                    ri if right is not None else None)
+        return rot
 
     @classmethod
     def create_group(cls, group: str, axis: str = "Z") -> "Rotation":
-        raise pending("Rotation.create_group")
+        if not isinstance(group, str):
+            raise ValueError("`group` argument must be a string")
+        if not isinstance(axis, str) or axis not in ("x", "y", "z", "X", "Y", "Z"):
+            raise ValueError("`axis` must be one of x, y, z, X, Y, Z")
+        names = "`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'"
+        kind, rest = group[:1], group[1:]
+        if kind in ("I", "O", "T") and rest == "":
+            n = 1
+        elif kind in ("C", "D") and rest.isascii() and rest.isdigit():
+            n = int(rest)
+            if n == 0:
+                raise ValueError("Group order must be positive")
+        else:
+            raise ValueError(names)
+        if n > 2**31:
+            raise ValueError("Group order is too large.")
+        quat = _native.group_elements(kind, n, "xyz".index(axis.lower()))
+        return Rotation._from_raw_quat(quat)
 
     @staticmethod
     def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
@@ -398,19 +492,19 @@ class Rotation:
         if n_inf == 1 and return_sensitivity:
             raise ValueError("Cannot return sensitivity matrix with an infinite weight "
                              "or one vector pair")
-        if return_sensitivity:
-            raise pending("Rotation.align_vectors(return_sensitivity=True)")
-        if n == 1 and (np.linalg.norm(a2[0]) == 0 or np.linalg.norm(b2[0]) == 0):
-            raise ValueError("Cannot align zero length primary vectors")
-        if n_inf and not (n == 1 and np.isfinite(w[0])):
-            raise pending("Rotation.align_vectors with a primary vector (one pair or an "
-                          "infinite weight)")
+        if n_inf:
+            p = 0 if n == 1 else int(np.argmax(w == np.inf))
+            if np.linalg.norm(a2[p]) == 0 or np.linalg.norm(b2[p]) == 0:
+                raise ValueError("Cannot align zero length primary vectors")
         if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))) or np.any(np.isnan(w)):
             raise ValueError("Found non-finite values in `a`, `b` or `weights`.")
         if n == 0:
             return Rotation.identity(), np.float64(0.0)
-        q, rssd = _native.align_vectors(rows(a2, 3), rows(b2, 3),
-                                        np.ascontiguousarray(w, dtype=np.float64))
+        w = np.ascontiguousarray(np.broadcast_to(w, (n,)), dtype=np.float64)
+        if return_sensitivity:
+            q, rssd, sens = _native.align_vectors_sensitivity(rows(a2, 3), rows(b2, 3), w)
+            return Rotation._from_raw_quat(q), np.float64(rssd), sens
+        q, rssd = _native.align_vectors(rows(a2, 3), rows(b2, 3), w)
         return Rotation._from_raw_quat(q), np.float64(rssd)
 
     # ---- containers ---------------------------------------------------------------------

@@ -7,7 +7,6 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _native
-from ._common import pending
 from ._rotation import Rotation
 
 
@@ -47,8 +46,6 @@ class RotationSpline:
         times = np.ascontiguousarray(np.atleast_1d(times))
         if np.any(np.isnan(times)):
             raise ValueError("`times` must not contain NaN.")
-        if np.any((times < self.times[0]) | (times > self.times[-1])):
-            raise pending("RotationSpline extrapolation outside the keys' times")
         out = self._spline.eval(times, int(order))
         if order == 0:
             return Rotation._from_raw_quat(out[0] if single else out)
