@@ -635,8 +635,9 @@ pub fn align_vectors<'py>(
     Ok((Array1::from_vec(q.to_vec()).into_pyarray(py), fit.rssd))
 }
 
-/// The elements of a rotation group (scipy's `Rotation.create_group`) in scipy's order, by
-/// [`versor::SymmetryGroup::elements`]: `kind` is `"I"`, `"O"`, `"T"`, `"C"` or `"D"`, `n` the
+/// The elements of a rotation group (scipy's `Rotation.create_group`) in scipy's order and
+/// sign, by [`versor::SymmetryGroup::elements`] (whose D_n cyclic part has C_n's signs, where
+/// scipy's has `w >= 0`): `kind` is `"I"`, `"O"`, `"T"`, `"C"` or `"D"`, `n` the
 /// order of the cyclic part (ignored for I, O, T), `axis` 0, 1 or 2 for x, y, z.
 ///
 /// # Errors
@@ -664,9 +665,18 @@ pub fn group_elements<'py>(
             ))
         }
     };
-    let el = group
+    let mut el = group
         .elements::<f64>()
         .map_err(|_| PyValueError::new_err("Group order must be positive"))?;
+    if let versor::SymmetryGroup::Dihedral { n, .. } = group {
+        // scipy's D_n lists its cyclic part with w >= 0 (unlike its C_n, which versor's
+        // elements follow for both): the rotations k > n/2 come negated.
+        for q in el.iter_mut().take(n as usize) {
+            if q.w < 0.0 {
+                *q = -*q;
+            }
+        }
+    }
     Ok(batch(py, el.len(), |i| arr(el[i])))
 }
 

@@ -130,8 +130,6 @@ def test_bad_input_matches_scipy(entry, variant):
         warnings.simplefilter("ignore")
         s_kind, s_val = _run(fn, sst, x)
         v_kind, v_val = _run(fn, vt, x)
-    if isinstance(v_val, NotImplementedError) and "issue 16" in str(v_val):
-        pytest.skip("needs versor issue 16")
     if s_kind == "raise" and variant == "readonly" and "read-only" in str(s_val):
         # A scipy bug (its Cython entry points want writable buffers): versor accepts
         # read-only arrays; compare with scipy on a writable copy.

@@ -214,3 +214,148 @@ def test_rigid_transform():
     dq = sa.as_dual_quat()
     close(vt.RigidTransform.from_dual_quat(dq).as_matrix(),
           sst.RigidTransform.from_dual_quat(dq).as_matrix(), 1e-14)
+
+
+# ---- the representations of versor issue 16 --------------------------------------------
+
+GROUPS = ["I", "O", "T"] + [f"{k}{n}" for k in "CD" for n in (1, 2, 3, 4, 5, 6, 12)]
+
+
+@pytest.mark.parametrize("axis", "XYZ")
+@pytest.mark.parametrize("name", GROUPS)
+def test_create_group_same_elements_and_order(name, axis):
+    """scipy's elements in scipy's order and sign; versor's half turns have an exact zero
+    scalar part where scipy's has 6e-17."""
+    v = vt.Rotation.create_group(name, axis).as_quat()
+    s = sst.Rotation.create_group(name, axis).as_quat()
+    close(v, s)
+
+
+def test_reduce_matches_scipy():
+    rng = np.random.default_rng(5)
+    p_q = rng.normal(size=(200, 4))
+    for lname, rname in [("O", None), (None, "D6"), ("O", "T"), ("C3", "I")]:
+        args_v, args_s = [], []
+        for name in (lname, rname):
+            args_v.append(None if name is None else vt.Rotation.create_group(name))
+            args_s.append(None if name is None else sst.Rotation.create_group(name))
+        rv, lv, riv = vt.Rotation.from_quat(p_q).reduce(*args_v, return_indices=True)
+        rs, ls, ris = sst.Rotation.from_quat(p_q).reduce(*args_s, return_indices=True)
+        close(rv.magnitude(), rs.magnitude(), 1e-15)
+        if lname is None or rname is None:
+            # One-sided: no ties, the same rotation with scipy's (non-canonical) sign.
+            close(rv.as_quat(), rs.as_quat(), 1e-15)
+            assert np.array_equal(lv if rname is None else riv, ls if rname is None else ris)
+        else:
+            # Two groups: pairs tie exactly (same r l), and rounding picks one: versor the
+            # first in exact arithmetic, scipy the first of its rounded maxima (93 of 200
+            # here differ). The rotation is l p r for the returned indices, as small.
+            gl, gr = args_v
+            check = gl[lv] * vt.Rotation.from_quat(p_q) * gr[riv]
+            close(rv.as_quat(), check.as_quat(), 1e-15)
+        for a, b in [(lv, ls), (riv, ris)]:
+            assert (a is None) == (b is None)
+            if a is not None:
+                assert a.dtype == b.dtype and a.shape == b.shape
+    # Single rotation, no groups: the rotation itself, indices None.
+    r, li, ri = vt.Rotation.from_quat([0, 0, 0.6, -0.8]).reduce(return_indices=True)
+    s = sst.Rotation.from_quat([0, 0, 0.6, -0.8]).reduce(return_indices=True)
+    close(r.as_quat(), s[0].as_quat())
+    assert li is None and ri is None
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_mrp_matches_scipy(case):
+    q = CASES[case]
+    v, s = vt.Rotation.from_quat(q), sst.Rotation.from_quat(q)
+    close(v.as_mrp(), s.as_mrp())
+    # Half turns: scipy keeps the sign of the given quaternion, and so does versor-py.
+    for h in ([0, 0, 1, 0], [0, 0, -1, 0], [0.6, -0.8, 0, 0]):
+        close(vt.Rotation.from_quat(h).as_mrp(), sst.Rotation.from_quat(h).as_mrp(), 0)
+    rng = np.random.default_rng(2)
+    p = np.concatenate([rng.normal(size=(500, 3)), 1e-9 * rng.normal(size=(5, 3)),
+                        1e3 * rng.normal(size=(5, 3)), np.zeros((1, 3))])
+    close(vt.Rotation.from_mrp(p).as_quat(), sst.Rotation.from_mrp(p).as_quat())
+
+
+def _davenport_axes(rng, lam):
+    e1 = np.array([1.0, 0, 0])
+    e2 = np.array([0.0, 1, 0])
+    e3 = sst.Rotation.from_rotvec(lam * e2).apply(e1)
+    frame = sst.Rotation.from_quat(rng.normal(size=4))
+    return frame.apply(np.stack([e1, e2, e3]))
+
+
+@pytest.mark.parametrize("order", ["extrinsic", "intrinsic"])
+def test_davenport_matches_scipy(order):
+    rng = np.random.default_rng(3)
+    for lam in [0.3, np.pi / 2, 2.5, np.pi]:
+        axes = _davenport_axes(rng, lam)
+        angles = rng.uniform(-np.pi, np.pi, size=(300, 3))
+        angles[:, 1] = rng.uniform(-lam, np.pi - lam, size=300)
+        qv = vt.Rotation.from_davenport(axes, order, angles).as_quat()
+        qs = sst.Rotation.from_davenport(axes, order, angles).as_quat()
+        close(qv, qs)  # the product's sign, as scipy's
+        q = quats(300, seed=4)
+        dv = vt.Rotation.from_quat(q).as_davenport(axes, order)
+        ds = sst.Rotation.from_quat(q).as_davenport(axes, order)
+        close(dv, ds, 1e-13)
+    # Coordinate axes are Euler angles, exactly.
+    q = quats(50, seed=6)
+    seq = "xyz" if order == "extrinsic" else "XYZ"
+    close(vt.Rotation.from_quat(q).as_davenport(np.eye(3), order),
+          vt.Rotation.from_quat(q).as_euler(seq), 0)
+    # One and two axes, broadcasting over stacks of axes.
+    ax = sst.Rotation.from_quat(rng.normal(size=(4, 1, 4))).as_matrix()
+    ang = rng.normal(size=(1, 5, 2))
+    close(vt.Rotation.from_davenport(ax[..., :2, :], order, ang).as_quat(),
+          sst.Rotation.from_davenport(ax[..., :2, :], order, ang).as_quat())
+    close(vt.Rotation.from_davenport([0, 0, 1], order, 0.7).as_quat(),
+          sst.Rotation.from_davenport([0, 0, 1], order, 0.7).as_quat())
+
+
+def test_align_vectors_primary_and_sensitivity():
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        b = rng.normal(size=(6, 3))
+        r = sst.Rotation.from_quat(rng.normal(size=4))
+        a = r.apply(b) + 0.01 * rng.normal(size=(6, 3))
+        w = rng.uniform(0.5, 2, size=6)
+        w_inf = w.copy()
+        w_inf[2] = np.inf
+        rv, ev = vt.Rotation.align_vectors(a, b, w_inf)
+        rs, es = sst.Rotation.align_vectors(a, b, w_inf)
+        same_rotation_quat(rv.as_quat(), rs.as_quat(), 1e-14)
+        close(rv.apply(b[2] / np.linalg.norm(b[2])), a[2] / np.linalg.norm(a[2]), 1e-15)
+        rv, ev, sv = vt.Rotation.align_vectors(a, b, w, return_sensitivity=True)
+        rs, es, ss = sst.Rotation.align_vectors(a, b, w, return_sensitivity=True)
+        close(rv.as_quat(), rs.as_quat(), 1e-14)
+        # versor's rssd is the residual computed directly: 4e-17 from an mpmath one where
+        # scipy's is 6e-14 off (first draw), hence the tolerance.
+        close(ev, es, 1e-12)
+        close(sv, ss, 1e-13 * np.max(np.abs(ss)))
+    # Antiparallel primary pair: an exact half turn.
+    r, _ = vt.Rotation.align_vectors([[1, 0, 0], [0, 1, 0]], [[-1, 0, 0], [0, 1, 0]],
+                                     weights=[np.inf, 1])
+    close(r.magnitude(), np.float64(np.pi), 0)
+    with pytest.raises(ValueError, match="sensitivity"):
+        vt.Rotation.align_vectors([[1, 0, 0]], [[0, 1, 0]], return_sensitivity=True)
+
+
+def test_spline_extrapolates_as_scipy():
+    rng = np.random.default_rng(8)
+    times = np.cumsum(rng.uniform(0.5, 1.5, size=8))
+    q = rng.normal(size=(8, 4))
+    sv = vt.RotationSpline(times, vt.Rotation.from_quat(q))
+    ss = sst.RotationSpline(times, sst.Rotation.from_quat(q))
+    t = np.concatenate([times[0] - np.array([1.0, 1e-8]), times[-1] + np.array([1e-8, 1.0])])
+    # scipy's 10 fixed-point passes leave it short of the converged curve (test_accuracy):
+    # inside the keys' range the two differ by 2.8e-7, 2.8e-6, 8.6e-6 (rotation, rate,
+    # acceleration) on this track, and the continued end polynomials by 5.2e-7, 6.4e-6,
+    # 4.6e-5 at up to 1 s outside.
+    close(sv(t).as_quat(), ss(t).as_quat(), 2e-6)
+    for order, tol in ((1, 2e-5), (2, 1e-4)):
+        close(sv(t, order), ss(t, order), tol)
+    # Continuity across the ends: 1e-8 outside is 1e-8 inside's neighbour.
+    edge = np.array([times[0], times[-1]])
+    close(sv(t[[1, 2]]).as_quat(), sv(edge).as_quat(), 1e-8)

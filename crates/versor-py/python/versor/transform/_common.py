@@ -9,14 +9,6 @@ from __future__ import annotations
 
 import numpy as np
 
-PENDING_16 = "(needs versor issue 16)"
-
-
-def pending(what: str):
-    """The exception for a feature the Rust library does not have yet."""
-    return NotImplementedError(f"{what} is not implemented in versor yet {PENDING_16}")
-
-
 def promote(x) -> np.ndarray:
     """``x`` as a float64 array, as scipy's ``_promote`` (integers, booleans and float32
     become float64). Refused: ``None``, complex, string and other non-numeric arrays
