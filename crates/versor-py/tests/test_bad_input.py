@@ -77,6 +77,16 @@ ENTRY_POINTS = {
         weights=np.ravel(x)[:3] if np.size(x) >= 3 else x).as_quat()),
     "align_vectors_a": (3, lambda m, x: m.Rotation.align_vectors(
         x, np.eye(3)[: (len(x) if np.ndim(x) == 2 else 1)])[0].as_quat()),
+    "align_vectors_sensitivity": (3, lambda m, x: m.Rotation.align_vectors(
+        x, np.eye(3)[: (len(x) if np.ndim(x) == 2 else 1)], return_sensitivity=True)[2]),
+    "from_mrp": (3, lambda m, x: m.Rotation.from_mrp(x).as_quat()),
+    "from_davenport": (3, lambda m, x: m.Rotation.from_davenport(np.eye(3), "e", x).as_quat()),
+    # One set of axes (scipy's Cython backend refuses stacks of axes, which versor accepts).
+    "as_davenport_axes": (9, lambda m, x: _rotations(m).as_davenport(
+        np.reshape(x, (-1, 3, 3))[0] if np.size(x) % 9 == 0 and np.size(x) else x, "e")),
+    "reduce": (4, lambda m, x: _rotations(m).reduce(m.Rotation.from_quat(x)).as_quat()),
+    "spline_extrapolate": (3, lambda m, x: m.RotationSpline(
+        [0, 1, 2], _rotations(m))(np.ravel(x) * 3 if np.ndim(x) else x).as_quat()),
     "slerp_times": (3, lambda m, x: m.Slerp(
         [0, 1, 2], _rotations(m))(np.ravel(x) if np.ndim(x) else x).as_quat()),
     "spline_times": (3, lambda m, x: m.RotationSpline(
@@ -141,6 +151,21 @@ def test_bad_input_matches_scipy(entry, variant):
         if v_kind == "raise":
             assert isinstance(v_val, (TypeError, ValueError)), repr(v_val)
             return
+    if entry == "align_vectors_sensitivity" and v_kind == "raise" and s_kind == "ok" and \
+            np.max(np.abs(s_val)) > 1e15:
+        # Collinear vectors (all-ones input): the rotation is not unique and scipy's
+        # sensitivity is 1.3e16 of rounding noise; versor raises ValueError instead.
+        assert isinstance(v_val, ValueError), repr(v_val)
+        return
+    if entry == "as_davenport_axes" and variant in ("nan", "inf"):
+        # scipy returns NaN angles for non-finite axes; versor refuses the axes (ValueError),
+        # as it refuses zero and non-perpendicular ones.
+        assert v_kind == "raise" and isinstance(v_val, ValueError), repr(v_val)
+        return
+    if entry == "from_mrp" and variant == "inf":
+        # scipy's formula gives [nan, 0, 0, nan] for an infinite component; versor a NaN row.
+        assert v_kind == "ok" and np.all(np.isnan(v_val[0])) and np.all(np.isfinite(v_val[1:]))
+        return
     if s_kind == "raise":
         assert v_kind == "raise", f"scipy raised {type(s_val).__name__}: {s_val}; versor did not"
         assert isinstance(v_val, type(s_val)) or type(s_val) in type(v_val).__mro__ or \
@@ -156,4 +181,7 @@ def test_bad_input_matches_scipy(entry, variant):
         if entry.startswith("mean"):
             # scipy's mean is LAPACK's eigenvector, of either sign; versor's is canonical.
             s_arr = s_arr * np.sign(np.sum(s_arr * v_arr))
-        assert np.allclose(s_arr[fin], v_arr[fin], rtol=1e-12, atol=1e-12)
+        # scipy's spline stops after 10 fixed-point passes: its continued end polynomials
+        # (up to 3.7 s past the last key here) are 1e-6 from versor's converged ones.
+        tol = 1e-5 if entry == "spline_extrapolate" else 1e-12
+        assert np.allclose(s_arr[fin], v_arr[fin], rtol=tol, atol=tol)

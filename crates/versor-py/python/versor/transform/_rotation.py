@@ -424,6 +424,9 @@ class Rotation:
         if lq.shape[0] == 0 or rq.shape[0] == 0:
             raise ValueError("`left` and `right` must not be empty.")
         q = self._quat
+        if not (np.all(np.isfinite(lq)) and np.all(np.isfinite(rq))):
+            # As scipy: a NaN group element makes every product's comparison NaN.
+            lq = rq = np.full((1, 4), np.nan)
         reduced, li, ri = _native.quat_reduce(rows(q, 4), lq, rq)
         reduced = reduced.reshape(q.shape)
         li, ri = li.reshape(q.shape[:-1]), ri.reshape(q.shape[:-1])
@@ -499,6 +502,8 @@ class Rotation:
         if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))) or np.any(np.isnan(w)):
             raise ValueError("Found non-finite values in `a`, `b` or `weights`.")
         if n == 0:
+            if return_sensitivity:
+                return Rotation.identity(), np.float64(0.0), np.full((3, 3), np.nan)
             return Rotation.identity(), np.float64(0.0)
         w = np.ascontiguousarray(np.broadcast_to(w, (n,)), dtype=np.float64)
         if return_sensitivity:

@@ -46,6 +46,9 @@ class RotationSpline:
         times = np.ascontiguousarray(np.atleast_1d(times))
         if np.any(np.isnan(times)):
             raise ValueError("`times` must not contain NaN.")
+        if np.any(np.isinf(times)):
+            # scipy's polynomials give NaN there and it raises on the zero-norm result.
+            raise ValueError("`times` must be finite.")
         out = self._spline.eval(times, int(order))
         if order == 0:
             return Rotation._from_raw_quat(out[0] if single else out)
