@@ -853,7 +853,11 @@ pub fn quat_to_davenport<'py>(
         let [e1, e2, e3] = ax.axes();
         let (n1, n3) = if intrinsic { (e3, e1) } else { (e1, e3) };
         let lambda = n3.dot(n1.cross(e2)).atan2(n3.dot(n1));
-        let beta = if lambda < 0.0 { -lambda - b } else { b + lambda };
+        let beta = if lambda < 0.0 {
+            -lambda - b
+        } else {
+            b + lambda
+        };
         if d.gimbal_lock || beta.abs() <= 1e-7 || (beta - pi).abs() <= 1e-7 {
             locked.fetch_add(1, Ordering::Relaxed);
         }
@@ -885,12 +889,19 @@ pub fn align_vectors_sensitivity<'py>(
     let (fit, s) = py
         .detach(|| Quat::align_vectors_with_sensitivity(&a, &b, w))
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    let q = scipy_sign(&rows_of(&fit.rotation.to_rotation_matrix()), arr(fit.rotation));
+    let q = scipy_sign(
+        &rows_of(&fit.rotation.to_rotation_matrix()),
+        arr(fit.rotation),
+    );
     let r = s.to_rows_array();
     let sens = Array2::from_shape_vec((3, 3), r.iter().flatten().copied().collect())
         .expect("3x3")
         .into_pyarray(py);
-    Ok((Array1::from_vec(q.to_vec()).into_pyarray(py), fit.rssd, sens))
+    Ok((
+        Array1::from_vec(q.to_vec()).into_pyarray(py),
+        fit.rssd,
+        sens,
+    ))
 }
 
 /// A fitted [`versor::RotationSpline`] with the input quaternions, whose signs the results
@@ -942,10 +953,9 @@ impl Spline {
             match order {
                 0 => {
                     // The segment whose polynomial gave the rotation (the end ones outside).
-                    let i = track.segment(t[j]).map_or_else(
-                        |_| if t[j] < track.start() { 0 } else { last },
-                        |s| s.0,
-                    );
+                    let i = track
+                        .segment(t[j])
+                        .map_or_else(|_| if t[j] < track.start() { 0 } else { last }, |s| s.0);
                     let i = i.min(inputs.len().saturating_sub(2));
                     let key = spline.track().rotations()[i];
                     let q = if key.dot(inputs[i]) < 0.0 {
