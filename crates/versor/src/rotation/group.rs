@@ -29,6 +29,11 @@ use crate::{Axis, Error, Quat, Real};
 /// `0, 1/2, 1, sqrt(2)/2, phi/2, 1/(2 phi)` (`phi` the golden ratio), correctly rounded; the
 /// half turns of D_n and C_2 have an exact zero scalar part (scipy's has `6e-17`).
 ///
+/// Signs: the rotation by `2 pi k / n` is `(sin(pi k / n) axis, cos(pi k / n))`, so for
+/// `k > n / 2` its scalar part is negative, in C_n and in the C_n part of D_n alike. scipy's
+/// C_n has the same signs, but its D_n lists that part with `w >= 0` (the negated
+/// quaternions, the same rotations); compare elements up to sign, as rotations.
+///
 /// ```
 /// use versor::{Axis, SymmetryGroup};
 /// let o = SymmetryGroup::Octahedral.elements::<f64>().unwrap();
