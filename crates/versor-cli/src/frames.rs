@@ -53,6 +53,17 @@ impl FrameFlags {
     }
 }
 
+impl FrameFlags {
+    /// The conventions the output is written in: `--to-frame`, else `--from-frame`, else none
+    /// (a code that does not parse is none; [`change`](Self::change) reports it).
+    pub fn output(&self) -> Option<PoseConvention> {
+        self.to_frame
+            .as_deref()
+            .or(self.from_frame.as_deref())
+            .and_then(|s| PoseConvention::parse(s).ok())
+    }
+}
+
 /// The library's error in the command line's words.
 fn describe(e: Error) -> String {
     match e {

@@ -60,7 +60,21 @@ fn collect(q: Quat<f64>, opts: Options) -> Shown {
 /// # Errors
 /// The numbers do not make a rotation in `rep` (the location is the arguments).
 pub fn show_json(rep: Rep, numbers: &[f64], opts: Options) -> Result<serde_json::Value, CliError> {
-    let q = rep.read(numbers, opts)?;
+    show_json_in(rep, numbers, opts, FrameChange::NONE)
+}
+
+/// The document `versor show --json --from-frame A --to-frame B` prints: as [`show_json`],
+/// with the rotation first moved into the output axis conventions (`frames`).
+///
+/// # Errors
+/// As [`show_json`].
+pub fn show_json_in(
+    rep: Rep,
+    numbers: &[f64],
+    opts: Options,
+    frames: FrameChange,
+) -> Result<serde_json::Value, CliError> {
+    let q = frames.rotation(rep.read(numbers, opts)?);
     Ok(json_of(rep, numbers, q, opts, None))
 }
 

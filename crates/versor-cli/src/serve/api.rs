@@ -11,12 +11,13 @@ use serde_json::{json, Value};
 use versor::{EulerConvention, KeyframeTrack, Quat, RotationVector, Vec3};
 
 use crate::error::{CliError, Failure, Location};
+use crate::frames::FrameFlags;
 use crate::gimbal::Gimbal;
 use crate::interpolate::{Curve, Method};
 use crate::lines::{for_each_line, line_error};
 use crate::numbers::parse_numbers;
 use crate::rep::{Options, Rep};
-use crate::show::show_json;
+use crate::show::{show_json, show_json_in};
 
 /// The largest request body, bytes.
 pub const MAX_BODY: usize = 64 * 1024;
@@ -142,10 +143,35 @@ struct ShowQuery {
     values: Option<String>,
     degrees: Option<String>,
     nearest: Option<String>,
+    from_frame: Option<String>,
+    to_frame: Option<String>,
 }
 
-/// `GET /api/show?rep=REP&values=N,N,...&degrees=1&nearest=0`: the document `versor show
-/// --json REP VALUES` prints.
+/// The output conventions' axes for the page's labels: each code, its handedness and the words
+/// of its letters (`"F"`, `"L"`, `"U"` for `ros`).
+fn frames_json(flags: &FrameFlags) -> Value {
+    let axes = |c: versor::AxisConvention| {
+        json!({
+            "code": c.to_string(),
+            "letters": (0..3).map(|i| c.letter(i).to_string()).collect::<Vec<_>>(),
+            "handedness": c.handedness().name(),
+        })
+    };
+    match flags.output() {
+        Some(p) => json!({
+            "from": flags.from_frame.as_deref().or(flags.to_frame.as_deref()),
+            "to": flags.to_frame.as_deref().or(flags.from_frame.as_deref()),
+            "world": axes(p.world),
+            "body": axes(p.body),
+        }),
+        None => Value::Null,
+    }
+}
+
+/// `GET /api/show?rep=REP&values=N,N,...&degrees=1&nearest=0&from_frame=A&to_frame=B`: the
+/// document `versor show --json [--from-frame A] [--to-frame B] REP VALUES` prints. With a
+/// frame given (an empty one is none), `frames` is added: the output conventions' codes and
+/// axis letters (see [`FrameFlags::output`]).
 pub fn show(q: Option<&str>) -> Answer {
     let run = || -> Result<Value, Answer> {
         let p: ShowQuery = query(q)?;
@@ -162,7 +188,17 @@ pub fn show(q: Option<&str>) -> Answer {
             degrees: flag("degrees", p.degrees.as_deref())?,
             nearest: flag("nearest", p.nearest.as_deref())?,
         };
-        show_json(r, &values, opts).map_err(cli_error)
+        let nonempty = |s: Option<String>| s.filter(|s| !s.trim().is_empty());
+        let flags = FrameFlags {
+            from_frame: nonempty(p.from_frame),
+            to_frame: nonempty(p.to_frame),
+        };
+        let change = flags.change().map_err(cli_error)?;
+        let mut doc = show_json_in(r, &values, opts, change).map_err(cli_error)?;
+        if flags != FrameFlags::default() {
+            doc["frames"] = frames_json(&flags);
+        }
+        Ok(doc)
     };
     match run() {
         Ok(v) => (200, v),
@@ -208,6 +244,91 @@ pub fn euler(q: Option<&str>) -> Answer {
         let mut doc = g.to_json(degrees);
         doc["rotation"] = shown;
         Ok(doc)
+    };
+    match run() {
+        Ok(v) => (200, v),
+        Err(a) => a,
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ExpmapQuery {
+    rotvec: Option<String>,
+    degrees: Option<String>,
+}
+
+fn rows(m: &versor::RotationMatrix<f64>) -> [[f64; 3]; 3] {
+    m.as_mat3().to_rows_array().map(|r| r.map(|x| x + 0.0))
+}
+
+/// `GET /api/expmap?rotvec=X,Y,Z&degrees=1`: the lecture's five-step construction of the
+/// matrix of `r` ([`RotationVector::to_rotation_matrix_by_axis_rotations`]) beside Rodrigues'
+/// formula. `alpha`, `beta`, `theta` in the request's unit; `steps`, five of `axis`, `angle`,
+/// `matrix` (the factor) and `frame` (the product of the factors so far: the frame after the
+/// step); `product`, `rodrigues`, their largest difference `difference`, and `singular`:
+/// `null`, `"along_x"` (any `alpha` would do; versor takes 0, and `beta = -180°` for `-x`) or
+/// `"zero"` (no axis; every factor is the identity).
+pub fn expmap(q: Option<&str>) -> Answer {
+    let run = || -> Result<Value, Answer> {
+        let p: ExpmapQuery = query(q)?;
+        let v = numbers(
+            p.rotvec
+                .as_deref()
+                .ok_or_else(|| request_error("missing rotvec"))?,
+        )?;
+        let degrees = flag("degrees", p.degrees.as_deref())?;
+        // The command line's checks and messages for a rotation vector.
+        Rep::Rotvec
+            .read(
+                &v,
+                Options {
+                    degrees,
+                    nearest: false,
+                },
+            )
+            .map_err(cli_error)?;
+        let rad = |a: f64| if degrees { a.to_radians() } else { a };
+        let out = |a: f64| (if degrees { a.to_degrees() } else { a }) + 0.0;
+        let r = RotationVector::new(Vec3::new(rad(v[0]), rad(v[1]), rad(v[2])));
+        let s = r.to_rotation_matrix_by_axis_rotations();
+        let angles = [s.alpha, s.beta, s.theta, -s.beta, -s.alpha];
+        let mut frame = versor::RotationMatrix::<f64>::IDENTITY;
+        let steps: Vec<Value> = s
+            .factors
+            .iter()
+            .enumerate()
+            .map(|(k, f)| {
+                frame = *f * frame;
+                json!({
+                    "axis": if k % 2 == 0 { "x" } else { "z" },
+                    "angle": out(angles[k]),
+                    "matrix": rows(f),
+                    "frame": rows(&frame),
+                })
+            })
+            .collect();
+        let rodrigues = r.to_matrix_rodrigues();
+        let difference = s.product.as_mat3().max_abs_diff(&rodrigues);
+        let singular = if r.r == Vec3::new(0.0, 0.0, 0.0) {
+            json!("zero")
+        } else if r.r.y == 0.0 && r.r.z == 0.0 {
+            json!("along_x")
+        } else {
+            Value::Null
+        };
+        Ok(json!({
+            "rotvec": r.r.to_array().map(|x| out(x)),
+            "angle_unit": if degrees { "degrees" } else { "radians" },
+            "alpha": out(s.alpha),
+            "beta": out(s.beta),
+            "theta": out(s.theta),
+            "steps": steps,
+            "product": rows(&s.product),
+            "rodrigues": rodrigues.to_rows_array().map(|r| r.map(|x| x + 0.0)),
+            "difference": difference,
+            "singular": singular,
+        }))
     };
     match run() {
         Ok(v) => (200, v),
@@ -537,6 +658,199 @@ mod tests {
         assert!(err(&a).contains("invalid Euler sequence"));
         let a = euler(Some("seq=ZYX&angles=1,2"));
         assert!(err(&a).contains("expected 3 numbers"));
+    }
+
+    fn cli_show_text(args: &[&str], from: Option<&str>, to: Option<&str>) -> String {
+        let flags = FrameFlags {
+            from_frame: from.map(str::to_string),
+            to_frame: to.map(str::to_string),
+        };
+        let mut cli = Vec::new();
+        crate::show::show(
+            args[0].parse().unwrap(),
+            &args[1..].iter().map(|s| s.to_string()).collect::<Vec<_>>(),
+            Options::default(),
+            true,
+            None,
+            flags.change().unwrap(),
+            &mut cli,
+        )
+        .unwrap();
+        String::from_utf8(cli).unwrap()
+    }
+
+    #[test]
+    fn show_changes_axis_conventions_as_the_cli_does() {
+        for (from, to) in [
+            ("unity", "ros"),
+            ("opencv", "opengl"),
+            ("enu/flu", "ned/frd"),
+        ] {
+            let a = show(Some(&format!(
+                "rep=rotvec&values=0.1,-0.2,0.3&from_frame={from}&to_frame={to}"
+            )));
+            assert_eq!(a.0, 200, "{}", a.1);
+            let mut doc = a.1.clone();
+            let frames = doc.as_object_mut().unwrap().remove("frames").unwrap();
+            let api = serde_json::to_string_pretty(&doc).unwrap() + "\n";
+            let cli = cli_show_text(&["rotvec", "0.1", "-0.2", "0.3"], Some(from), Some(to));
+            assert_eq!(api, cli, "{from} to {to}");
+            assert_ne!(
+                cli,
+                cli_show_text(&["rotvec", "0.1", "-0.2", "0.3"], None, None),
+                "{from} to {to} changes the rotation"
+            );
+            assert_eq!(frames["from"], from);
+            assert_eq!(frames["to"], to);
+        }
+        let a = show(Some(
+            "rep=quat&values=0,0,0,1&from_frame=unity&to_frame=ros",
+        ));
+        assert_eq!(a.1["frames"]["body"]["letters"], json!(["F", "L", "U"]));
+        assert_eq!(a.1["frames"]["world"]["code"], "FLU");
+        assert_eq!(a.1["frames"]["world"]["handedness"], "right-handed");
+        // Only one given: the same for both, so no change.
+        let a = show(Some("rep=rotvec&values=0.1,-0.2,0.3&from_frame=ros"));
+        assert_eq!(
+            a.1["rotvec"],
+            show(Some("rep=rotvec&values=0.1,-0.2,0.3")).1["rotvec"]
+        );
+        assert_eq!(a.1["frames"]["to"], "ros");
+        // Empty fields are no frames at all: the plain document.
+        let a = show(Some("rep=quat&values=0,0,0,1&from_frame=&to_frame=%20"));
+        assert!(a.1.get("frames").is_none());
+    }
+
+    #[test]
+    fn bad_axis_conventions_are_the_cli_lines() {
+        for (q, from, to, want) in [
+            ("from_frame=xyz", Some("xyz"), None, "--from-frame \"xyz\""),
+            (
+                "from_frame=ros&to_frame=FFU",
+                Some("ros"),
+                Some("FFU"),
+                "--to-frame \"FFU\"",
+            ),
+            (
+                "from_frame=enu&to_frame=flu",
+                Some("enu"),
+                Some("flu"),
+                "needs a heading",
+            ),
+            (
+                "from_frame=enu/flu&to_frame=enu/ruf",
+                Some("enu/flu"),
+                Some("enu/ruf"),
+                "reflection",
+            ),
+        ] {
+            let a = show(Some(&format!("rep=quat&values=0,0,0,1&{q}")));
+            assert_eq!(a.0, 400, "{q}");
+            let cli = FrameFlags {
+                from_frame: from.map(str::to_string),
+                to_frame: to.map(str::to_string),
+            }
+            .change()
+            .unwrap_err();
+            assert_eq!(err(&a), cli.to_string(), "{q}");
+            assert!(
+                err(&a).starts_with("error: arguments: "),
+                "{q}: {}",
+                err(&a)
+            );
+            assert!(err(&a).contains(want), "{q}: {}", err(&a));
+        }
+    }
+
+    fn matrix_of(v: &Value) -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
+            .collect()
+    }
+
+    #[test]
+    fn expmap_steps_multiply_to_the_rotation() {
+        let a = expmap(Some("rotvec=0.3,-0.4,1.2"));
+        assert_eq!(a.0, 200, "{}", a.1);
+        let d = &a.1;
+        let steps = d["steps"].as_array().unwrap();
+        assert_eq!(steps.len(), 5);
+        let axes: Vec<&str> = steps.iter().map(|s| s["axis"].as_str().unwrap()).collect();
+        assert_eq!(axes, ["x", "z", "x", "z", "x"]);
+        assert!(d["singular"].is_null());
+        assert!(d["difference"].as_f64().unwrap() < 4e-15);
+        // The frames multiply left to right, the library's product right to left: a few ulps.
+        let last = matrix_of(&d["steps"][4]["frame"]);
+        for (f, p) in last.iter().zip(matrix_of(&d["product"])) {
+            assert!((f - p).abs() < 4e-16, "{f} vs {p}");
+        }
+        // The rotation `versor show rotvec` reports.
+        let shown = show(Some("rep=rotvec&values=0.3,-0.4,1.2")).1;
+        for (p, m) in matrix_of(&d["product"])
+            .iter()
+            .zip(matrix_of(&shown["matrix"]))
+        {
+            assert!((p - m).abs() < 1e-14);
+        }
+        // Step 2's frame takes u onto x: its first row is u.
+        let theta = (0.3f64 * 0.3 + 0.4 * 0.4 + 1.2 * 1.2).sqrt();
+        assert!((d["theta"].as_f64().unwrap() - theta).abs() < 1e-15);
+        let f2 = matrix_of(&d["steps"][1]["frame"]);
+        for (got, want) in f2[..3].iter().zip([0.3 / theta, -0.4 / theta, 1.2 / theta]) {
+            assert!((got - want).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn expmap_singular_cases() {
+        let a = expmap(Some("rotvec=40,0,0&degrees=1"));
+        assert_eq!(a.1["singular"], "along_x");
+        assert_eq!(a.1["alpha"], 0.0);
+        assert_eq!(a.1["beta"], 0.0);
+        assert!((a.1["theta"].as_f64().unwrap() - 40.0).abs() < 1e-12);
+        assert_eq!(a.1["angle_unit"], "degrees");
+        let a = expmap(Some("rotvec=-40,0,0&degrees=1"));
+        assert_eq!(a.1["singular"], "along_x");
+        assert!((a.1["beta"].as_f64().unwrap() + 180.0).abs() < 1e-12);
+        let a = expmap(Some("rotvec=0,0,0"));
+        assert_eq!(a.1["singular"], "zero");
+        let identity = json!([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+        for s in a.1["steps"].as_array().unwrap() {
+            assert_eq!(s["matrix"], identity);
+            assert_eq!(s["angle"], 0.0);
+        }
+        assert_eq!(a.1["product"], identity);
+    }
+
+    #[test]
+    fn expmap_refuses_bad_input() {
+        let a = expmap(Some("rotvec=1,2"));
+        assert_eq!(a.0, 400);
+        assert_eq!(
+            err(&a),
+            "error: arguments: expected 3 numbers for rotvec (x y z), got 2"
+        );
+        let a = expmap(Some("rotvec=1,nan,2"));
+        assert!(err(&a).contains("NaN or infinity"), "{}", err(&a));
+        let a = expmap(Some("rotvec=1,x,2"));
+        assert_eq!(err(&a), "error: arguments: \"x\" is not a number");
+        for q in [
+            None,
+            Some("rotvec=1,2,3&degrees=maybe"),
+            Some("rotvec=1,2,3&bogus=1"),
+        ] {
+            let a = expmap(q);
+            assert_eq!(a.0, 400, "{q:?}");
+            assert!(
+                err(&a).starts_with("error: request: "),
+                "{q:?}: {}",
+                err(&a)
+            );
+        }
+        let long = format!("rotvec={}", "1,".repeat(MAX_QUERY));
+        assert!(err(&expmap(Some(&long))).contains("longer than the limit"));
     }
 
     #[test]

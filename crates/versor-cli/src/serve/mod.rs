@@ -136,6 +136,7 @@ pub fn router(verbose: bool) -> Router {
         )
         .route("/api/show", api_get(api::show))
         .route("/api/euler", api_get(api::euler))
+        .route("/api/expmap", api_get(api::expmap))
         .route(
             "/api/interpolate",
             post(interpolate).merge(wrong_method("POST")),

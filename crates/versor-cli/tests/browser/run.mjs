@@ -201,6 +201,141 @@ test('euler lab: the middle slider at lock marks the indicator and the two merge
   assert.ok(new URL(page.url()).search.includes('seq=ZYX&angles=30,45,10'), page.url());
 });
 
+/** 3x3 matrices as arrays of rows: a b. */
+const matmul = (a, b) => a.map((row) => [0, 1, 2].map((j) => row[0] * b[0][j] + row[1] * b[1][j] + row[2] * b[2][j]));
+
+/** The five-step section's state: per step its axis, angle (degrees) and frame. */
+async function expSteps(page) {
+  return page.$$eval('#expmap-steps canvas', (cs) => cs.map((c) => ({ axis: c.dataset.axis, angle: Number(c.dataset.angle), frame: JSON.parse(c.dataset.frame) })));
+}
+
+/** The numbers of a matrix table on the page. */
+const tableOf = (page, id) => page.$$eval(`${id} td`, (tds) => tds.map((td) => Number(td.textContent)));
+
+test('euler lab: the exponential map in five steps agrees with the CLI, singular cases as stated', async (page) => {
+  await page.goto(`${URL_}?lab=euler&seq=ZYX&angles=30,20,10`);
+  await page.waitForSelector('body[data-ready="1"]');
+  await page.waitForSelector('#expmap-step-4[data-frame]');
+  assert.equal(await page.$('#euler-expmap.pending'), null, 'the placeholder is gone');
+  const doc = cliShow('euler:ZYX', ['30', '20', '10'], true);
+  const r = doc.rotvec;
+  const steps = await expSteps(page);
+  assert.deepEqual(steps.map((s) => s.axis), ['x', 'z', 'x', 'z', 'x']);
+  // Each frame is the one before turned by the step's factor, the CLI's matrix of that turn.
+  let frame = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+  for (const [k, s] of steps.entries()) {
+    const factor = cliShow('axis-angle', [...(s.axis === 'x' ? ['1', '0', '0'] : ['0', '0', '1']), String(s.angle)], true).matrix;
+    frame = matmul(factor, frame);
+    close(flatten(s.frame), flatten(frame), `frame after step ${k + 1}`, 1e-9);
+  }
+  // The last frame is the rotation itself, and the angles are the lecture's.
+  close(flatten(steps[4].frame), flatten(doc.matrix), 'product vs versor show', 1e-9);
+  const theta = Math.hypot(...r);
+  close([steps[2].angle], [theta], 'theta = |r|', 1e-9);
+  const u = r.map((x) => x / theta);
+  close([steps[0].angle, steps[1].angle], [-Math.atan2(u[2], u[1]) * 180 / Math.PI, -Math.atan2(Math.hypot(u[1], u[2]), u[0]) * 180 / Math.PI], 'alpha, beta', 1e-9);
+  close([steps[3].angle, steps[4].angle], [-steps[1].angle, -steps[0].angle], 'the undo steps', 0);
+  // After step 2 the axis u lies on x (the frame's first row is u).
+  close(steps[1].frame[0], u, 'u after step 2', 1e-12);
+  close(await tableOf(page, '#expmap-product'), flatten(doc.matrix), 'product table', 1e-6);
+  close(await tableOf(page, '#expmap-rodrigues'), flatten(doc.matrix), 'Rodrigues table', 1e-6);
+  assert.ok(await page.isHidden('#expmap-singular'));
+  await page.locator('#euler-expmap').screenshot({ path: join(OUT, 'expmap.png') });
+  // r along +x, along -x, and r = 0 (ZYX: the third angle is about x).
+  for (const [angles, singular, text] of [['0,0,40', 'along_x', /r along the x axis.*α = 0\.$/], ['0,0,-40', 'along_x', /β = −180°/], ['0,0,0', 'zero', /r = 0: there is no axis/]]) {
+    const a = angles.split(',');
+    for (const i of [0, 1, 2]) await slide(page, `#euler-a${i}`, a[i]);
+    await page.waitForSelector(`#euler-expmap[data-singular="${singular}"]`);
+    await page.waitForFunction((t) => new RegExp(t).test(document.querySelector('#expmap-singular').textContent), text.source);
+    const st = await expSteps(page);
+    const want = cliShow('euler:ZYX', a, true);
+    close(flatten(st[4].frame), flatten(want.matrix), `${angles}: product`, 1e-9);
+    if (singular === 'zero') st.forEach((s) => { close([s.angle], [0], 'angle', 0); close(flatten(s.frame), [1, 0, 0, 0, 1, 0, 0, 0, 1], 'identity', 0); });
+    else {
+      close([st[0].angle], [0], `${angles}: alpha`, 0);
+      close([st[1].angle], [Number(a[2]) < 0 ? -180 : 0], `${angles}: beta`, 1e-12);
+    }
+    if (angles === '0,0,-40') await page.locator('#euler-expmap').screenshot({ path: join(OUT, 'expmap-minus-x.png') });
+  }
+});
+
+test('converter: axis conventions change the rotation as versor show --from-frame --to-frame does', async (page) => {
+  await page.goto(`${URL_}?rep=rotvec&values=0.1,-0.2,0.3`);
+  await page.waitForSelector('body[data-ready="1"]');
+  await page.fill('#conv-from', 'unity');
+  await page.fill('#conv-to', 'ros');
+  await page.waitForFunction(() => location.search.includes('from=unity&to=ros'));
+  const want = JSON.parse(execFileSync(BIN, ['show', '--from-frame', 'unity', '--to-frame', 'ros', '--json', 'rotvec', '0.1', ' -0.2', '0.3'], { encoding: 'utf8' }));
+  const plain = cliShow('rotvec', ['0.1', '-0.2', '0.3'], false);
+  assert.notDeepEqual(want.quat, plain.quat);
+  const n = checkAll(await rows(page), want);
+  assert.ok(n >= 28, `only ${n} rows checked`);
+  // The 3D view's axes carry ROS's directions.
+  assert.deepEqual(JSON.parse(await page.getAttribute('#conv-view', 'data-axes')), ['X F', 'Y L', 'Z U', 'x F', 'y L', 'z U']);
+  await page.screenshot({ path: join(OUT, 'converter-frames.png') });
+  // Typing into a row: its numbers are in the output conventions (ROS).
+  await page.fill('tr[data-row="quat"] input', '0 0 0.6 0.8');
+  const typed = cliShow('quat', ['0', '0', '0.6', '0.8'], false);
+  await page.waitForFunction(() => document.querySelector('#conv-rep').value === 'quat');
+  checkAll(await rows(page), typed, 'quat');
+  // ... and the top field holds the same rotation in Unity's axes, as the CLI takes it back.
+  const top = numbers(await page.inputValue('#conv-values'));
+  const back = JSON.parse(execFileSync(BIN, ['show', '--from-frame', 'ros', '--to-frame', 'unity', '--json', 'quat', '0', '0', '0.6', '0.8'], { encoding: 'utf8' }));
+  close(top, back.quat, 'top field in Unity axes', 1e-8);
+  // A shared link keeps the conventions.
+  await page.goto(`${URL_}?rep=euler:ZYX&values=30,20,10&degrees=1&from=opencv&to=opengl`);
+  await page.waitForSelector('body[data-ready="1"]');
+  assert.equal(await page.inputValue('#conv-from'), 'opencv');
+  const cv = JSON.parse(execFileSync(BIN, ['show', '--from-frame', 'opencv', '--to-frame', 'opengl', '--json', '--degrees', 'euler:ZYX', '30', '20', '10'], { encoding: 'utf8' }));
+  checkAll(await rows(page), cv);
+});
+
+test('converter: a bad axis code shows the CLI message beside the field', async (page) => {
+  await page.goto(`${URL_}?rep=euler:ZYX&values=30,20,10&degrees=1`);
+  await page.waitForSelector('body[data-ready="1"]');
+  const before = await rows(page);
+  for (const [from, to, bad] of [['xyz', '', '#conv-from'], ['ros', 'FFU', '#conv-to'], ['enu', 'flu', '#conv-to']]) {
+    const args = ['show'];
+    if (from) args.push('--from-frame', from);
+    if (to) args.push('--to-frame', to);
+    const want = cliError([...args, 'quat', '0', '0', '0', '1']);
+    await page.fill('#conv-from', from);
+    await page.fill('#conv-to', to);
+    await page.waitForFunction((w) => document.querySelector('#conv-frame-error').textContent === w, want);
+    assert.ok(await page.$eval(bad, (e) => e.classList.contains('invalid')), `${bad} marked`);
+    assert.deepEqual(await rows(page), before, 'the rows keep their values');
+  }
+  await page.screenshot({ path: join(OUT, 'converter-frame-error.png') });
+  await page.fill('#conv-from', '');
+  await page.fill('#conv-to', '');
+  await page.waitForFunction(() => document.querySelector('#conv-frame-error').textContent === '');
+  assert.ok(!(await page.$eval('#conv-to', (e) => e.classList.contains('invalid'))));
+});
+
+test('converter: gibbs at a half turn, and typing into each new representation drives the others', async (page) => {
+  await page.goto(`${URL_}?rep=quat&values=0,0,1,0&degrees=1`);
+  await page.waitForSelector('body[data-ready="1"]');
+  const half = cliShow('quat', ['0', '0', '1', '0'], true);
+  assert.equal(half.gibbs, null);
+  assert.equal(await page.inputValue('tr[data-row="gibbs"] input'), 'undefined (half turn)');
+  const { gibbs, ...rest } = half;
+  checkAll(await rows(page), rest);
+  await page.screenshot({ path: join(OUT, 'converter-gibbs.png') });
+  // Each new form typed into drives the rest, as the CLI reads that form.
+  const other = cliShow('euler:ZYX', ['40', '-25', '70'], true);
+  for (const [row, rep] of [['quat_wxyz', 'quat-wxyz'], ['mrp', 'mrp'], ['gibbs', 'gibbs'], ['6d', '6d'], ['6d_rows', '6d-rows']]) {
+    const values = flatten(other[row]).map((x) => x.toFixed(9));
+    await page.fill(`tr[data-row="${row}"] input`, values.join(' '));
+    const want = cliShow(rep, values, true);
+    await page.waitForFunction((r) => document.querySelector('#conv-rep').value === r, rep);
+    checkAll(await rows(page), want, row);
+    close(numbers(await page.inputValue('#conv-values')), values.map(Number), `${rep} top field`, 0);
+  }
+  // Back to the half turn through the MRP row (|p| = 1): gibbs is undefined again.
+  await page.fill('tr[data-row="mrp"] input', '0 0 1');
+  await page.waitForFunction(() => document.querySelector('tr[data-row="gibbs"] input').value === 'undefined (half turn)');
+});
+
 test('interpolation lab: editing a keyframe redraws the paths; bad keyframes show the CLI message', async (page) => {
   await page.goto(`${URL_}?lab=interp`);
   await page.waitForSelector('body[data-ready="1"]');
@@ -288,15 +423,17 @@ async function docsImages(dir) {
   const shots = [
     ['converter', '?rep=euler:ZYX&values=30,20,10&degrees=1'],
     ['euler', '?lab=euler&seq=ZYX&angles=30,87,10'],
+    ['expmap', '?lab=euler&seq=ZYX&angles=30,20,10', '#euler-expmap'],
     ['interp', '?lab=interp'],
     ['spaces', '?lab=spaces&rep=axis-angle&values=0.6,0,0.8,170&degrees=1'],
   ];
-  for (const [name, query] of shots) {
+  for (const [name, query, part] of shots) {
     await page.goto(URL_ + query);
     await page.waitForSelector('body[data-ready="1"]');
     if (name === 'interp') await slide(page, '#interp-time', 620);
     await page.waitForTimeout(200);
-    await page.screenshot({ path: join(dir, `${name}.png`) });
+    if (part) await page.locator(part).screenshot({ path: join(dir, `${name}.png`) });
+    else await page.screenshot({ path: join(dir, `${name}.png`) });
   }
   await close();
 }

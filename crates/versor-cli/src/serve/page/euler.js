@@ -1,7 +1,7 @@
 // The Euler lab: a convention, three angle sliders, the gimbal rings, lock, and the
 // elementary rotations one after another. Geometry from /api/euler.
 import { get, latest, fmt } from './api.js';
-import { View3D, column, circle } from './draw3d.js';
+import { View3D, column, circle, apply } from './draw3d.js';
 
 const IDENTITY = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
 /** Ring colours by angle index (first, second, third angle). */
@@ -41,6 +41,17 @@ export class EulerLab {
       const view = new View3D(fig.querySelector('canvas'), { zoom: 1.45, render: (v) => this.drawStep(v, k) });
       return { view, caption: fig.querySelector('figcaption') };
     });
+    // The exponential map in five steps, from /api/expmap.
+    this.expmap = null;
+    this.fetchExpmap = latest((p) => get('expmap', p));
+    const five = document.getElementById('expmap-steps');
+    this.expViews = [0, 1, 2, 3, 4].map((k) => {
+      const fig = document.createElement('figure');
+      fig.innerHTML = `<canvas id="expmap-step-${k}" width="150" height="150"></canvas><figcaption></figcaption>`;
+      five.append(fig);
+      const view = new View3D(fig.querySelector('canvas'), { zoom: 1.45, render: (v) => this.drawExpStep(v, k) });
+      return { view, caption: fig.querySelector('figcaption') };
+    });
   }
 
   async start(params) {
@@ -74,6 +85,67 @@ export class EulerLab {
     this.doc = a.body;
     this.render();
     this.saveUrl();
+    await this.updateExpmap();
+  }
+
+  /** The five steps for the rotation vector of the current rotation (degrees). */
+  async updateExpmap() {
+    const r = this.doc.rotation.rotvec;
+    const a = await this.fetchExpmap({ rotvec: r.join(','), degrees: '1' });
+    if (!a) return;
+    const err = document.getElementById('expmap-error');
+    if (!a.ok) {
+      err.textContent = a.body.error;
+      return;
+    }
+    err.textContent = '';
+    const e = (this.expmap = a.body);
+    const section = document.getElementById('euler-expmap');
+    section.dataset.singular = e.singular ?? '';
+    const deg = (x) => `${fmt(Math.round(x * 100) / 100)}°`;
+    document.getElementById('expmap-r').textContent =
+      `r = (${e.rotvec.map((x) => fmt(Math.round(x * 1000) / 1000)).join(', ')})°   θ = |r| = ${deg(e.theta)}   α = ${deg(e.alpha)}   β = ${deg(e.beta)}`;
+    const note = document.getElementById('expmap-singular');
+    note.textContent = e.singular === 'zero'
+      ? 'r = 0: there is no axis. versor takes α = β = θ = 0, so every factor is the identity.'
+      : e.singular === 'along_x'
+        ? `r along the x axis: u is already on x, so step 1 has no angle (any α would do); versor takes α = 0${e.rotvec[0] < 0 ? ', and β = −180° turns −x onto +x' : ''}.`
+        : '';
+    note.hidden = !e.singular;
+    const names = ['R_x(α)', 'R_z(β)', 'R_x(θ)', 'R_z(−β)', 'R_x(−α)'];
+    e.steps.forEach((s, k) => {
+      this.expViews[k].caption.textContent = `${k + 1}: ${names[k]}, ${deg(s.angle)} about ${s.axis}`;
+      const c = this.expViews[k].view.canvas ?? document.getElementById(`expmap-step-${k}`);
+      c.dataset.axis = s.axis;
+      c.dataset.angle = String(s.angle);
+      c.dataset.frame = JSON.stringify(s.frame);
+      this.expViews[k].view.redraw();
+    });
+    const fill = (id, m) => {
+      document.getElementById(id).innerHTML = m.map((row) => `<tr>${row.map((x) => `<td>${fmt(Math.round(x * 1e6) / 1e6)}</td>`).join('')}</tr>`).join('');
+    };
+    fill('expmap-product', e.product);
+    fill('expmap-rodrigues', e.rodrigues);
+    document.getElementById('expmap-diff').textContent = `largest difference between the two: ${e.difference.toExponential(1)}`;
+  }
+
+  drawExpStep(v, k) {
+    const e = this.expmap;
+    if (!e) return;
+    const m = e.steps[k].frame;
+    const before = k ? e.steps[k - 1].frame : IDENTITY;
+    v.frame(IDENTITY, { len: 1.3, width: 1, alpha: 0.35, labels: false, dash: [3, 3] });
+    v.frame(before, { len: 1.2, width: 2, alpha: 0.3, labels: false });
+    v.frame(m, { len: 1.2, width: 3 });
+    // The step's axis (fixed x or z) and where the axis u has gone.
+    const a = e.steps[k].axis === 'x' ? [1, 0, 0] : [0, 0, 1];
+    v.polyline([[-a[0] * 1.5, -a[1] * 1.5, -a[2] * 1.5], [a[0] * 1.5, a[1] * 1.5, a[2] * 1.5]], { color: '#888', width: 1, dash: [6, 3] });
+    const n = Math.hypot(...e.rotvec);
+    if (n > 0) {
+      const u = apply(m, e.rotvec.map((x) => x / n));
+      v.polyline([[0, 0, 0], u.map((x) => x * 1.45)], { color: '#000', width: 2.5 });
+      v.dot(u.map((x) => x * 1.45), { r: 3.5, fill: '#000' });
+    }
   }
 
   render() {
