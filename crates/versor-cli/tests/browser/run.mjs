@@ -421,7 +421,7 @@ async function docsImages(dir) {
   const { context, close } = await launch({ deviceScaleFactor: 0.75, viewport: { width: 1280, height: 860 } });
   const page = await context.newPage();
   const shots = [
-    ['converter', '?rep=euler:ZYX&values=30,20,10&degrees=1'],
+    ['converter', '?rep=euler:ZYX&values=30,20,10&degrees=1&from=unity&to=ros'],
     ['euler', '?lab=euler&seq=ZYX&angles=30,87,10'],
     ['expmap', '?lab=euler&seq=ZYX&angles=30,20,10', '#euler-expmap'],
     ['interp', '?lab=interp'],

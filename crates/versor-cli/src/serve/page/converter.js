@@ -255,7 +255,7 @@ export class Converter {
     v.frame(m, { len: 1.25, width: 3, names: names('xyz', f?.body) });
     const unit = `angles in ${this.doc ? this.doc.angle_unit : 'degrees'}`;
     v.label(8, 8, f
-      ? `axes in ${f.world.code}/${f.body.code} (${f.world.handedness}): world X Y Z = ${f.world.letters.join(' ')} (dashed), body x y z = ${f.body.letters.join(' ')}; ${unit}`
+      ? `axes ${f.world.code}/${f.body.code} (${f.world.handedness}), world dashed; ${unit}`
       : `world X Y Z (dashed) and body x y z; ${unit}`);
   }
 }

@@ -47,7 +47,7 @@ export class EulerLab {
     const five = document.getElementById('expmap-steps');
     this.expViews = [0, 1, 2, 3, 4].map((k) => {
       const fig = document.createElement('figure');
-      fig.innerHTML = `<canvas id="expmap-step-${k}" width="150" height="150"></canvas><figcaption></figcaption>`;
+      fig.innerHTML = `<canvas id="expmap-step-${k}" width="140" height="140"></canvas><figcaption></figcaption>`;
       five.append(fig);
       const view = new View3D(fig.querySelector('canvas'), { zoom: 1.45, render: (v) => this.drawExpStep(v, k) });
       return { view, caption: fig.querySelector('figcaption') };
@@ -114,7 +114,7 @@ export class EulerLab {
     note.hidden = !e.singular;
     const names = ['R_x(α)', 'R_z(β)', 'R_x(θ)', 'R_z(−β)', 'R_x(−α)'];
     e.steps.forEach((s, k) => {
-      this.expViews[k].caption.textContent = `${k + 1}: ${names[k]}, ${deg(s.angle)} about ${s.axis}`;
+      this.expViews[k].caption.innerHTML = `${k + 1}: ${names[k]}<br>${deg(s.angle)} about ${s.axis}`;
       const c = this.expViews[k].view.canvas ?? document.getElementById(`expmap-step-${k}`);
       c.dataset.axis = s.axis;
       c.dataset.angle = String(s.angle);
