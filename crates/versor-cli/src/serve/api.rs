@@ -318,7 +318,7 @@ pub fn expmap(q: Option<&str>) -> Answer {
             Value::Null
         };
         Ok(json!({
-            "rotvec": r.r.to_array().map(|x| out(x)),
+            "rotvec": r.r.to_array().map(out),
             "angle_unit": if degrees { "degrees" } else { "radians" },
             "alpha": out(s.alpha),
             "beta": out(s.beta),
