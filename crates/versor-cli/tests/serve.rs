@@ -106,6 +106,24 @@ fn bad_requests_are_400_with_the_cli_message() {
             "error: arguments: expected 3 numbers",
         ),
         ("/api/euler?seq=ZYX", "error: request: missing angles"),
+        (
+            "/api/expmap?rotvec=1,2",
+            "error: arguments: expected 3 numbers for rotvec (x y z), got 2",
+        ),
+        ("/api/expmap?rotvec=1,inf,2", "error: arguments: "),
+        ("/api/expmap", "error: request: missing rotvec"),
+        (
+            "/api/show?rep=quat&values=0,0,0,1&from_frame=xyz",
+            "error: arguments: --from-frame \"xyz\": invalid axis code",
+        ),
+        (
+            "/api/show?rep=quat&values=0,0,0,1&from_frame=ros&to_frame=ned",
+            "error: arguments: FLU to NED: cannot turn a world code",
+        ),
+        (
+            "/api/show?rep=quat&values=0,0,0,1&to_frame=a/b/c",
+            "error: arguments: --to-frame \"a/b/c\"",
+        ),
     ] {
         let (s, ty, body) = get(uri);
         assert_eq!(s, StatusCode::BAD_REQUEST, "{uri}");
@@ -145,6 +163,32 @@ fn limits_wrong_methods_and_unknown_addresses_answer_json() {
         .as_str()
         .unwrap()
         .contains("/api/nothing"));
+}
+
+#[test]
+fn expmap_and_axis_conventions_over_http() {
+    let (s, _, body) = get("/api/expmap?rotvec=0,0,90&degrees=1");
+    assert_eq!(s, StatusCode::OK);
+    let doc = json(&body);
+    assert_eq!(doc["steps"].as_array().unwrap().len(), 5);
+    assert!(doc["singular"].is_null());
+    // u = z: alpha = -90 degrees brings it to y, beta = -90 degrees onto x.
+    assert!((doc["alpha"].as_f64().unwrap() + 90.0).abs() < 1e-12);
+    assert!((doc["beta"].as_f64().unwrap() + 90.0).abs() < 1e-12);
+    let (s, _, body) = get("/api/expmap?rotvec=0,0,0");
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(json(&body)["singular"], "zero");
+    let (s, _, body) = post("/api/expmap", b"{}".to_vec());
+    assert_eq!(s, StatusCode::METHOD_NOT_ALLOWED);
+    assert!(json(&body)["error"].as_str().unwrap().contains("use GET"));
+    let (s, _, body) = get("/api/show?rep=quat&values=0,0,0,1&from_frame=unity&to_frame=ros");
+    assert_eq!(s, StatusCode::OK);
+    let doc = json(&body);
+    assert_eq!(
+        doc["frames"]["world"]["letters"],
+        serde_json::json!(["F", "L", "U"])
+    );
+    assert_eq!(doc["quat"], serde_json::json!([0.0, 0.0, 0.0, 1.0]));
 }
 
 #[test]
@@ -189,7 +233,7 @@ fn garbage_never_panics() {
         "rep=quat&values=0x10,1,1,1",
     ];
     for q in queries {
-        for path in ["/api/show", "/api/euler"] {
+        for path in ["/api/show", "/api/euler", "/api/expmap"] {
             let uri = format!("{path}?{q}").replace(' ', "%20");
             let (s, _, body) = get(&uri);
             assert!(s.as_u16() < 500, "{uri}: {s}");
@@ -201,6 +245,15 @@ fn garbage_never_panics() {
         ));
         assert!(s.as_u16() < 500);
         let _ = json(&body);
+        for uri in [
+            format!("/api/expmap?rotvec={}", q.replace("rep=", "")),
+            format!("/api/show?rep=quat&values=0,0,0,1&from_frame={q}&to_frame={q}"),
+        ] {
+            let uri = uri.replace(' ', "%20");
+            let (s, _, body) = get(&uri);
+            assert!(s.as_u16() < 500, "{uri}: {s}");
+            let _ = json(&body);
+        }
     }
     let bodies: [&[u8]; 6] = [
         b"",
