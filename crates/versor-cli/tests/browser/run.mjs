@@ -320,6 +320,7 @@ test('converter: gibbs at a half turn, and typing into each new representation d
   assert.equal(await page.inputValue('tr[data-row="gibbs"] input'), 'undefined (half turn)');
   const { gibbs, ...rest } = half;
   checkAll(await rows(page), rest);
+  await page.locator('tr[data-row="6d_rows"]').scrollIntoViewIfNeeded();
   await page.screenshot({ path: join(OUT, 'converter-gibbs.png') });
   // Each new form typed into drives the rest, as the CLI reads that form.
   const other = cliShow('euler:ZYX', ['40', '-25', '70'], true);

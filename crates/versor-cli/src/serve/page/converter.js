@@ -227,7 +227,10 @@ export class Converter {
       const rep = this.repOf(row);
       if (rep) tr.dataset.rep = rep;
       tr.innerHTML = `<td class="label"></td><td class="values"><input spellcheck="false"><div class="error"></div></td><td class="actions"><button>copy</button></td>`;
-      tr.querySelector('.label').innerHTML = `${row.label} <small>${row.note}</small> <span class="flags"></span>`;
+      // Euler rows name their frame; the others their layout, as the CLI reads them.
+      const layout = this.meta.reps.find((m) => m.rep === rep)?.layout ?? '';
+      const note = row.note || (row.key === 'euler' ? '' : layout.split(': ').pop());
+      tr.querySelector('.label').innerHTML = `${row.label} <small>${note}</small> <span class="flags"></span>`;
       const el = {
         tr,
         input: tr.querySelector('input'),
