@@ -73,9 +73,10 @@
 //! `f64` only: each algorithm is written, documented and tested once, and the two precisions
 //! cannot drift apart. The source is layered, each folder of `src/` one layer that uses only
 //! the ones below it: `kernels` (array code, the only place that knows about SSE2),
-//! `scalar`, `linear`, `rotation`, `transform`, `lie`, `interpolation`, `estimation`, `frames`, and on
-//! top `batch`, `interop` and `docs`. `ARCHITECTURE.md` in the repository describes them and
-//! where a new representation or method goes; a test enforces the direction.
+//! `scalar`, `linear`, `rotation`, `transform`, `lie`, `interpolation`, `estimation`,
+//! `frames`, and on top `batch`, `interop` and `docs`. `ARCHITECTURE.md` in the repository
+//! describes them and where a new representation or method goes; a test enforces the
+//! direction.
 //!
 //! ## Speed
 //!
