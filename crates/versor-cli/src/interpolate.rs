@@ -72,6 +72,31 @@ impl Curve {
     }
 }
 
+/// Appends the keyframe `(t, q)` read from line `n`, refusing a time that is not after the
+/// previous keyframe's (the message `versor interpolate` and `versor serve` both give).
+///
+/// # Errors
+/// `t` is not greater than the last time in `times`.
+pub fn push_keyframe(
+    times: &mut Vec<f64>,
+    quats: &mut Vec<Quat<f64>>,
+    n: usize,
+    t: f64,
+    q: Quat<f64>,
+) -> Result<(), Failure> {
+    if let Some(&prev) = times.last() {
+        if t <= prev {
+            return Err(line_error(
+                n,
+                format!("time {t} is not after the previous keyframe's time {prev}"),
+            ));
+        }
+    }
+    times.push(t);
+    quats.push(q);
+    Ok(())
+}
+
 /// Reads keyframes `time x y z w` from `input` (blank lines skipped).
 ///
 /// # Errors
@@ -94,20 +119,7 @@ pub fn read_keyframes<R: BufRead>(input: R) -> Result<KeyframeTrack<f64>, Failur
         if q.try_normalize().is_err() {
             return Err(line_error(n, "zero quaternion (it has no direction)"));
         }
-        if let Some(&prev) = times.last() {
-            if v[0] <= prev {
-                return Err(line_error(
-                    n,
-                    format!(
-                        "time {} is not after the previous keyframe's time {prev}",
-                        v[0]
-                    ),
-                ));
-            }
-        }
-        times.push(v[0]);
-        quats.push(q);
-        Ok(())
+        push_keyframe(&mut times, &mut quats, n, v[0], q)
     })?;
     KeyframeTrack::new(times, quats).map_err(|e| {
         Failure::Input(match e {

@@ -387,20 +387,7 @@ fn read_keyframes(text: &str, r: Rep, opts: Options) -> Result<KeyframeTrack<f64
             ));
         }
         let q = r.read(&v[1..], opts).map_err(|e| e.at(Location::Line(n)))?;
-        if let Some(&prev) = times.last() {
-            if v[0] <= prev {
-                return Err(line_error(
-                    n,
-                    format!(
-                        "time {} is not after the previous keyframe's time {prev}",
-                        v[0]
-                    ),
-                ));
-            }
-        }
-        times.push(v[0]);
-        quats.push(q);
-        Ok(())
+        crate::interpolate::push_keyframe(&mut times, &mut quats, n, v[0], q)
     })?;
     if times.is_empty() {
         return Err(CliError::args("no keyframes").into());
