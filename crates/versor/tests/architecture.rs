@@ -413,7 +413,7 @@ fn no_comment_quotes_a_timing_or_instruction_count() {
                 .collect();
             let number = |t: &str| t.trim_end_matches('x').parse::<f64>().is_ok();
             let quotes = tokens.windows(2).any(|w| {
-                // "54 Ir", "3.5 ns", "1.2x glam", "65 -> 58"
+                // a number and a unit word, a ratio to a peer library, an arrow to a number
                 (number(w[0]) && words.contains(&w[1]))
                     || (w[0].ends_with('x') && number(w[0]) && peers.contains(&w[1]))
                     || (w[0] == "->" && number(w[1]))

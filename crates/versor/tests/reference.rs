@@ -22,18 +22,10 @@ fn mat(r: &[f64]) -> Mat3<f64> {
     Mat3::from_rows_array([[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]])
 }
 
-fn block<'a>(blocks: &'a [common::Block], name: &str) -> &'a [Vec<f64>] {
-    &blocks
-        .iter()
-        .find(|b| b.name == name)
-        .unwrap_or_else(|| panic!("no block {name}"))
-        .rows
-}
-
 #[test]
 fn quat_to_matrix_matches_scipy() {
     let blocks = read_reference("quat_to_matrix.txt");
-    let unit = block(&blocks, "unit");
+    let unit = common::block(&blocks, "unit");
     assert!(unit.len() > 250);
     for row in unit {
         let q = quat(&row[..4]);
@@ -51,7 +43,7 @@ fn quat_to_matrix_matches_scipy() {
             .cast::<f64>();
         assert_close!(u32, m, common::tol::<f32>(8.0), "{row:?}");
     }
-    let non_unit = block(&blocks, "non_unit");
+    let non_unit = common::block(&blocks, "non_unit");
     assert_eq!(non_unit.len(), 30);
     for row in non_unit {
         let q = quat(&row[..4]);
@@ -80,7 +72,7 @@ fn quat_to_matrix_matches_scipy() {
 #[test]
 fn matrix_to_quat_matches_scipy() {
     let blocks = read_reference("matrix_to_quat.txt");
-    for row in block(&blocks, "matrix_to_quat") {
+    for row in common::block(&blocks, "matrix_to_quat") {
         let r = RotationMatrix::from_mat3(mat(&row[..9])).unwrap();
         let q = r.to_quat();
         assert!(q.w >= 0.0);
@@ -105,7 +97,7 @@ fn matrix_to_quat_matches_scipy() {
 #[test]
 fn rotation_vectors_match_scipy() {
     let blocks = read_reference("rotvec.txt");
-    for row in block(&blocks, "as_rotvec") {
+    for row in common::block(&blocks, "as_rotvec") {
         let r = Vec3::new(row[0], row[1], row[2]);
         let q = quat(&row[3..]);
         let ours = RotationVector::from_quat(q);
@@ -129,7 +121,7 @@ fn rotation_vectors_match_scipy() {
             "{row:?}"
         );
     }
-    let wrapping = block(&blocks, "from_rotvec_wrapping");
+    let wrapping = common::block(&blocks, "from_rotvec_wrapping");
     assert!(wrapping.len() > 80);
     for row in wrapping {
         let r = RotationVector::new(Vec3::new(row[0], row[1], row[2]));
@@ -160,7 +152,7 @@ fn angle_diff(a: f64, b: f64) -> f64 {
 fn euler_to_quat_matches_scipy_for_all_24_conventions() {
     for conv in EulerConvention::ALL {
         let blocks = read_reference(&euler_file(conv));
-        let rows = block(&blocks, "from_euler");
+        let rows = common::block(&blocks, "from_euler");
         assert_eq!(rows.len(), 130, "{conv}");
         for row in rows {
             let angles = [row[0], row[1], row[2]];
@@ -193,7 +185,7 @@ fn euler_to_quat_matches_scipy_for_all_24_conventions() {
 fn quat_to_euler_matches_scipy_for_all_24_conventions() {
     for conv in EulerConvention::ALL {
         let blocks = read_reference(&euler_file(conv));
-        let rows = block(&blocks, "as_euler");
+        let rows = common::block(&blocks, "as_euler");
         assert_eq!(rows.len(), 277, "{conv}");
         for row in rows {
             let q = quat(&row[3..]);
@@ -236,7 +228,7 @@ fn scipy_snaps_near_lock_but_versor_does_not() {
     let mut scipy_worse = 0;
     for conv in EulerConvention::ALL.into_iter().filter(|c| c.is_proper()) {
         let blocks = read_reference(&euler_file(conv));
-        for row in block(&blocks, "as_euler") {
+        for row in common::block(&blocks, "as_euler") {
             let q = quat(&row[3..]);
             let theirs = Quat::from_euler(conv, [row[0], row[1], row[2]]);
             let err = theirs
@@ -258,7 +250,7 @@ fn scipy_snaps_near_lock_but_versor_does_not() {
 #[test]
 fn slerp_matches_scipy() {
     let blocks = read_reference("slerp.txt");
-    let rows = block(&blocks, "slerp");
+    let rows = common::block(&blocks, "slerp");
     assert_eq!(rows.len(), 330);
     for row in rows {
         let (a, b, t) = (quat(&row[..4]), quat(&row[4..8]), row[8]);

@@ -20,14 +20,6 @@ fn quat(r: &[f64]) -> Quat<f64> {
     Quat::new(r[0], r[1], r[2], r[3])
 }
 
-fn block<'a>(blocks: &'a [common::Block], name: &str) -> &'a [Vec<f64>] {
-    &blocks
-        .iter()
-        .find(|b| b.name == name)
-        .unwrap_or_else(|| panic!("no block {name}"))
-        .rows
-}
-
 fn mat_diff(a: Quat<f64>, b: Quat<f64>) -> f64 {
     a.to_rotation_matrix().max_abs_diff(&b.to_rotation_matrix())
 }
@@ -35,7 +27,7 @@ fn mat_diff(a: Quat<f64>, b: Quat<f64>) -> f64 {
 #[test]
 fn scalar_first_quaternions_match_scipy() {
     let blocks = read_reference("wxyz.txt");
-    let rows = block(&blocks, "wxyz");
+    let rows = common::block(&blocks, "wxyz");
     assert_eq!(rows.len(), 277);
     for row in rows {
         let q = quat(&row[..4]);
@@ -49,7 +41,7 @@ fn scalar_first_quaternions_match_scipy() {
 #[test]
 fn mrp_matches_scipy() {
     let blocks = read_reference("mrp.txt");
-    let as_mrp = block(&blocks, "as_mrp");
+    let as_mrp = common::block(&blocks, "as_mrp");
     assert_eq!(as_mrp.len(), 277);
     let mut ties = 0;
     for row in as_mrp {
@@ -79,7 +71,7 @@ fn mrp_matches_scipy() {
     }
     // The rows at angle pi: seven axes, w between 0 and 3e-16.
     assert!(ties >= 5, "{ties}");
-    let from_mrp = block(&blocks, "from_mrp");
+    let from_mrp = common::block(&blocks, "from_mrp");
     assert_eq!(from_mrp.len(), 107);
     for row in from_mrp {
         let want = quat(&row[..4]);
@@ -116,7 +108,7 @@ fn angle_diff(a: f64, b: f64) -> f64 {
 #[test]
 fn davenport_matches_scipy() {
     let blocks = read_reference("davenport.txt");
-    let from = block(&blocks, "from_davenport");
+    let from = common::block(&blocks, "from_davenport");
     assert_eq!(from.len(), 8 * 60);
     for row in from {
         let axes = davenport_axes(row);
@@ -124,7 +116,7 @@ fn davenport_matches_scipy() {
         let q = Quat::from_davenport(&axes, [row[14], row[15], row[16]]);
         assert!(mat_diff(q, want) <= TARGET, "{row:?}");
     }
-    let as_d = block(&blocks, "as_davenport");
+    let as_d = common::block(&blocks, "as_davenport");
     assert_eq!(as_d.len(), 8 * 277);
     let (mut same, mut near_lock) = (0, 0);
     for row in as_d {
@@ -261,7 +253,7 @@ fn vecs(v: &[f64]) -> Vec<Vec3<f64>> {
 #[test]
 fn align_vectors_primary_and_sensitivity_match_scipy() {
     let blocks = read_reference("estimation_primary.txt");
-    let primary = block(&blocks, "primary");
+    let primary = common::block(&blocks, "primary");
     assert_eq!(primary.len(), 60);
     for row in primary {
         let n = row[0] as usize;
@@ -295,7 +287,7 @@ fn align_vectors_primary_and_sensitivity_match_scipy() {
         let via = Quat::align_vectors(&a, &b, Some(&wi)).unwrap();
         assert_eq!(via.rotation, fit.rotation);
     }
-    let sens = block(&blocks, "sensitivity");
+    let sens = common::block(&blocks, "sensitivity");
     assert_eq!(sens.len(), 48);
     for row in sens {
         let n = row[0] as usize;

@@ -135,6 +135,18 @@ pub struct Block {
     pub rows: Vec<Vec<f64>>,
 }
 
+/// The rows of the block called `name` in `blocks` (as read by [`read_reference`]).
+///
+/// # Panics
+/// If there is no such block: the reference data and the test disagree.
+pub fn block<'a>(blocks: &'a [Block], name: &str) -> &'a [Vec<f64>] {
+    &blocks
+        .iter()
+        .find(|b| b.name == name)
+        .unwrap_or_else(|| panic!("no block {name}"))
+        .rows
+}
+
 /// Reads `tests/data/<file>`: `#` lines are comments; a comment that names a block opens it
 /// (lines `# from_euler`, `# as_euler`, `# <name>: ...`); the first four header lines are
 /// skipped. Rows before any block name go to a block named "".

@@ -57,3 +57,18 @@ def check_random_state(seed):
     if isinstance(seed, (np.random.RandomState, np.random.Generator)):
         return seed
     raise ValueError(f"'{seed}' cannot be used to seed a numpy.random.RandomState instance")
+
+
+def mean_axes(axis, nd: int, shape: tuple, what: str) -> tuple:
+    """The stack axes a `mean` reduces over, sorted and non-negative, from scipy's `axis`
+    argument (None: all of them), with scipy's messages for a bad one (`what` names the
+    object, "rotation" or "transform"; `shape` is its stack shape)."""
+    if axis is None:
+        axis = tuple(range(nd))
+    elif isinstance(axis, (int, np.integer)):
+        axis = (int(axis),)
+    if not isinstance(axis, tuple):
+        raise ValueError("`axis` must be None, int, or tuple of ints.")
+    if axis != () and (min(axis) < -nd or max(axis) > nd - 1):
+        raise ValueError(f"axis {axis} is out of bounds for {what} with shape {shape}.")
+    return tuple(sorted(set(x % nd for x in axis)))

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _native
-from ._common import broadcastable, promote, rows
+from ._common import broadcastable, mean_axes, promote, rows
 from ._rotation import Rotation
 
 
@@ -199,17 +199,7 @@ class RigidTransform:
         if matrix.shape[0] == 0:
             raise ValueError("Mean of an empty rotation set is undefined.")
         nd = matrix.ndim - 2
-        all_axes = tuple(range(nd))
-        if axis is None:
-            axis = all_axes
-        elif isinstance(axis, (int, np.integer)):
-            axis = (int(axis),)
-        if not isinstance(axis, tuple):
-            raise ValueError("`axis` must be None, int, or tuple of ints.")
-        if axis != () and (min(axis) < -nd or max(axis) > nd - 1):
-            raise ValueError(
-                f"axis {axis} is out of bounds for transform with shape {matrix.shape[:-2]}.")
-        axis = tuple(sorted(set(x % nd for x in axis)))
+        axis = mean_axes(axis, nd, matrix.shape[:-2], "transform")
         quats = _native.rigid_quat(rows(matrix, 16)).reshape(matrix.shape[:-2] + (4,))
         rot = Rotation._from_raw_quat(quats)
         t = matrix[..., :3, 3]

@@ -19,6 +19,7 @@ from ._common import (
     broadcastable,
     check_random_state,
     deg2rad,
+    mean_axes,
     promote,
     rad2deg,
     rows,
@@ -376,17 +377,8 @@ class Rotation:
         if q.shape[0] == 0:
             raise ValueError("Mean of an empty rotation set is undefined.")
         nd = q.ndim - 1
+        axis = mean_axes(axis, nd, q.shape[:-1], "rotation")
         all_axes = tuple(range(nd))
-        if axis is None:
-            axis = all_axes
-        elif isinstance(axis, (int, np.integer)):
-            axis = (int(axis),)
-        if not isinstance(axis, tuple):
-            raise ValueError("`axis` must be None, int, or tuple of ints.")
-        if axis != () and (min(axis) < -nd or max(axis) > nd - 1):
-            raise ValueError(
-                f"axis {axis} is out of bounds for rotation with shape {q.shape[:-1]}.")
-        axis = tuple(sorted(set(x % nd for x in axis)))
         w = None
         if weights is not None:
             w = promote(weights)
