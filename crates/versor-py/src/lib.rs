@@ -19,6 +19,8 @@ use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use versor::{EulerConvention, Mat3, Quat, RotationMatrix, Vec3};
 
+mod extras;
+
 /// Rows per rayon task; shorter batches run on the calling thread.
 const PAR_ROWS: usize = 1 << 14;
 
@@ -1190,5 +1192,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rigid_log, m)?)?;
     m.add_function(wrap_pyfunction!(quat_mul_raw, m)?)?;
     m.add_function(wrap_pyfunction!(rigid_quat, m)?)?;
+    extras::register(m)?;
     Ok(())
 }
