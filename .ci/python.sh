@@ -56,4 +56,7 @@ VERSOR_MIN_PASSED="test_rotation=300,test_rotation_groups=232,test_rotation_spli
 step "versor-py's own tests (side by side with scipy, bad input)"
 run_pytest "versor-py's tests" -q "$root/crates/versor-py/tests"
 
+step "versor's docstring examples: pytest --doctest-modules --pyargs versor"
+run_pytest "versor's doctests" -q --doctest-modules --pyargs versor
+
 step "python CI passed"

@@ -165,7 +165,7 @@ class BezierSpline(_Curve):
     --------
     >>> from versor import BezierSpline
     >>> from versor.transform import Rotation
-    >>> keys = Rotation.from_euler("z", [0, 30, 90], degrees=True)
+    >>> keys = Rotation.from_euler("z", [[0], [30], [90]], degrees=True)
     >>> curve = BezierSpline([0.0, 1.0, 2.0], keys)
     >>> bool(curve(2.0).approx_equal(keys[2], atol=1e-15))
     True
