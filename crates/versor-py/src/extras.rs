@@ -15,7 +15,9 @@ use versor::{
     Motion, Quat, RigidTransform, RotationVector, Squad, Twist, Vec3,
 };
 
-use crate::{arr, batch, batch1, bi, broadcast_len, fill_array, quat, rows, slice1, vec3, Flag, GIL_ROWS};
+use crate::{
+    arr, batch, batch1, bi, broadcast_len, fill_array, quat, rows, slice1, vec3, Flag, GIL_ROWS,
+};
 
 /// Registers this module's functions and classes in `versor._native`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -87,7 +89,10 @@ fn v3(v: Vec3<f64>) -> [f64; 3] {
 
 /// `[q, t]` rows (a unit quaternion, scalar last, then a translation) as transforms.
 fn transform(r: &[f64; 7]) -> RigidTransform<f64> {
-    RigidTransform::new(Quat::new(r[0], r[1], r[2], r[3]), Vec3::new(r[4], r[5], r[6]))
+    RigidTransform::new(
+        Quat::new(r[0], r[1], r[2], r[3]),
+        Vec3::new(r[4], r[5], r[6]),
+    )
 }
 
 /// Unit quaternions of rotation vectors, by [`Quat::exp`].
@@ -485,10 +490,7 @@ impl Curve {
         bias: f64,
     ) -> PyResult<Self> {
         let t = slice1(&times, "times")?.to_vec();
-        let q: Vec<Quat<f64>> = rows::<4>(&quats, "rotations")?
-            .iter()
-            .map(quat)
-            .collect();
+        let q: Vec<Quat<f64>> = rows::<4>(&quats, "rotations")?.iter().map(quat).collect();
         let track = KeyframeTrack::new(t, q)
             .map_err(|e| PyValueError::new_err(format!("Invalid keyframes: {e}.")))?;
         if ![tension, continuity, bias].iter().all(|x| x.is_finite()) {
