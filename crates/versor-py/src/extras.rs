@@ -195,7 +195,8 @@ pub fn so3_adjoint<'py>(
     Ok(batch3(py, q.len(), [3, 3], |i| m3(quat(&q[i]).adjoint())))
 }
 
-/// Transforms `[q, t]` (rows of 7) of twists `[rho, theta]`, by [`RigidTransform::exp`].
+/// The 4x4 matrices `(N, 4, 4)` of the transforms of twists `[rho, theta]`, by
+/// [`RigidTransform::exp`] and [`RigidTransform::to_mat4`].
 ///
 /// # Errors
 /// `ValueError` for a non-finite twist.
@@ -203,12 +204,10 @@ pub fn so3_adjoint<'py>(
 pub fn se3_exp<'py>(
     py: Python<'py>,
     tau: PyReadonlyArray2<'py, f64>,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let tau = finite_rows::<6>(&tau, "twist")?;
-    Ok(batch(py, tau.len(), |i| {
-        let x = RigidTransform::exp(Twist::from_array(tau[i]));
-        let (q, t) = (arr(x.rotation), x.translation);
-        [q[0], q[1], q[2], q[3], t.x, t.y, t.z]
+    Ok(batch3(py, tau.len(), [4, 4], |i| {
+        m4(RigidTransform::exp(Twist::from_array(tau[i])).to_mat4())
     }))
 }
 
@@ -442,24 +441,30 @@ impl Curve {
         }
     }
 
-    /// `f(motion)` at every time, `ValueError` with versor's message for the first time that
+    fn eval(&self, t: f64) -> Result<Quat<f64>, versor::Error> {
+        match &self.0 {
+            Kind::Squad(c) => c.eval(t),
+            Kind::Bezier(c) => c.eval(t),
+            Kind::BSpline(c) => c.eval(t),
+        }
+    }
+
+    /// `f(t)` at every time `t`, `ValueError` with versor's message for the first time that
     /// fails (outside the keys' range or non-finite).
     fn each<'py, const O: usize>(
-        &self,
         py: Python<'py>,
         t: &[f64],
-        f: impl Fn(&Motion<f64>) -> [f64; O] + Sync + Send,
+        f: impl Fn(f64) -> Result<[f64; O], versor::Error> + Sync + Send,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let bad = Flag::new();
-        let out = batch(py, t.len(), |j| match self.motion(t[j]) {
-            Ok(m) => f(&m),
-            Err(_) => {
+        let out = batch(py, t.len(), |j| {
+            f(t[j]).unwrap_or_else(|_| {
                 bad.set(j);
                 [f64::NAN; O]
-            }
+            })
         });
         if let Some(j) = bad.get() {
-            let e = self.motion(t[j]).expect_err("the time failed above");
+            let e = f(t[j]).expect_err("the time failed above");
             return Err(PyValueError::new_err(format!(
                 "Cannot evaluate the curve at times[{j}] = {}: {e}.",
                 t[j]
@@ -522,7 +527,7 @@ impl Curve {
         py: Python<'py>,
         times: PyReadonlyArray1<'py, f64>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        self.each(py, slice1(&times, "times")?, |m| arr(m.rotation))
+        Self::each(py, slice1(&times, "times")?, |t| self.eval(t).map(arr))
     }
 
     /// Angular velocities (`order` 1) or accelerations (`order` 2), rows of 3, in the world
@@ -545,6 +550,6 @@ impl Curve {
             (2, true) => |m| m.angular_acceleration_body,
             _ => return Err(PyValueError::new_err("`order` must be 0, 1 or 2.")),
         };
-        self.each(py, t, |m| v3(pick(m)))
+        Self::each(py, t, |t| self.motion(t).map(|m| v3(pick(&m))))
     }
 }

@@ -52,11 +52,13 @@ def transforms(transform, name: str = "transform"):
 
 
 def rotation(q: np.ndarray, lead: tuple) -> Rotation:
-    """A ``Rotation`` of ``(N, 4)`` unit quaternions with the stack shape ``lead``."""
-    return Rotation.from_quat(q.reshape(lead + (4,)))
+    """A ``Rotation`` of ``(N, 4)`` unit quaternions (versor's results, unit to an ulp, so
+    not normalised again) with the stack shape ``lead``."""
+    return Rotation(q.reshape(lead + (4,)), normalize=False, copy=False)
 
 
-def transform(x: np.ndarray, lead: tuple) -> RigidTransform:
-    """A ``RigidTransform`` of ``(N, 7)`` rows ``[q, t]`` with the stack shape ``lead``."""
-    x = x.reshape(lead + (7,))
-    return RigidTransform.from_components(x[..., 4:], Rotation.from_quat(x[..., :4]))
+def transform(m: np.ndarray, lead: tuple) -> RigidTransform:
+    """A ``RigidTransform`` of ``(N, 4, 4)`` rigid matrices (versor's results, with exactly
+    orthonormal-to-an-ulp rotation blocks, so not normalised again) with the stack shape
+    ``lead``."""
+    return RigidTransform(m.reshape(lead + (4, 4)), normalize=False, copy=False)
