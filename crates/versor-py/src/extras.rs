@@ -299,12 +299,7 @@ pub fn euler_distance_to_lock<'py>(
     let conv = euler_convention(seq)?;
     let q = finite_rows::<4>(&q, "quat")?;
     Ok(batch1(py, q.len(), |i| {
-        let e = quat(&q[i]).to_euler(conv);
-        if e.is_gimbal_locked() {
-            0.0
-        } else {
-            e.distance_to_lock()
-        }
+        quat(&q[i]).to_euler(conv).distance_to_lock()
     }))
 }
 

@@ -58,7 +58,7 @@ def rotation(q: np.ndarray, lead: tuple) -> Rotation:
 
 
 def transform(m: np.ndarray, lead: tuple) -> RigidTransform:
-    """A ``RigidTransform`` of ``(N, 4, 4)`` rigid matrices (versor's results, with exactly
-    orthonormal-to-an-ulp rotation blocks, so not normalised again) with the stack shape
+    """A ``RigidTransform`` of ``(N, 4, 4)`` rigid matrices (versor's results, whose rotation
+    blocks are orthonormal to a few ulps, so not normalised again) with the stack shape
     ``lead``."""
     return RigidTransform(m.reshape(lead + (4, 4)), normalize=False, copy=False)
