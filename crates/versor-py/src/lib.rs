@@ -186,30 +186,52 @@ fn mat(r: &[f64; 9]) -> Mat3<f64> {
     )
 }
 
-/// scipy's `from_matrix` for one matrix with a positive determinant: orthogonal matrices (to
-/// scipy's tolerance: every element of `m m^T` within `1e-12 + 1e-5 |I|` of the identity's)
-/// through [`RotationMatrix::to_quat`], others through their nearest rotation
-/// ([`RotationMatrix::from_mat3_nearest`], the SVD solution scipy uses); scipy's sign.
-fn scipy_matrix_quat(r: &[f64; 9], assume_valid: bool) -> [f64; 4] {
+/// Whether `m m^T` is within scipy's tolerance of the identity (numpy's `isclose` with
+/// `atol = 1e-12` and its `rtol = 1e-5`: every element within `1e-12 + 1e-5 |I_ij|` of the
+/// identity's), `m` row-major. Element `(i, j)` of `m m^T` is the dot product of rows `i` and
+/// `j`, the same three products summed in the same order as `(j, i)`, so the six distinct
+/// ones decide.
+#[inline(always)]
+fn scipy_orthogonal(m: &[f64; 9]) -> bool {
+    let row = |i: usize| Vec3::new(m[3 * i], m[3 * i + 1], m[3 * i + 2]);
+    let (r0, r1, r2) = (row(0), row(1), row(2));
+    let (diag, off) = (1e-12 + 1e-5, 1e-12);
+    // `&` rather than `&&`: all six tests, without a branch each.
+    ((r0.dot(r0) - 1.0).abs() <= diag)
+        & ((r1.dot(r1) - 1.0).abs() <= diag)
+        & ((r2.dot(r2) - 1.0).abs() <= diag)
+        & (r0.dot(r1).abs() <= off)
+        & (r0.dot(r2).abs() <= off)
+        & (r1.dot(r2).abs() <= off)
+}
+
+/// scipy's `from_matrix` for one matrix `r` (row-major), with scipy's sign:
+/// - `Err(NonFinite)` for a NaN or infinite element;
+/// - `Err(Reflection)` for a determinant below zero, and unless `assume_valid` for a zero one;
+/// - orthogonal matrices (`assume_valid`, or [`scipy_orthogonal`]) through
+///   [`RotationMatrix::to_quat`], the lean path: the finiteness and determinant tests of
+///   [`RotationMatrix::from_mat3_with_tolerance`] (an infinite tolerance, which measures
+///   nothing more) and scipy's test of `m m^T`, each once;
+/// - the others through their nearest rotation ([`RotationMatrix::from_mat3_nearest`], the
+///   SVD solution scipy uses).
+#[inline(always)]
+fn scipy_matrix_quat_checked(r: &[f64; 9], assume_valid: bool) -> Result<[f64; 4], versor::Error> {
     let a = mat(r);
-    let orthogonal = assume_valid || {
-        let g = a * a.transpose();
-        (0..9).all(|k| {
-            let e = if k % 4 == 0 { 1.0 } else { 0.0 };
-            (g.get(k / 3, k % 3) - e).abs() <= 1e-12 + 1e-5 * e
-        })
-    };
-    let rm = if orthogonal {
-        // Any finite matrix passes an infinite tolerance; the checks above are scipy's.
-        RotationMatrix::from_mat3_with_tolerance(a, f64::INFINITY)
-    } else {
-        RotationMatrix::from_mat3_nearest(a)
-    };
-    match rm {
-        Ok(rm) if orthogonal => scipy_sign(r, arr(rm.to_quat())),
-        Ok(rm) => scipy_sign(&rows_of(&rm), arr(rm.to_quat())),
-        Err(_) => [f64::NAN; 4],
+    let rm = RotationMatrix::from_mat3_with_tolerance(a, f64::INFINITY)?;
+    if assume_valid || scipy_orthogonal(r) {
+        return Ok(scipy_sign(r, arr(rm.to_quat())));
     }
+    if a.determinant() == 0.0 {
+        return Err(versor::Error::Reflection);
+    }
+    let rm = RotationMatrix::from_mat3_nearest(a)?;
+    Ok(scipy_sign(&rows_of(&rm), arr(rm.to_quat())))
+}
+
+/// [`scipy_matrix_quat_checked`] for a matrix whose finiteness and determinant the caller has
+/// checked, NaN for the rest.
+fn scipy_matrix_quat(r: &[f64; 9], assume_valid: bool) -> [f64; 4] {
+    scipy_matrix_quat_checked(r, assume_valid).unwrap_or([f64::NAN; 4])
 }
 
 /// Normalises quaternions (rows `x, y, z, w`).
@@ -297,16 +319,16 @@ pub fn matrix_to_quat<'py>(
     let m = rows::<9>(&m, "matrix")?;
     let (non_finite, bad_det) = (Flag::new(), Flag::new());
     let out = batch(py, m.len(), |i| {
-        let r = &m[i];
-        if r.iter().any(|c| !c.is_finite()) {
-            non_finite.set(i);
-            return [f64::NAN; 4];
-        }
-        if !assume_valid && mat(r).determinant() <= 0.0 {
-            bad_det.set(i);
-            return [f64::NAN; 4];
-        }
-        scipy_matrix_quat(r, assume_valid)
+        scipy_matrix_quat_checked(&m[i], assume_valid).unwrap_or_else(|e| {
+            match e {
+                versor::Error::NonFinite => non_finite.set(i),
+                // A non-positive determinant (scipy does not look at it for `assume_valid`,
+                // whose reflections give NaN rows).
+                _ if !assume_valid => bad_det.set(i),
+                _ => {}
+            }
+            [f64::NAN; 4]
+        })
     });
     if let Some(i) = non_finite.get() {
         return Err(non_finite_matrix(i));

@@ -75,17 +75,28 @@ impl<T: Real> RotationMatrix<T> {
     /// [`from_mat3`](Self::from_mat3) with an explicit tolerance on the largest element of
     /// `|m^T m - I|`.
     ///
+    /// An infinite `tol` accepts every finite matrix that is not a reflection without
+    /// measuring its deviation: for callers that have checked orthonormality their own way
+    /// (Python's `from_matrix` applies scipy's test to `m m^T`), so that the check is made
+    /// once. [`to_quat`](Self::to_quat) of such a matrix is that of a nearby rotation only
+    /// as far as the caller's check vouches for it (of a matrix far from any rotation it can
+    /// be anything, NaN included).
+    ///
     /// # Errors
     /// As [`from_mat3`](Self::from_mat3).
+    #[inline]
     pub fn from_mat3_with_tolerance(m: Mat3<T>, tol: T) -> Result<Self, Error> {
         if !m.is_finite() {
             return Err(Error::NonFinite);
         }
-        let deviation = m.orthonormality_error();
-        if deviation > tol || deviation.is_nan() || tol.is_nan() {
-            return Err(Error::NotOrthonormal {
-                deviation: deviation.to_f64(),
-            });
+        // `tol > MAX` only for an infinite tolerance (not for NaN, which is refused below).
+        if !(tol > T::MAX) {
+            let deviation = m.orthonormality_error();
+            if deviation > tol || deviation.is_nan() || tol.is_nan() {
+                return Err(Error::NotOrthonormal {
+                    deviation: deviation.to_f64(),
+                });
+            }
         }
         if m.determinant() < T::ZERO {
             return Err(Error::Reflection);
