@@ -17,7 +17,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use versor::{EulerConvention, Mat3, Quat, RotationMatrix, Vec3};
+use versor::{EulerConvention, Mat3, Quat, RotationMatrix, SlerpArc, Vec3};
 
 /// Rows per rayon task; shorter batches run on the calling thread.
 const PAR_ROWS: usize = 1 << 14;
@@ -594,11 +594,54 @@ pub fn quat_mean<'py>(
         .into_pyarray(py))
 }
 
+/// The number of key times strictly below `t` (`times` ascending), found from a guess `g` of
+/// it by Numerical Recipes' `hunt` (Press et al., "Numerical Recipes", 3rd ed., 2007,
+/// section 3.1.1): steps of doubling length from the guess until the answer is bracketed,
+/// then bisection; `O(log d)` comparisons for an answer `d` places from the guess, so a run
+/// of sorted times costs little more than one comparison each.
+fn count_below_from(times: &[f64], t: f64, g: usize) -> usize {
+    let below = |k: usize| times[k] < t;
+    let n = times.len();
+    let g = g.min(n);
+    // The answer c in [lo, hi]: every key before lo is below t, none from hi on is.
+    let (mut lo, mut hi) = (0, n);
+    let mut step = 1;
+    if g < n && below(g) {
+        lo = g + 1;
+        while g + step < n {
+            if !below(g + step) {
+                hi = g + step;
+                break;
+            }
+            lo = g + step + 1;
+            step *= 2;
+        }
+    } else {
+        hi = g;
+        while step <= g {
+            if below(g - step) {
+                lo = g - step + 1;
+                break;
+            }
+            hi = g - step;
+            step *= 2;
+        }
+    }
+    lo + times[lo..hi].partition_point(|&x| x < t)
+}
+
 /// Spherical linear interpolation along a keyframe sequence: for each time `t`, the segment
-/// `i` with `times[i] <= t <= times[i+1]` (the first one for `t = times[0]`) and
-/// `keys[i].slerp(keys[i+1], alpha)` ([`Quat::slerp`], the shorter arc, which is scipy's
-/// `keys[i] * exp(alpha log(keys[i]^-1 keys[i+1]))` with its sign). Times outside the keys'
-/// range give NaN rows (the front-end raises before calling).
+/// `i` with `times[i] <= t <= times[i+1]` (the last key time strictly below `t`, or the first
+/// segment for `t = times[0]`) and `keys[i].slerp(keys[i+1], alpha)` ([`Quat::slerp`], the
+/// shorter arc, which is scipy's `keys[i] * exp(alpha log(keys[i]^-1 keys[i+1]))` with its
+/// sign). Times outside the keys' range give NaN rows (the front-end raises before calling).
+///
+/// The rows are evaluated in chunks (split over rayon's pool for long batches), each
+/// remembering its last segment: a time in the same segment reuses it and its
+/// [`SlerpArc`] (the pair's chords, angle and sine, computed once), and a time elsewhere
+/// finds its segment by [`count_below_from`] the last one, so sorted times (scipy's usual
+/// input) cost a comparison and the two sines each, and unsorted ones no more than a binary
+/// search and a full slerp.
 #[pyfunction]
 pub fn slerp_eval<'py>(
     py: Python<'py>,
@@ -615,19 +658,50 @@ pub fn slerp_eval<'py>(
         ));
     }
     let last = times.len() - 1;
-    Ok(batch(py, t.len(), |j| {
-        let tj = t[j];
-        if !(tj >= times[0] && tj <= times[last]) {
-            return [f64::NAN; 4];
+    let arc = |i: usize| SlerpArc::new(quat(&keys[i]), quat(&keys[i + 1]));
+    let eval = |out: &mut [[f64; 4]], t: &[f64]| {
+        let mut i = 0;
+        let mut seg = arc(0);
+        for (o, &tj) in out.iter_mut().zip(t) {
+            if !(tj >= times[0] && tj <= times[last]) {
+                *o = [f64::NAN; 4];
+                continue;
+            }
+            if !(times[i] < tj && tj <= times[i + 1]) {
+                // The segment: the last key time strictly below t (or the first segment).
+                let j = count_below_from(times, tj, i + 1)
+                    .saturating_sub(1)
+                    .min(last - 1);
+                if j != i {
+                    (i, seg) = (j, arc(j));
+                }
+            }
+            let alpha = (tj - times[i]) / (times[i + 1] - times[i]);
+            *o = arr(seg.at(alpha));
         }
-        // The segment: the last key time strictly below t (or the first segment).
-        let i = times
-            .partition_point(|&x| x < tj)
-            .saturating_sub(1)
-            .min(last - 1);
-        let alpha = (tj - times[i]) / (times[i + 1] - times[i]);
-        arr(quat(&keys[i]).slerp(quat(&keys[i + 1]), alpha))
-    }))
+    };
+    let out = PyArray2::zeros(py, [t.len(), 4], false);
+    {
+        let mut rw = out.readwrite();
+        let flat: &mut [[f64; 4]] =
+            bytemuck::cast_slice_mut(rw.as_slice_mut().expect("a fresh array is C-contiguous"));
+        let n = flat.len();
+        let mut run = move || {
+            if n < PAR_ROWS {
+                eval(flat, t);
+            } else {
+                flat.par_chunks_mut(PAR_ROWS)
+                    .zip(t.par_chunks(PAR_ROWS))
+                    .for_each(|(o, t)| eval(o, t));
+            }
+        };
+        if n < GIL_ROWS {
+            run();
+        } else {
+            py.detach(run);
+        }
+    }
+    Ok(out)
 }
 
 /// The rotation best mapping vectors `b` onto `a` (Wahba's problem, [`Quat::align_vectors`]),
@@ -1213,4 +1287,29 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quat_mul_raw, m)?)?;
     m.add_function(wrap_pyfunction!(rigid_quat, m)?)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::count_below_from;
+
+    /// The hunt gives `partition_point`'s count from every guess, for times between, at and
+    /// beyond the keys.
+    #[test]
+    fn hunt_counts_as_a_binary_search() {
+        for n in [1usize, 2, 3, 7, 64, 1000] {
+            let times: Vec<f64> = (0..n).map(|k| (k * k) as f64 / 7.0).collect();
+            let mut ts: Vec<f64> = times.iter().flat_map(|&x| [x, x + 1e-3]).collect();
+            ts.extend([-1.0, f64::INFINITY, f64::NEG_INFINITY]);
+            for &t in &ts {
+                let want = times.partition_point(|&x| x < t);
+                for g in [0, 1, n / 3, n / 2, n.saturating_sub(1), n, n + 5] {
+                    assert_eq!(count_below_from(&times, t, g), want, "n {n} t {t} g {g}");
+                }
+                for g in 0..n.min(80) {
+                    assert_eq!(count_below_from(&times, t, g), want, "n {n} t {t} g {g}");
+                }
+            }
+        }
+    }
 }

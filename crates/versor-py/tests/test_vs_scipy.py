@@ -359,3 +359,21 @@ def test_spline_extrapolates_as_scipy():
     # Continuity across the ends: 1e-8 outside is 1e-8 inside's neighbour.
     edge = np.array([times[0], times[-1]])
     close(sv(t[[1, 2]]).as_quat(), sv(edge).as_quat(), 1e-8)
+
+
+def test_slerp_long_batches_sorted_and_not():
+    """Sorted, reversed and shuffled times over many keys, longer than one of the native
+    chunks (which remember their last segment), with every key time and the ends among them:
+    the same as scipy and the same rows whatever their order."""
+    rng = np.random.default_rng(12)
+    n_keys = 300
+    times = np.cumsum(rng.uniform(0.1, 2.0, size=n_keys))
+    keys = rng.normal(size=(n_keys, 4))
+    t = np.concatenate([rng.uniform(times[0], times[-1], size=70_000), times])
+    t.sort()
+    vs, ss = vt.Slerp(times, vt.Rotation.from_quat(keys)), sst.Slerp(times, sst.Rotation.from_quat(keys))
+    got = vs(t).as_quat()
+    close(got, ss(t).as_quat(), 1e-14)
+    perm = rng.permutation(t.size)
+    np.testing.assert_array_equal(vs(t[perm]).as_quat(), got[perm])
+    np.testing.assert_array_equal(vs(t[::-1]).as_quat(), got[::-1])

@@ -36,7 +36,7 @@
 //! - The types: [`Quat`], [`RotationMatrix`], [`EulerAngles`] with [`EulerConvention`],
 //!   [`DavenportAngles`], [`RotationVector`], [`AxisAngle`], [`Mrp`], [`GibbsVector`] and
 //!   [`SymmetryGroup`] for rotations; [`Vec3`], [`Mat3`], [`Mat4`], [`Affine3`],
-//!   [`RigidTransform`], [`DualQuat`] for transforms; [`Quat::slerp`], [`Squad`],
+//!   [`RigidTransform`], [`DualQuat`] for transforms; [`Quat::slerp`] ([`SlerpArc`]), [`Squad`],
 //!   [`BezierSpline`], [`CumulativeBSpline`], [`RotationSpline`] and [`KeyframeTrack`] for
 //!   interpolation; [`Twist`] and the `exp` / `log` methods for SO(3) and SE(3);
 //!   [`KarcherMean`] and [`Alignment`] for estimation; [`AxisConvention`] and
@@ -173,11 +173,11 @@ pub use frames::FrameGraph;
 pub use frames::{
     AxisAlphabet, AxisChange, AxisConvention, ConventionChange, Handedness, PoseConvention,
 };
-pub use interpolation::Motion;
 #[cfg(feature = "alloc")]
 pub use interpolation::{
     BezierSpline, CumulativeBSpline, Extrapolation, KeyframeTrack, RotationSpline, Squad,
 };
+pub use interpolation::{Motion, SlerpArc};
 pub use lie::Twist;
 pub use linear::{Mat3, Mat4, Shear, Vec3, Vec4};
 pub use rotation::{

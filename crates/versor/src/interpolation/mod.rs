@@ -22,6 +22,7 @@ pub use bezier::BezierSpline;
 #[cfg(feature = "alloc")]
 pub use bspline::CumulativeBSpline;
 pub use motion::Motion;
+pub use slerp::SlerpArc;
 #[cfg(feature = "alloc")]
 pub use spline::{Extrapolation, RotationSpline};
 #[cfg(feature = "alloc")]

@@ -37,6 +37,10 @@ impl<T: Real> Quat<T> {
     /// formula, against 0.25 for exact rounding). Non-finite input or `t` gives NaN; see
     /// [`try_slerp`](Self::try_slerp).
     ///
+    /// Computed as `SlerpArc::new(self, other).at(t)`: for many `t` between the same two
+    /// rotations, make the [`SlerpArc`] once (the chords, the angle and its sine are then
+    /// computed once) and call [`SlerpArc::at`] for each.
+    ///
     /// ```
     /// use versor::{Quat, Vec3};
     /// let a = Quat::IDENTITY;
@@ -46,54 +50,7 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        let precision = precision::<T>();
-        let (a, b, t64) = (to_f64(self), to_f64(other), t.to_f64());
-        // Squared chords to b and to -b; the shorter one leads to the end of the shorter arc.
-        let [d2, m2] = chord_squares(a, b);
-        let [n2, x2] = sorted_pair(d2, m2);
-        // The interior: 0 < t < 1, n2 positive and normal (not identical inputs), and x2
-        // small enough that nothing overflows (f64) or within the f32 kernel's range; false
-        // for NaN.
-        let interior = t > T::ZERO
-            && t < T::ONE
-            && n2 >= f64::MIN_POSITIVE
-            && match precision {
-                Precision::F32 => {
-                    let (lo, hi) = trig::SLERP_F32_X2_RANGE;
-                    x2 >= lo && x2 <= hi
-                }
-                Precision::F64 => x2 <= 0.5 * f64::MAX,
-            };
-        if !interior {
-            let [ax, ay, az, aw] = self.to_array();
-            let [bx, by, bz, bw] = other.to_array();
-            return slerp_beyond_interior(ax, ay, az, aw, bx, by, bz, bw, t);
-        }
-        match precision {
-            Precision::F32 => {
-                // The end of the shorter arc as the sign of b's weight.
-                let [wa, wb] = trig::slerp_weights_for_f32(d2, m2, n2, x2, t64);
-                from_f64([
-                    a[0] * wa + b[0] * wb,
-                    a[1] * wa + b[1] * wb,
-                    a[2] * wa + b[2] * wb,
-                    a[3] * wa + b[3] * wb,
-                ])
-            }
-            Precision::F64 => {
-                let b = negate_if_less(b, m2, d2);
-                let (n, x) = (n2.sqrt(), x2.sqrt());
-                // 1 / sin(phi) = 2 / (|a - b'| |a + b'|), independent of the atan2.
-                let inv_s = 2.0 / (n * x);
-                let half = trig::atan2_first_octant_in_range(n, x, n2, x2, precision);
-                // 0 < t < 1 and half <= pi/4 (to within its rounding) put both in [0, 1.5708].
-                let [sa, sb] = trig::sin_pair_first_quadrant(
-                    [(2.0 - 2.0 * t64) * half, (2.0 * t64) * half],
-                    precision,
-                );
-                from_f64(combine(a, b, sa, sb, inv_s))
-            }
-        }
+        SlerpArc::new(self, other).at(t)
     }
 
     /// [`slerp`](Self::slerp) that reports bad input instead of returning NaN.
@@ -222,6 +179,148 @@ impl<T: Real> Quat<T> {
             }
             Precision::F64 => combine(a64, b64, sa, sb, inv_s),
         })
+    }
+}
+
+/// The shorter arc from one rotation to another, prepared for [`Quat::slerp`] at many
+/// parameters: `SlerpArc::new(a, b).at(t)` is `a.slerp(b, t)`, bit for bit (it is how
+/// `slerp` is computed).
+///
+/// [`new`](Self::new) does the work that depends only on the pair: the squared chords
+/// `|a - b|^2` and `|a + b|^2`, which choose the end `b' = +-b` of the shorter arc, and in
+/// `f64` the half angle `phi / 2 = atan2(|a - b'|, |a + b'|)` and `1 / sin(phi) =
+/// 2 / (|a - b'| |a + b'|)`; [`at`](Self::at) then costs the two sines of Shoemake's formula
+/// `a sin((1 - t) phi) / sin(phi) + b' sin(t phi) / sin(phi)` and the sum. (In `f32` the
+/// weights come from the squared chords and `t` together, so `new` keeps the chords.) Pairs
+/// and parameters outside slerp's interior domain (identical or antipodal ends, badly scaled
+/// or non-finite input, `t` not in (0, 1)) take slerp's general formula in `at`. Precision,
+/// edge cases and conventions: those of [`Quat::slerp`].
+///
+/// ```
+/// use versor::{Quat, SlerpArc};
+/// let (a, b) = (Quat::from_rotation_x(0.3), Quat::from_rotation_y(2.0));
+/// let arc = SlerpArc::new(a, b);
+/// for t in [0.0, 0.25, 0.5, 1.0, 1.5] {
+///     assert_eq!(arc.at(t), a.slerp(b, t));
+/// }
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlerpArc<T> {
+    /// The ends as given, for the general formula.
+    a: Quat<T>,
+    b: Quat<T>,
+    /// What the interior formula needs of the pair; `None` outside its domain.
+    interior: Option<Interior>,
+}
+
+/// The pair's part of [`Quat::slerp`]'s interior formula, in `f64`, by the precision of the
+/// quaternions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Interior {
+    /// `a`, the end of the shorter arc `b'`, `phi / 2` and `1 / sin(phi)`.
+    F64 {
+        a: [f64; 4],
+        b: [f64; 4],
+        half: f64,
+        inv_s: f64,
+    },
+    /// `a`, `b` as given, the squared chords to `b` and `-b` (`d2`, `m2`) and the smaller and
+    /// larger of them (`n2`, `x2`), the inputs of `trig::slerp_weights_for_f32`.
+    F32 {
+        a: [f64; 4],
+        b: [f64; 4],
+        d2: f64,
+        m2: f64,
+        n2: f64,
+        x2: f64,
+    },
+}
+
+impl<T: Real> SlerpArc<T> {
+    /// The shorter arc from `a` (at `t = 0`) to `b` (at `t = 1`, possibly negated); see
+    /// [`Quat::slerp`]. Never fails: pairs outside the interior formula's domain are kept
+    /// for the general one.
+    #[inline]
+    pub fn new(a: Quat<T>, b: Quat<T>) -> Self {
+        let precision = precision::<T>();
+        let (a64, b64) = (to_f64(a), to_f64(b));
+        // Squared chords to b and to -b; the shorter one leads to the end of the shorter arc.
+        let [d2, m2] = chord_squares(a64, b64);
+        let [n2, x2] = sorted_pair(d2, m2);
+        // The interior pairs: n2 positive and normal (not identical inputs), and x2 small
+        // enough that nothing overflows (f64) or within the f32 kernel's range; false for
+        // NaN.
+        let in_range = n2 >= f64::MIN_POSITIVE
+            && match precision {
+                Precision::F32 => {
+                    let (lo, hi) = trig::SLERP_F32_X2_RANGE;
+                    x2 >= lo && x2 <= hi
+                }
+                Precision::F64 => x2 <= 0.5 * f64::MAX,
+            };
+        let interior = in_range.then(|| match precision {
+            Precision::F32 => Interior::F32 {
+                a: a64,
+                b: b64,
+                d2,
+                m2,
+                n2,
+                x2,
+            },
+            Precision::F64 => {
+                let b = negate_if_less(b64, m2, d2);
+                let (n, x) = (n2.sqrt(), x2.sqrt());
+                Interior::F64 {
+                    a: a64,
+                    b,
+                    // 1 / sin(phi) = 2 / (|a - b'| |a + b'|), independent of the atan2.
+                    inv_s: 2.0 / (n * x),
+                    half: trig::atan2_first_octant_in_range(n, x, n2, x2, precision),
+                }
+            }
+        });
+        Self { a, b, interior }
+    }
+
+    /// The rotation a fraction `t` of the way along the arc: [`Quat::slerp`] of its ends,
+    /// bit for bit.
+    #[inline]
+    pub fn at(&self, t: T) -> Quat<T> {
+        let t64 = t.to_f64();
+        match self.interior {
+            // 0 < t < 1 (false for NaN).
+            Some(Interior::F64 { a, b, half, inv_s }) if t > T::ZERO && t < T::ONE => {
+                // 0 < t < 1 and half <= pi/4 (to within its rounding) put both in
+                // [0, 1.5708].
+                let [sa, sb] = trig::sin_pair_first_quadrant(
+                    [(2.0 - 2.0 * t64) * half, (2.0 * t64) * half],
+                    Precision::F64,
+                );
+                from_f64(combine(a, b, sa, sb, inv_s))
+            }
+            Some(Interior::F32 {
+                a,
+                b,
+                d2,
+                m2,
+                n2,
+                x2,
+            }) if t > T::ZERO && t < T::ONE => {
+                // The end of the shorter arc as the sign of b's weight.
+                let [wa, wb] = trig::slerp_weights_for_f32(d2, m2, n2, x2, t64);
+                from_f64([
+                    a[0] * wa + b[0] * wb,
+                    a[1] * wa + b[1] * wb,
+                    a[2] * wa + b[2] * wb,
+                    a[3] * wa + b[3] * wb,
+                ])
+            }
+            _ => {
+                let [ax, ay, az, aw] = self.a.to_array();
+                let [bx, by, bz, bw] = self.b.to_array();
+                slerp_beyond_interior(ax, ay, az, aw, bx, by, bz, bw, t)
+            }
+        }
     }
 }
 
