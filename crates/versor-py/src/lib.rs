@@ -163,18 +163,21 @@ fn normalized(q: [f64; 4]) -> [f64; 4] {
 /// `-q` is returned accordingly.
 #[inline(always)]
 fn scipy_sign(m: &[f64; 9], q: [f64; 4]) -> [f64; 4] {
-    let decision = [m[0], m[4], m[8], m[0] + m[4] + m[8]];
-    let mut choice = 0;
-    for k in 1..4 {
-        if decision[k] > decision[choice] {
-            choice = k;
-        }
+    // The running maximum of `m00, m11, m22, tr` and the component it picks, and the sign as
+    // a factor (exact), by selections rather than an index and a branch: random rotations
+    // pick at random.
+    let (mut best, mut component) = (m[0], q[0]);
+    if m[4] > best {
+        (best, component) = (m[4], q[1]);
     }
-    if q[choice] < 0.0 {
-        q.map(|c| -c)
-    } else {
-        q
+    if m[8] > best {
+        (best, component) = (m[8], q[2]);
     }
+    if m[0] + m[4] + m[8] > best {
+        component = q[3];
+    }
+    let sign = if component < 0.0 { -1.0 } else { 1.0 };
+    q.map(|c| c * sign)
 }
 
 /// A row-major 3x3 as a [`Mat3`].
