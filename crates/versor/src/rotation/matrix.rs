@@ -89,8 +89,9 @@ impl<T: Real> RotationMatrix<T> {
         if !m.is_finite() {
             return Err(Error::NonFinite);
         }
-        // `tol > MAX` only for an infinite tolerance (not for NaN, which is refused below).
-        if !(tol > T::MAX) {
+        // Only an infinite tolerance exceeds MAX (NaN does not, and is refused below).
+        let accepts_all = tol > T::MAX;
+        if !accepts_all {
             let deviation = m.orthonormality_error();
             if deviation > tol || deviation.is_nan() || tol.is_nan() {
                 return Err(Error::NotOrthonormal {
