@@ -643,8 +643,8 @@ fn count_below_from(times: &[f64], t: f64, g: usize) -> usize {
 /// remembering its last segment: a time in the same segment reuses it and its
 /// [`SlerpArc`] (the pair's chords, angle and sine, computed once), and a time elsewhere
 /// finds its segment by [`count_below_from`] the last one, so sorted times (scipy's usual
-/// input) cost a comparison and the two sines each, and unsorted ones no more than a binary
-/// search and a full slerp.
+/// input) cost a comparison and the two sines each, and unsorted ones a hunt (at most about
+/// twice a binary search's comparisons) and a full slerp.
 #[pyfunction]
 pub fn slerp_eval<'py>(
     py: Python<'py>,
