@@ -17,7 +17,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use versor::{EulerConvention, Mat3, Quat, RotationMatrix, Vec3};
+use versor::{EulerConvention, Mat3, Quat, RotationMatrix, SlerpArc, Vec3};
 
 mod extras;
 
@@ -165,18 +165,21 @@ fn normalized(q: [f64; 4]) -> [f64; 4] {
 /// `-q` is returned accordingly.
 #[inline(always)]
 fn scipy_sign(m: &[f64; 9], q: [f64; 4]) -> [f64; 4] {
-    let decision = [m[0], m[4], m[8], m[0] + m[4] + m[8]];
-    let mut choice = 0;
-    for k in 1..4 {
-        if decision[k] > decision[choice] {
-            choice = k;
-        }
+    // The running maximum of `m00, m11, m22, tr` and the component it picks, and the sign as
+    // a factor (exact), by selections rather than an index and a branch: random rotations
+    // pick at random.
+    let (mut best, mut component) = (m[0], q[0]);
+    if m[4] > best {
+        (best, component) = (m[4], q[1]);
     }
-    if q[choice] < 0.0 {
-        q.map(|c| -c)
-    } else {
-        q
+    if m[8] > best {
+        (best, component) = (m[8], q[2]);
     }
+    if m[0] + m[4] + m[8] > best {
+        component = q[3];
+    }
+    let sign = if component < 0.0 { -1.0 } else { 1.0 };
+    q.map(|c| c * sign)
 }
 
 /// A row-major 3x3 as a [`Mat3`].
@@ -188,30 +191,52 @@ fn mat(r: &[f64; 9]) -> Mat3<f64> {
     )
 }
 
-/// scipy's `from_matrix` for one matrix with a positive determinant: orthogonal matrices (to
-/// scipy's tolerance: every element of `m m^T` within `1e-12 + 1e-5 |I|` of the identity's)
-/// through [`RotationMatrix::to_quat`], others through their nearest rotation
-/// ([`RotationMatrix::from_mat3_nearest`], the SVD solution scipy uses); scipy's sign.
-fn scipy_matrix_quat(r: &[f64; 9], assume_valid: bool) -> [f64; 4] {
+/// Whether `m m^T` is within scipy's tolerance of the identity (numpy's `isclose` with
+/// `atol = 1e-12` and its `rtol = 1e-5`: every element within `1e-12 + 1e-5 |I_ij|` of the
+/// identity's), `m` row-major. Element `(i, j)` of `m m^T` is the dot product of rows `i` and
+/// `j`, the same three products summed in the same order as `(j, i)`, so the six distinct
+/// ones decide.
+#[inline(always)]
+fn scipy_orthogonal(m: &[f64; 9]) -> bool {
+    let row = |i: usize| Vec3::new(m[3 * i], m[3 * i + 1], m[3 * i + 2]);
+    let (r0, r1, r2) = (row(0), row(1), row(2));
+    let (diag, off) = (1e-12 + 1e-5, 1e-12);
+    // `&` rather than `&&`: all six tests, without a branch each.
+    ((r0.dot(r0) - 1.0).abs() <= diag)
+        & ((r1.dot(r1) - 1.0).abs() <= diag)
+        & ((r2.dot(r2) - 1.0).abs() <= diag)
+        & (r0.dot(r1).abs() <= off)
+        & (r0.dot(r2).abs() <= off)
+        & (r1.dot(r2).abs() <= off)
+}
+
+/// scipy's `from_matrix` for one matrix `r` (row-major), with scipy's sign:
+/// - `Err(NonFinite)` for a NaN or infinite element;
+/// - `Err(Reflection)` for a determinant below zero, and unless `assume_valid` for a zero one;
+/// - orthogonal matrices (`assume_valid`, or [`scipy_orthogonal`]) through
+///   [`RotationMatrix::to_quat`], the lean path: the finiteness and determinant tests of
+///   [`RotationMatrix::from_mat3_with_tolerance`] (an infinite tolerance, which measures
+///   nothing more) and scipy's test of `m m^T`, each once;
+/// - the others through their nearest rotation ([`RotationMatrix::from_mat3_nearest`], the
+///   SVD solution scipy uses).
+#[inline(always)]
+fn scipy_matrix_quat_checked(r: &[f64; 9], assume_valid: bool) -> Result<[f64; 4], versor::Error> {
     let a = mat(r);
-    let orthogonal = assume_valid || {
-        let g = a * a.transpose();
-        (0..9).all(|k| {
-            let e = if k % 4 == 0 { 1.0 } else { 0.0 };
-            (g.get(k / 3, k % 3) - e).abs() <= 1e-12 + 1e-5 * e
-        })
-    };
-    let rm = if orthogonal {
-        // Any finite matrix passes an infinite tolerance; the checks above are scipy's.
-        RotationMatrix::from_mat3_with_tolerance(a, f64::INFINITY)
-    } else {
-        RotationMatrix::from_mat3_nearest(a)
-    };
-    match rm {
-        Ok(rm) if orthogonal => scipy_sign(r, arr(rm.to_quat())),
-        Ok(rm) => scipy_sign(&rows_of(&rm), arr(rm.to_quat())),
-        Err(_) => [f64::NAN; 4],
+    let rm = RotationMatrix::from_mat3_with_tolerance(a, f64::INFINITY)?;
+    if assume_valid || scipy_orthogonal(r) {
+        return Ok(scipy_sign(r, arr(rm.to_quat())));
     }
+    if a.determinant() == 0.0 {
+        return Err(versor::Error::Reflection);
+    }
+    let rm = RotationMatrix::from_mat3_nearest(a)?;
+    Ok(scipy_sign(&rows_of(&rm), arr(rm.to_quat())))
+}
+
+/// [`scipy_matrix_quat_checked`] for a matrix whose finiteness and determinant the caller has
+/// checked, NaN for the rest.
+fn scipy_matrix_quat(r: &[f64; 9], assume_valid: bool) -> [f64; 4] {
+    scipy_matrix_quat_checked(r, assume_valid).unwrap_or([f64::NAN; 4])
 }
 
 /// Normalises quaternions (rows `x, y, z, w`).
@@ -299,16 +324,16 @@ pub fn matrix_to_quat<'py>(
     let m = rows::<9>(&m, "matrix")?;
     let (non_finite, bad_det) = (Flag::new(), Flag::new());
     let out = batch(py, m.len(), |i| {
-        let r = &m[i];
-        if r.iter().any(|c| !c.is_finite()) {
-            non_finite.set(i);
-            return [f64::NAN; 4];
-        }
-        if !assume_valid && mat(r).determinant() <= 0.0 {
-            bad_det.set(i);
-            return [f64::NAN; 4];
-        }
-        scipy_matrix_quat(r, assume_valid)
+        scipy_matrix_quat_checked(&m[i], assume_valid).unwrap_or_else(|e| {
+            match e {
+                versor::Error::NonFinite => non_finite.set(i),
+                // A non-positive determinant (scipy does not look at it for `assume_valid`,
+                // whose reflections give NaN rows).
+                _ if !assume_valid => bad_det.set(i),
+                _ => {}
+            }
+            [f64::NAN; 4]
+        })
     });
     if let Some(i) = non_finite.get() {
         return Err(non_finite_matrix(i));
@@ -574,11 +599,54 @@ pub fn quat_mean<'py>(
         .into_pyarray(py))
 }
 
+/// The number of key times strictly below `t` (`times` ascending), found from a guess `g` of
+/// it by Numerical Recipes' `hunt` (Press et al., "Numerical Recipes", 3rd ed., 2007,
+/// section 3.1.1): steps of doubling length from the guess until the answer is bracketed,
+/// then bisection; `O(log d)` comparisons for an answer `d` places from the guess, so a run
+/// of sorted times costs little more than one comparison each.
+fn count_below_from(times: &[f64], t: f64, g: usize) -> usize {
+    let below = |k: usize| times[k] < t;
+    let n = times.len();
+    let g = g.min(n);
+    // The answer c in [lo, hi]: every key before lo is below t, none from hi on is.
+    let (mut lo, mut hi) = (0, n);
+    let mut step = 1;
+    if g < n && below(g) {
+        lo = g + 1;
+        while g + step < n {
+            if !below(g + step) {
+                hi = g + step;
+                break;
+            }
+            lo = g + step + 1;
+            step *= 2;
+        }
+    } else {
+        hi = g;
+        while step <= g {
+            if below(g - step) {
+                lo = g - step + 1;
+                break;
+            }
+            hi = g - step;
+            step *= 2;
+        }
+    }
+    lo + times[lo..hi].partition_point(|&x| x < t)
+}
+
 /// Spherical linear interpolation along a keyframe sequence: for each time `t`, the segment
-/// `i` with `times[i] <= t <= times[i+1]` (the first one for `t = times[0]`) and
-/// `keys[i].slerp(keys[i+1], alpha)` ([`Quat::slerp`], the shorter arc, which is scipy's
-/// `keys[i] * exp(alpha log(keys[i]^-1 keys[i+1]))` with its sign). Times outside the keys'
-/// range give NaN rows (the front-end raises before calling).
+/// `i` with `times[i] <= t <= times[i+1]` (the last key time strictly below `t`, or the first
+/// segment for `t = times[0]`) and `keys[i].slerp(keys[i+1], alpha)` ([`Quat::slerp`], the
+/// shorter arc, which is scipy's `keys[i] * exp(alpha log(keys[i]^-1 keys[i+1]))` with its
+/// sign). Times outside the keys' range give NaN rows (the front-end raises before calling).
+///
+/// The rows are evaluated in chunks (split over rayon's pool for long batches), each
+/// remembering its last segment: a time in the same segment reuses it and its
+/// [`SlerpArc`] (the pair's chords, angle and sine, computed once), and a time elsewhere
+/// finds its segment by [`count_below_from`] the last one, so sorted times (scipy's usual
+/// input) cost a comparison and the two sines each, and unsorted ones a hunt (at most about
+/// twice a binary search's comparisons) and a full slerp.
 #[pyfunction]
 pub fn slerp_eval<'py>(
     py: Python<'py>,
@@ -595,19 +663,50 @@ pub fn slerp_eval<'py>(
         ));
     }
     let last = times.len() - 1;
-    Ok(batch(py, t.len(), |j| {
-        let tj = t[j];
-        if !(tj >= times[0] && tj <= times[last]) {
-            return [f64::NAN; 4];
+    let arc = |i: usize| SlerpArc::new(quat(&keys[i]), quat(&keys[i + 1]));
+    let eval = |out: &mut [[f64; 4]], t: &[f64]| {
+        let mut i = 0;
+        let mut seg = arc(0);
+        for (o, &tj) in out.iter_mut().zip(t) {
+            if !(tj >= times[0] && tj <= times[last]) {
+                *o = [f64::NAN; 4];
+                continue;
+            }
+            if !(times[i] < tj && tj <= times[i + 1]) {
+                // The segment: the last key time strictly below t (or the first segment).
+                let j = count_below_from(times, tj, i + 1)
+                    .saturating_sub(1)
+                    .min(last - 1);
+                if j != i {
+                    (i, seg) = (j, arc(j));
+                }
+            }
+            let alpha = (tj - times[i]) / (times[i + 1] - times[i]);
+            *o = arr(seg.at(alpha));
         }
-        // The segment: the last key time strictly below t (or the first segment).
-        let i = times
-            .partition_point(|&x| x < tj)
-            .saturating_sub(1)
-            .min(last - 1);
-        let alpha = (tj - times[i]) / (times[i + 1] - times[i]);
-        arr(quat(&keys[i]).slerp(quat(&keys[i + 1]), alpha))
-    }))
+    };
+    let out = PyArray2::zeros(py, [t.len(), 4], false);
+    {
+        let mut rw = out.readwrite();
+        let flat: &mut [[f64; 4]] =
+            bytemuck::cast_slice_mut(rw.as_slice_mut().expect("a fresh array is C-contiguous"));
+        let n = flat.len();
+        let mut run = move || {
+            if n < PAR_ROWS {
+                eval(flat, t);
+            } else {
+                flat.par_chunks_mut(PAR_ROWS)
+                    .zip(t.par_chunks(PAR_ROWS))
+                    .for_each(|(o, t)| eval(o, t));
+            }
+        };
+        if n < GIL_ROWS {
+            run();
+        } else {
+            py.detach(run);
+        }
+    }
+    Ok(out)
 }
 
 /// The rotation best mapping vectors `b` onto `a` (Wahba's problem, [`Quat::align_vectors`]),
@@ -1194,4 +1293,29 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rigid_quat, m)?)?;
     extras::register(m)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::count_below_from;
+
+    /// The hunt gives `partition_point`'s count from every guess, for times between, at and
+    /// beyond the keys.
+    #[test]
+    fn hunt_counts_as_a_binary_search() {
+        for n in [1usize, 2, 3, 7, 64, 1000] {
+            let times: Vec<f64> = (0..n).map(|k| (k * k) as f64 / 7.0).collect();
+            let mut ts: Vec<f64> = times.iter().flat_map(|&x| [x, x + 1e-3]).collect();
+            ts.extend([-1.0, f64::INFINITY, f64::NEG_INFINITY]);
+            for &t in &ts {
+                let want = times.partition_point(|&x| x < t);
+                for g in [0, 1, n / 3, n / 2, n.saturating_sub(1), n, n + 5] {
+                    assert_eq!(count_below_from(&times, t, g), want, "n {n} t {t} g {g}");
+                }
+                for g in 0..n.min(80) {
+                    assert_eq!(count_below_from(&times, t, g), want, "n {n} t {t} g {g}");
+                }
+            }
+        }
+    }
 }
