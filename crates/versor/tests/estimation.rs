@@ -193,6 +193,37 @@ fn align_vectors_matches_scipy<T: Real>() {
     }
 }
 
+/// Weights 1e10, 1e15 and 1e300 times the others (versor issue 17: scipy's
+/// test_align_vectors_antiparallel compares weights [1e10, 1] with [inf, 1]); the reference is
+/// mpmath's SVD optimum at 400 digits (gen_align_scaled.py). f64 only: the ratios do not fit f32.
+#[test]
+fn align_vectors_with_badly_scaled_weights() {
+    for (name, ratio) in [
+        ("ratio_1e10", 1e10),
+        ("ratio_1e15", 1e15),
+        ("ratio_1e300", 1e300),
+    ] {
+        let rows = block("estimation_align_scaled.txt", name);
+        assert_eq!(rows.len(), 12, "{name}");
+        for (k, row) in rows.iter().enumerate() {
+            let (a, b, w, q, rssd) = align_row::<f64>(row);
+            let top = w.iter().fold(0.0f64, |m, &x| m.max(x));
+            assert!(top >= 0.1 * ratio, "{name} row {k}: the heavy weight");
+            let fit = Quat::align_vectors(&a, &b, Some(&w)).unwrap();
+            assert_close!(
+                RotDiff(fit.rotation),
+                RotDiff(q),
+                16.0 * f64::EPSILON,
+                "{name} row {k}"
+            );
+            // rssd is dominated by the heavy pair's residual, itself the rounding level of
+            // R b when that pair is noise-free.
+            let floor = 8.0 * f64::EPSILON * top.sqrt() * b.iter().map(|v| v.length()).sum::<f64>();
+            assert_close!(fit.rssd, rssd, 1e-13 * rssd + floor, "{name} row {k} rssd");
+        }
+    }
+}
+
 fn align_vectors_degenerate_inputs<T: Real>() {
     let v = |x: f64, y: f64, z: f64| Vec3::new(t::<T>(x), t(y), t(z));
     // Noise-free data is recovered exactly, at any scale.

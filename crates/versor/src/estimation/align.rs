@@ -74,12 +74,32 @@ fn wahba<T: Real>(n: usize, pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>)) -> Qu
             .unwrap_or(core::cmp::Ordering::Equal)
     });
     let l = order.map(|i| values[i]);
+    let q = Quat::from_array(vectors[order[0]])
+        .try_normalize()
+        .unwrap_or(Quat::IDENTITY);
     // With singular values s1 >= s2 >= s3 of B, the eigenvalues are s1 + s2 + s3', s1 - s2 - s3',
-    // -s1 + s2 - s3', -s1 - s2 + s3' (s3' = s3 sign(det B)), so (l1 - l2) + (l3 - l4) = 4 s2 and
-    // l1 - l4 = 2 (s1 + s2): rank one exactly when s2 vanishes.
-    let rank_one = (l[0] - l[1]) + (l[2] - l[3]) <= T::from_f64(128.0) * T::EPSILON * (l[0] - l[3]);
-    if rank_one {
-        // B = s1 u v^T: every rotation taking v to u is optimal; take the shortest arc.
+    // -s1 + s2 - s3', -s1 - s2 + s3' (s3' = s3 sign(det B)), so l1 - l4 = 2 (s1 + s2) and
+    // l1 - l2 = 2 (s2 + s3'): the eigenvector's error is about eps kappa for kappa = (l1 - l4) /
+    // (l1 - l2) = (s1 + s2) / (s2 + s3'). Below 8 it is a few ulps and final.
+    if l[0] - l[3] <= T::from_f64(8.0) * (l[0] - l[1]) {
+        return q;
+    }
+    let scaled = |i| {
+        let (w, a, b) = pair(i);
+        (w, a * ia, b * ib)
+    };
+    if let Some(p) = dominant_pair(n, scaled) {
+        // Deflation: pair p outweighs all others together by more than 1 / eps, so the optimum
+        // aligns it to within rounding and the problem is the constrained one.
+        let (_, a, b) = scaled(p);
+        if let Ok(fit) = align_constrained(a, b, n, |i| i != p, scaled) {
+            return fit.rotation;
+        }
+    }
+    // (l1 - l2) + (l3 - l4) = 4 s2: B may be of rank one.
+    if (l[0] - l[1]) + (l[2] - l[3]) <= T::from_f64(128.0) * T::EPSILON * (l[0] - l[3]) {
+        // B = s1 u v^T when all a_i lie along u and all b_i along v: every rotation taking v to
+        // u is optimal; take the shortest arc.
         let (mut cu, mut rv) = (m.col(0), m.row(0));
         for j in 1..3 {
             if m.col(j).length_squared() > cu.length_squared() {
@@ -90,13 +110,145 @@ fn wahba<T: Real>(n: usize, pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>)) -> Qu
             }
         }
         let v = if cu.dot(m * rv) < T::ZERO { -rv } else { rv };
-        if let Ok(q) = Quat::from_rotation_arc(v, cu) {
-            return q;
+        let along = |x: Vec3<T>, d: Vec3<T>| {
+            x.cross_precise(d).length() <= T::from_f64(64.0) * T::EPSILON * x.length() * d.length()
+        };
+        let collinear = (0..n).all(|i| {
+            let (w, a, b) = scaled(i);
+            w == T::ZERO || (along(a, cu) && along(b, v))
+        });
+        if collinear {
+            if let Ok(q) = Quat::from_rotation_arc(v, cu) {
+                return q;
+            }
         }
     }
-    Quat::from_array(vectors[order[0]])
-        .try_normalize()
-        .unwrap_or(Quat::IDENTITY)
+    refine(q, n, scaled)
+}
+
+/// The index `p` of a pair with `w_p |a_p| |b_p| * eps > sum_{i != p} w_i |a_i| |b_i|`, if any.
+/// The optimum then misaligns that pair by at most about the ratio of the two sides, below
+/// rounding (the other pairs' torque over the pair's stiffness).
+fn dominant_pair<T: Real>(
+    n: usize,
+    pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>),
+) -> Option<usize> {
+    let size = |i| {
+        let (w, a, b) = pair(i);
+        w * a.length() * b.length()
+    };
+    let (mut p, mut top) = (0, T::ZERO);
+    for i in 0..n {
+        let s = size(i);
+        if s > top {
+            (p, top) = (i, s);
+        }
+    }
+    let mut rest = T::ZERO;
+    for i in (0..n).filter(|&i| i != p) {
+        rest += size(i);
+    }
+    (top * T::EPSILON > rest).then_some(p)
+}
+
+/// Largest number of Newton steps in [`refine`]. One or two suffice when the q-method's answer
+/// is already accurate; the contraction factor of the refinement is about
+/// `eps s1 / (s2 + s3')`, so weight ratios near `1 / eps` need a few tens.
+const MAX_REFINEMENTS: usize = 40;
+
+/// Newton's method on SO(3) for `max f(R) = sum_i w_i a_i . (R b_i)` started at `q`, run as
+/// fixed-precision iterative refinement (Higham 2002, "Accuracy and Stability of Numerical
+/// Algorithms", 2nd ed., section 12.2): the residual, here the gradient, is computed from the
+/// pairs themselves and accurately, while the correction may be solved less accurately.
+///
+/// With `c_i = R b_i` and `R <- exp([theta]x) R`, `f = f0 + theta . g - theta^T H theta / 2 +
+/// O(theta^3)` for the torque `g = sum_i w_i c_i x a_i` and `H = sum_i w_i ((a_i . c_i) I -
+/// (a_i c_i^T + c_i a_i^T) / 2)`, so each step is `theta = H^-1 g`. The q-method's eigenvector
+/// is only as accurate as `K` is conditioned (its error is `eps s1 / (s2 + s3')`, which a
+/// dominant weight makes large); the torque is not: each `c_i x a_i` is computed within
+/// ulps of its exact value ([`Vec3::cross_precise`]), so a heavy pair that is already aligned
+/// contributes its own tiny torque, and none about its own axis, instead of `w_i eps`. The
+/// error of `H` (`eps w_max`) only slows the convergence. The loop stops when a step no longer
+/// shrinks (the rounding level is reached), when `H` is not positive definite (no unique
+/// optimum: the q-method's answer is kept), or after [`MAX_REFINEMENTS`] steps.
+fn refine<T: Real>(
+    mut q: Quat<T>,
+    n: usize,
+    pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>),
+) -> Quat<T> {
+    let mut last = T::MAX;
+    for _ in 0..MAX_REFINEMENTS {
+        let (mut g, mut h) = (Vec3::ZERO, [[T::ZERO; 3]; 3]);
+        for i in 0..n {
+            let (w, a, b) = pair(i);
+            let c = q.rotate(b);
+            g += c.cross_precise(a) * w;
+            let (a, c) = (a.to_array(), c.to_array());
+            for k in 0..3 {
+                // (a . c) - a_k c_k, summed without the cancelling a_k c_k terms.
+                let (k1, k2) = ((k + 1) % 3, (k + 2) % 3);
+                h[k][k] += w * (a[k1] * c[k1] + a[k2] * c[k2]);
+                for l in (k + 1)..3 {
+                    h[k][l] -= w * T::HALF * (a[k] * c[l] + a[l] * c[k]);
+                }
+            }
+        }
+        let Some(theta) = solve_spd3(h, g) else { break };
+        let size = theta.max_abs_element();
+        if !(size < last) {
+            break;
+        }
+        q = (Quat::from_rotation_vector(theta) * q).normalize();
+        last = size;
+        if size <= T::from_f64(4.0) * T::EPSILON {
+            break;
+        }
+    }
+    q
+}
+
+/// The solution of `H x = g` for a symmetric 3x3 `H` (upper triangle read) by Cholesky
+/// factorisation `H = L L^T` (Golub & Van Loan, Matrix Computations, 4th ed., Algorithm
+/// 4.2.1); `None` unless `H` is positive definite and the solution finite.
+fn solve_spd3<T: Real>(h: [[T; 3]; 3], g: Vec3<T>) -> Option<Vec3<T>> {
+    let mut l = [[T::ZERO; 3]; 3];
+    for j in 0..3 {
+        let mut d = h[j][j];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        if !(d > T::ZERO) {
+            return None;
+        }
+        l[j][j] = d.sqrt();
+        for i in (j + 1)..3 {
+            let mut s = h[j][i];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            l[i][j] = s / l[j][j];
+        }
+    }
+    // L y = g, then L^T x = y.
+    let g = g.to_array();
+    let mut y = [T::ZERO; 3];
+    for i in 0..3 {
+        let mut s = g[i];
+        for k in 0..i {
+            s -= l[i][k] * y[k];
+        }
+        y[i] = s / l[i][i];
+    }
+    let mut x = [T::ZERO; 3];
+    for i in (0..3).rev() {
+        let mut s = y[i];
+        for k in (i + 1)..3 {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s / l[i][i];
+    }
+    let x = Vec3::new(x[0], x[1], x[2]);
+    x.is_finite().then_some(x)
 }
 
 /// Validates the inputs of an alignment; returns `1 / max weight`.
