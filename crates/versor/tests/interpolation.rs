@@ -6,8 +6,8 @@ mod common;
 use common::{read_reference, t, tol, RotDiff};
 use proptest::prelude::*;
 use versor::{
-    BezierSpline, CumulativeBSpline, Error, EulerAngles, EulerConvention, KeyframeTrack, Motion,
-    Quat, Real, RotationSpline, RotationVector, Squad, Vec3,
+    BezierSpline, CumulativeBSpline, Error, EulerAngles, EulerConvention, Extrapolation,
+    KeyframeTrack, Motion, Quat, Real, RotationSpline, RotationVector, Squad, Vec3,
 };
 
 fn quat<T: Real>(a: [f64; 4]) -> Quat<T> {
@@ -472,5 +472,31 @@ proptest! {
         let s32 = p32.slerp(q32, u as f32);
         prop_assert!((s32.length() - 1.0).abs() < 4e-7);
         prop_assert!((p32.angle_to(s32) - u as f32 * p32.angle_to(q32)).abs() < 2e-5);
+    }
+}
+
+/// A track at rest (every key the same rotation) gives rates and accelerations of exactly zero
+/// at and between the keys and when continued beyond them, and the key rotation itself (scipy's
+/// test_constant_attitude, whose tolerance is 1e-17; versor issue 17).
+#[test]
+fn spline_at_constant_attitude_is_exactly_at_rest() {
+    for r in [
+        Vec3::new(1.0, 1.0, 1.0),
+        Vec3::new(-0.3, 2.9, 0.1),
+        Vec3::new(0.0, 0.0, 3.1),
+    ] {
+        let q = RotationVector::new(r).to_quat();
+        let times: Vec<f64> = (0..10).map(|k| k as f64 * 0.7).collect();
+        let track = KeyframeTrack::new(times, vec![q; 10]).unwrap();
+        let spline = RotationSpline::new(track).unwrap();
+        for k in 0..=60 {
+            let t = -1.0 + k as f64 * 0.13;
+            let m = spline.motion_with(t, Extrapolation::Continue).unwrap();
+            assert_eq!(m.angular_velocity_body, Vec3::ZERO, "{r:?} t = {t}");
+            assert_eq!(m.angular_acceleration_body, Vec3::ZERO, "{r:?} t = {t}");
+            assert_eq!(m.angular_velocity, Vec3::ZERO, "{r:?} t = {t}");
+            assert_eq!(m.angular_acceleration, Vec3::ZERO, "{r:?} t = {t}");
+            assert_eq!(m.rotation, q, "{r:?} t = {t}");
+        }
     }
 }

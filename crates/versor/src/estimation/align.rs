@@ -304,10 +304,24 @@ impl<T: Real> Quat<T> {
     /// problem up with `B = sum_i w_i a_i b_i^T`; Davenport's `K` matrix has `q^T K q =
     /// tr(B^T R(q))`, so the optimal quaternion is the eigenvector of its largest eigenvalue,
     /// found by a cyclic Jacobi iteration). This is equivalent to the Kabsch (1976) SVD
-    /// solution with its determinant correction, and accurate to a few ulps when the problem is
-    /// well conditioned (the error grows as `eps / (s2 + s3 sign(det B))` for singular values
-    /// `s1 >= s2 >= s3` of `B`). The vectors' lengths act as weights, as in scipy; the vectors
-    /// are scaled internally so that huge or tiny inputs do not overflow.
+    /// solution with its determinant correction. The vectors' lengths act as weights, as in
+    /// scipy; the vectors are scaled internally so that huge or tiny inputs do not overflow.
+    ///
+    /// Precision: a few ulps for any weight scaling up to about `1 / eps` between the
+    /// weights, and beyond. The eigenvector alone has the error `eps kappa`, `kappa = (s1 +
+    /// s2) / (s2 + s3 sign(det B))` for singular values `s1 >= s2 >= s3` of `B`, which one
+    /// dominant weight makes large (`2.5e-6` for weights `[1e10, 1]`). When `kappa > 8` it is
+    /// refined by Newton's method on SO(3) as iterative refinement (Higham 2002, section
+    /// 12.2): the gradient, the torque `sum_i w_i (R b_i) x a_i`, is computed from the pairs
+    /// with error-free cross products, so a heavy aligned pair adds no rounding about its own
+    /// axis, and each step `H^-1 g` contracts the error by about `eps kappa`. A pair whose
+    /// `w |a| |b|` exceeds `1 / eps` times the sum over all others is aligned to within
+    /// rounding by the optimum, and the problem is solved as the constrained one instead (as
+    /// [`align_vectors_primary`](Self::align_vectors_primary)). Tested against a 400-digit
+    /// mpmath SVD at weight ratios `1e10`, `1e15` and `1e300` (within `16 eps`). Not covered:
+    /// several heavy pairs, none dominant alone, with `kappa` above `1 / eps` (heavy vectors
+    /// within `eps` of one line): the refinement does not contract and the error stays about
+    /// `eps kappa`.
     ///
     /// Degenerate inputs have documented answers instead of arbitrary ones:
     ///
@@ -315,7 +329,8 @@ impl<T: Real> Quat<T> {
     ///   rotation about `a` is free, and the shortest arc from `b` to `a` is returned
     ///   ([`Quat::from_rotation_arc`], as scipy does); antiparallel vectors give an exact half
     ///   turn, never the identity (scipy issue #20660);
-    /// - all pairs along one line (`B` of rank one, `s2 <= 64 eps s1`): again the shortest arc
+    /// - all pairs along one line (`B` of rank one: every `a_i` and every `b_i` within `64 eps`
+    ///   of one direction each): again the shortest arc
     ///   taking the common direction of the `b_i` to that of the `a_i`;
     /// - `B = 0` (all vectors or weights zero, or contributions that cancel): every rotation is
     ///   equally good and the identity is returned;

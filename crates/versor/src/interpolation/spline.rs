@@ -85,6 +85,16 @@ fn right_jacobian_inv<T: Real>(v: Vec3<T>) -> Mat3<T> {
     RotationVector::new(v).right_jacobian_inverse()
 }
 
+/// The relative rotation `a^-1 b = a* b` of unit quaternions, with its vector part grouped as
+/// `(a_w b_v - b_w a_v) - a_v x b_v`: each bracket is a difference of identical products when
+/// `a = b`, so equal keys give a vector part of exactly zero (and a segment at rest, with rates
+/// exactly zero), where the Hamilton product's left-to-right sum leaves about `eps`.
+fn relative<T: Real>(a: Quat<T>, b: Quat<T>) -> Quat<T> {
+    let (av, bv) = (a.vector(), b.vector());
+    let v = (bv * a.w - av * b.w) - av.cross(bv);
+    Quat::from_parts(v, a.w * b.w + av.dot(bv))
+}
+
 /// The quadratic term of the body angular acceleration of `exp(theta)`:
 /// `alpha = J_r(theta) theta'' + N(theta, theta')` with
 /// `N = (th . th') (n1 (th x th') + n2 (th x (th x th'))) + k2 (th' x (th x th'))`,
@@ -138,7 +148,7 @@ impl<T: Real> RotationSpline<T> {
         let m = n - 1;
         let dt: Vec<T> = (0..m).map(|k| times[k + 1] - times[k]).collect();
         let th: Vec<Vec3<T>> = (0..m)
-            .map(|k| RotationVector::from_quat(q[k].conjugate() * q[k + 1]).r)
+            .map(|k| RotationVector::from_quat(relative(q[k], q[k + 1])).r)
             .collect();
         // rates[k]: the angular rate at the *end* of segment k (knot k + 1); the first knot's
         // rate is fixed separately.
