@@ -50,7 +50,7 @@ step "scipy's suite against versor: pytest --pyargs scipy.spatial.transform.test
 # The plugin fails the session if a module has fewer versor passes than these (a guard
 # against a suite that silently stops exercising versor).
 PYTHONPATH="$root/crates/versor-py/tests" \
-VERSOR_MIN_PASSED="test_rotation=300,test_rotation_groups=232,test_rotation_spline=3,test_rigid_transform=92" \
+VERSOR_MIN_PASSED="test_rotation=301,test_rotation_groups=232,test_rotation_spline=4,test_rigid_transform=92" \
     run_pytest "scipy's suite" -q --pyargs scipy.spatial.transform.tests -p versor_scipy_plugin
 
 step "versor-py's own tests (side by side with scipy, bad input)"

@@ -37,16 +37,7 @@ PENDING_ISSUE_16: dict[str, str] = {}
 
 # Tests that fail on a property of the Rust library itself (crates/versor/src, reported to its
 # maintainers, not fixable in this package); each reason says what differs and by how much.
-LIBRARY_LIMITS = {
-    "test_rotation::test_align_vectors_antiparallel":
-        "its infinite-weight checks pass; its second half compares weights [inf, 1] with "
-        "[1e10, 1]: versor's q-method (Quat::align_vectors) has the error eps s1 / (s2 + s3) "
-        "of its docs, 2.5e-6 here (scipy 3e-14), against the test's atol 1e-12",
-    "test_rotation_spline::test_constant_attitude":
-        "Quat's Hamilton product sums left to right (y = qw py - qx pz + qy pw + qz px), so "
-        "q^-1 q has a 2.8e-17 vector part for q = from_rotvec([1, 1, 1]) and the spline's "
-        "body rates are 5.6e-17 where scipy's are exactly 0 (the test's atol is 1e-17)",
-}
+LIBRARY_LIMITS: dict[str, str] = {}
 
 # Front-end gaps of this package (not issue 16): to fix here.
 NOT_YET: dict[str, str] = {}
