@@ -100,31 +100,51 @@ fn relative<T: Real>(a: Quat<T>, b: Quat<T>) -> Quat<T> {
 /// `N = (th . th') (n1 (th x th') + n2 (th x (th x th'))) + k2 (th' x (th x th'))`,
 /// `n1 = (2 - 2 cos x - x sin x) / x^4`, `n2 = (3 sin x - x cos x - 2x) / x^5`.
 fn accel_term<T: Real>(th: Vec3<T>, dth: Vec3<T>) -> Vec3<T> {
-    let x = th.length();
-    let x2 = x * x;
-    let (n1, n2, k2) = if small(x) {
-        (
-            poly(
-                x2,
-                [1.0 / 12.0, -1.0 / 180.0, 1.0 / 6720.0, -1.0 / 453600.0],
-            ),
-            poly(
-                x2,
-                [-1.0 / 60.0, 1.0 / 1260.0, -1.0 / 60480.0, 1.0 / 4989600.0],
-            ),
-            poly(x2, [1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0]),
-        )
-    } else {
-        let (s, c) = x.sin_cos();
-        (
-            (T::TWO - T::TWO * c - x * s) / (x2 * x2),
-            (T::from_f64(3.0) * s - x * c - T::TWO * x) / (x2 * x2 * x),
-            (x - s) / (x2 * x),
-        )
-    };
-    let dp = th.dot(dth);
-    let cp = th.cross(dth);
-    (cp * n1 + th.cross(cp) * n2) * dp + dth.cross(cp) * k2
+    AccelCoefficients::new(th).term(th, dth)
+}
+
+/// The coefficients `n1`, `n2`, `k2` of [`accel_term`] for one `theta`, which the fit's
+/// fixed-point iteration reuses for every pass (its `theta_k` do not change).
+#[derive(Clone, Copy, Debug)]
+struct AccelCoefficients<T> {
+    n1: T,
+    n2: T,
+    k2: T,
+}
+
+impl<T: Real> AccelCoefficients<T> {
+    fn new(th: Vec3<T>) -> Self {
+        let x = th.length();
+        let x2 = x * x;
+        let (n1, n2, k2) = if small(x) {
+            (
+                poly(
+                    x2,
+                    [1.0 / 12.0, -1.0 / 180.0, 1.0 / 6720.0, -1.0 / 453600.0],
+                ),
+                poly(
+                    x2,
+                    [-1.0 / 60.0, 1.0 / 1260.0, -1.0 / 60480.0, 1.0 / 4989600.0],
+                ),
+                poly(x2, [1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0]),
+            )
+        } else {
+            let (s, c) = x.sin_cos();
+            (
+                (T::TWO - T::TWO * c - x * s) / (x2 * x2),
+                (T::from_f64(3.0) * s - x * c - T::TWO * x) / (x2 * x2 * x),
+                (x - s) / (x2 * x),
+            )
+        };
+        Self { n1, n2, k2 }
+    }
+
+    /// `N(th, dth)` for the `th` these coefficients were made from.
+    fn term(&self, th: Vec3<T>, dth: Vec3<T>) -> Vec3<T> {
+        let dp = th.dot(dth);
+        let cp = th.cross(dth);
+        (cp * self.n1 + th.cross(cp) * self.n2) * dp + dth.cross(cp) * self.k2
+    }
 }
 
 impl<T: Real> RotationSpline<T> {
@@ -175,19 +195,26 @@ impl<T: Real> RotationSpline<T> {
                 .map(|j| four * (T::ONE / dt[j] + T::ONE / dt[j + 1]))
                 .collect();
             // Row j: sub-diagonal 2 J_r(th_j) / dt_j (j >= 1), super-diagonal
-            // 2 J_r^-1(th_j+1) / dt_j+1 (j + 1 < unknowns).
+            // 2 J_r^-1(th_j+1) / dt_j+1 (j + 1 < unknowns). The matrix is the same for every
+            // pass, so it is factored once.
             let sub: Vec<Mat3<T>> = (0..unknowns).map(|j| jr[j] * (T::TWO / dt[j])).collect();
             let sup: Vec<Mat3<T>> = (0..unknowns)
                 .map(|j| jinv[j + 1] * (T::TWO / dt[j + 1]))
                 .collect();
+            let system = BlockTridiagonal::factor(sub, &diag, &sup)?;
+            let accel: Vec<AccelCoefficients<T>> = th[..unknowns]
+                .iter()
+                .map(|&v| AccelCoefficients::new(v))
+                .collect();
+            // The relative tolerance cannot be finer than the precision.
+            let rel = T::from_f64(TOL).max(T::EPSILON * T::from_f64(64.0));
+            let mut x: Vec<Vec3<T>> = alloc::vec![Vec3::ZERO; unknowns];
             for _ in 0..MAX_ITER {
                 iterations += 1;
-                let b: Vec<Vec3<T>> = (0..unknowns)
-                    .map(|j| b0[j] - accel_term(th[j], jinv[j] * rates[j]))
-                    .collect();
-                let x = solve_block_tridiagonal(&sub, &diag, &sup, &b)?;
-                // The relative tolerance cannot be finer than the precision.
-                let rel = T::from_f64(TOL).max(T::EPSILON * T::from_f64(64.0));
+                for j in 0..unknowns {
+                    x[j] = b0[j] - accel[j].term(th[j], jinv[j] * rates[j]);
+                }
+                system.solve(&mut x);
                 let mut done = true;
                 for j in 0..unknowns {
                     let d = (x[j] - rates[j]).abs();
@@ -336,33 +363,55 @@ pub enum Extrapolation {
     Continue,
 }
 
-/// Solves the block-tridiagonal system `sub_j x_j-1 + diag_j x_j + sup_j x_j+1 = b_j` (3x3
-/// blocks, scalar diagonal blocks) by block Gaussian elimination without pivoting (the block
-/// Thomas algorithm); `sub[0]` and `sup[last]` are ignored.
-fn solve_block_tridiagonal<T: Real>(
-    sub: &[Mat3<T>],
-    diag: &[T],
-    sup: &[Mat3<T>],
-    b: &[Vec3<T>],
-) -> Result<Vec<Vec3<T>>, Error> {
-    let n = b.len();
-    let mut c: Vec<Mat3<T>> = Vec::with_capacity(n);
-    let mut d: Vec<Vec3<T>> = Vec::with_capacity(n);
-    for j in 0..n {
-        let mut pivot = Mat3::from_diagonal(Vec3::splat(diag[j]));
-        let mut rhs = b[j];
-        if j > 0 {
-            pivot = pivot - sub[j] * c[j - 1];
-            rhs -= sub[j] * d[j - 1];
+/// The block-tridiagonal system `sub_j x_j-1 + diag_j x_j + sup_j x_j+1 = b_j` (3x3 blocks,
+/// scalar diagonal blocks), factored by block Gaussian elimination without pivoting (the block
+/// Thomas algorithm, Golub & Van Loan, Matrix Computations, 4th ed., section 4.5.3), so that
+/// each right-hand side costs only the substitutions.
+struct BlockTridiagonal<T> {
+    /// `sub_j` (`sub[0]` is ignored).
+    sub: Vec<Mat3<T>>,
+    /// `P_j^-1` for the pivots `P_j = diag_j I - sub_j C_j-1`.
+    inv: Vec<Mat3<T>>,
+    /// `C_j = P_j^-1 sup_j` (`C_last = 0`).
+    c: Vec<Mat3<T>>,
+}
+
+impl<T: Real> BlockTridiagonal<T> {
+    /// Factors the system; `sup[last]` is ignored.
+    ///
+    /// # Errors
+    /// [`Error::Singular`] for a singular pivot.
+    fn factor(sub: Vec<Mat3<T>>, diag: &[T], sup: &[Mat3<T>]) -> Result<Self, Error> {
+        let n = diag.len();
+        let mut inv: Vec<Mat3<T>> = Vec::with_capacity(n);
+        let mut c: Vec<Mat3<T>> = Vec::with_capacity(n);
+        for j in 0..n {
+            let mut pivot = Mat3::from_diagonal(Vec3::splat(diag[j]));
+            if j > 0 {
+                pivot = pivot - sub[j] * c[j - 1];
+            }
+            let p = pivot.inverse()?;
+            c.push(if j + 1 < n { p * sup[j] } else { Mat3::ZERO });
+            inv.push(p);
         }
-        let inv = pivot.inverse()?;
-        c.push(if j + 1 < n { inv * sup[j] } else { Mat3::ZERO });
-        d.push(inv * rhs);
+        Ok(Self { sub, inv, c })
     }
-    let mut x = d;
-    for j in (0..n.saturating_sub(1)).rev() {
-        let next = x[j + 1];
-        x[j] -= c[j] * next;
+
+    /// Replaces `b` by the solution `x`: forward `d_j = P_j^-1 (b_j - sub_j d_j-1)`, then
+    /// back `x_j = d_j - C_j x_j+1`.
+    fn solve(&self, b: &mut [Vec3<T>]) {
+        let n = b.len();
+        for j in 0..n {
+            let rhs = if j > 0 {
+                b[j] - self.sub[j] * b[j - 1]
+            } else {
+                b[j]
+            };
+            b[j] = self.inv[j] * rhs;
+        }
+        for j in (0..n.saturating_sub(1)).rev() {
+            let next = b[j + 1];
+            b[j] -= self.c[j] * next;
+        }
     }
-    Ok(x)
 }
