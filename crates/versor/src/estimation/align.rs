@@ -98,8 +98,8 @@ fn wahba<T: Real>(n: usize, pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>)) -> Qu
     }
     // (l1 - l2) + (l3 - l4) = 4 s2: B may be of rank one.
     if (l[0] - l[1]) + (l[2] - l[3]) <= T::from_f64(128.0) * T::EPSILON * (l[0] - l[3]) {
-        // B = s1 u v^T when all a_i lie along u and all b_i along v: every rotation taking v to
-        // u is optimal; take the shortest arc.
+        // B = s1 u v^T when all a_i lie along u, or all b_i along v: every rotation taking v
+        // to u is optimal; take the shortest arc.
         let (mut cu, mut rv) = (m.col(0), m.row(0));
         for j in 1..3 {
             if m.col(j).length_squared() > cu.length_squared() {
@@ -113,10 +113,13 @@ fn wahba<T: Real>(n: usize, pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>)) -> Qu
         let along = |x: Vec3<T>, d: Vec3<T>| {
             x.cross_precise(d).length() <= T::from_f64(64.0) * T::EPSILON * x.length() * d.length()
         };
-        let collinear = (0..n).all(|i| {
-            let (w, a, b) = scaled(i);
-            w == T::ZERO || (along(a, cu) && along(b, v))
-        });
+        let all_along = |side: usize, d: Vec3<T>| {
+            (0..n).all(|i| {
+                let (w, a, b) = scaled(i);
+                w == T::ZERO || along([a, b][side], d)
+            })
+        };
+        let collinear = all_along(0, cu) || all_along(1, v);
         if collinear {
             if let Ok(q) = Quat::from_rotation_arc(v, cu) {
                 return q;
@@ -329,9 +332,9 @@ impl<T: Real> Quat<T> {
     ///   rotation about `a` is free, and the shortest arc from `b` to `a` is returned
     ///   ([`Quat::from_rotation_arc`], as scipy does); antiparallel vectors give an exact half
     ///   turn, never the identity (scipy issue #20660);
-    /// - all pairs along one line (`B` of rank one: every `a_i` and every `b_i` within `64 eps`
-    ///   of one direction each): again the shortest arc
-    ///   taking the common direction of the `b_i` to that of the `a_i`;
+    /// - `B = s1 u v^T` of rank one (every `a_i`, or every `b_i`, within `64 eps` of one
+    ///   direction): every rotation taking `v` to `u` is optimal, and the shortest arc is
+    ///   returned;
     /// - `B = 0` (all vectors or weights zero, or contributions that cancel): every rotation is
     ///   equally good and the identity is returned;
     /// - `s2 + s3 sign(det B) = 0` otherwise (mirror-symmetric data): the minimiser is not
@@ -704,6 +707,25 @@ mod tests {
         assert_eq!(
             Quat::align_vectors(&v, &v, Some(&[0.0])).unwrap_err(),
             Error::ZeroWeights
+        );
+    }
+
+    #[test]
+    fn rank_one_with_parallel_a_only_is_the_shortest_arc() {
+        // All a_i along (1, 1, 1), the b_i not parallel: B = u v^T with v = (1, 1, 1) / sqrt 3
+        // as well, so the identity is optimal (scipy's answer too).
+        let a = [Vec3::splat(1.0f64); 3];
+        let fit = Quat::align_vectors(&a, &[Vec3::X, Vec3::Y, Vec3::Z], None).unwrap();
+        assert!(
+            fit.rotation.angle_to(Quat::IDENTITY) < 4.0 * f64::EPSILON,
+            "{fit:?}"
+        );
+        let b = [Vec3::X, Vec3::Y];
+        let fit = Quat::align_vectors(&[Vec3::Z, Vec3::Z * 2.0], &b, None).unwrap();
+        let v = Vec3::new(1.0, 2.0, 0.0).normalize(); // B = Z (X + 2 Y)^T
+        assert!(
+            (fit.rotation * v).max_abs_diff(Vec3::Z) < 4.0 * f64::EPSILON,
+            "{fit:?}"
         );
     }
 
