@@ -621,14 +621,15 @@ pub fn align_vectors<'py>(
     b: PyReadonlyArray2<'py, f64>,
     weights: Option<PyReadonlyArray1<'py, f64>>,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, f64)> {
-    let a: Vec<Vec3<f64>> = rows::<3>(&a, "a")?.iter().map(vec3).collect();
-    let b: Vec<Vec3<f64>> = rows::<3>(&b, "b")?.iter().map(vec3).collect();
+    // `Vec3<f64>` is three f64 (bytemuck's `Pod`): the rows are read in place.
+    let a: &[Vec3<f64>] = bytemuck::cast_slice(rows::<3>(&a, "a")?);
+    let b: &[Vec3<f64>] = bytemuck::cast_slice(rows::<3>(&b, "b")?);
     let w = match &weights {
         Some(w) => Some(slice1(w, "weights")?),
         None => None,
     };
     let fit = py
-        .detach(|| Quat::align_vectors(&a, &b, w))
+        .detach(|| Quat::align_vectors(a, b, w))
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let q = arr(fit.rotation);
     let q = scipy_sign(&rows_of(&fit.rotation.to_rotation_matrix()), q);
@@ -880,14 +881,14 @@ pub fn align_vectors_sensitivity<'py>(
     b: PyReadonlyArray2<'py, f64>,
     weights: Option<PyReadonlyArray1<'py, f64>>,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, f64, Bound<'py, PyArray2<f64>>)> {
-    let a: Vec<Vec3<f64>> = rows::<3>(&a, "a")?.iter().map(vec3).collect();
-    let b: Vec<Vec3<f64>> = rows::<3>(&b, "b")?.iter().map(vec3).collect();
+    let a: &[Vec3<f64>] = bytemuck::cast_slice(rows::<3>(&a, "a")?);
+    let b: &[Vec3<f64>] = bytemuck::cast_slice(rows::<3>(&b, "b")?);
     let w = match &weights {
         Some(w) => Some(slice1(w, "weights")?),
         None => None,
     };
     let (fit, s) = py
-        .detach(|| Quat::align_vectors_with_sensitivity(&a, &b, w))
+        .detach(|| Quat::align_vectors_with_sensitivity(a, b, w))
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let q = scipy_sign(
         &rows_of(&fit.rotation.to_rotation_matrix()),

@@ -270,9 +270,11 @@ fn check_inputs<T: Real>(a: &[Vec3<T>], b: &[Vec3<T>], weights: Option<&[T]>) ->
 }
 
 /// `(sqrt(sum w r^2), sqrt(sum w r^2 / sum w))` for the residuals `r_i = a_i - f(b_i)` and the
-/// weights as given (`inv_max` is one over the largest), computed with the residuals scaled by
-/// their largest coordinate and the weights by theirs, so that no square overflows or
-/// underflows.
+/// weights as given (`inv_max` is one over the largest), in one pass with a running scale, so
+/// that no square overflows or underflows: the sum is kept as `scale^2 ssq` with `scale` the
+/// largest residual coordinate so far, and rescaled when it grows (Hammarling's scaled sum of
+/// squares, LAPACK's `dlassq`; Anderson 2017, "Algorithm 978: Safe scaling in the Level 1
+/// BLAS", ACM TOMS 44(1)).
 fn residuals<T: Real>(
     a: &[Vec3<T>],
     b: &[Vec3<T>],
@@ -280,22 +282,25 @@ fn residuals<T: Real>(
     inv_max: T,
     f: impl Fn(Vec3<T>) -> Vec3<T>,
 ) -> (T, T) {
-    let mut scale = T::ZERO;
+    let (mut scale, mut inv, mut ssq, mut total) = (T::ZERO, T::ZERO, T::ZERO, T::ZERO);
     for i in 0..a.len() {
-        scale = scale.max((a[i] - f(b[i])).max_abs_element());
+        let w = weight(weights, i, inv_max);
+        let r = a[i] - f(b[i]);
+        let m = r.max_abs_element();
+        if m > scale {
+            // (scale / m)^2, 0 on the first non-zero residual.
+            let ratio = scale / m;
+            ssq *= ratio * ratio;
+            (scale, inv) = (m, T::ONE / m);
+        }
+        ssq += w * (r * inv).length_squared();
+        total += w;
     }
     if scale == T::ZERO || !scale.is_finite() {
         return (scale, scale);
     }
-    let inv = T::ONE / scale;
-    let (mut ssd, mut total) = (T::ZERO, T::ZERO);
-    for i in 0..a.len() {
-        let w = weight(weights, i, inv_max);
-        ssd += w * ((a[i] - f(b[i])) * inv).length_squared();
-        total += w;
-    }
-    let rssd = scale * ssd.sqrt() / inv_max.sqrt();
-    (rssd, scale * (ssd / total).sqrt())
+    let rssd = scale * ssq.sqrt() / inv_max.sqrt();
+    (rssd, scale * (ssq / total).sqrt())
 }
 
 impl<T: Real> Quat<T> {
@@ -374,7 +379,8 @@ impl<T: Real> Quat<T> {
         }
         let inv_max = check_inputs(a, b, weights)?;
         let rotation = wahba(a.len(), |i| (weight(weights, i, inv_max), a[i], b[i])).canonical();
-        let (rssd, rms) = residuals(a, b, weights, inv_max, |v| rotation.rotate(v));
+        let matrix = *rotation.to_rotation_matrix().as_mat3();
+        let (rssd, rms) = residuals(a, b, weights, inv_max, |v| matrix * v);
         Ok(Alignment {
             rotation,
             rms,

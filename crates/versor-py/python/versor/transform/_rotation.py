@@ -468,9 +468,8 @@ class Rotation:
                 "Expected inputs `a` and `b` to have shape (3,) or (N, 3), got "
                 f"{a_o.shape} and {b_o.shape} respectively.")
         n = a2.shape[0]
-        if weights is None:
-            w = np.ones(n)
-        else:
+        w = None
+        if weights is not None:
             w = promote(weights)
             if w.ndim != 1:
                 raise ValueError(
@@ -481,7 +480,7 @@ class Rotation:
                     f"input vectors, got {w.shape[0]} values and {n} vectors.")
             if np.any(w < 0):
                 raise ValueError("`weights` may not contain negative values")
-        n_inf = 1 if n == 1 else int(np.sum(w == np.inf))
+        n_inf = 1 if n == 1 else (0 if w is None else int(np.sum(w == np.inf)))
         if n_inf > 1:
             raise ValueError("Only one infinite weight is allowed")
         if n_inf == 1 and return_sensitivity:
@@ -491,17 +490,27 @@ class Rotation:
             p = 0 if n == 1 else int(np.argmax(w == np.inf))
             if np.linalg.norm(a2[p]) == 0 or np.linalg.norm(b2[p]) == 0:
                 raise ValueError("Cannot align zero length primary vectors")
-        if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))) or np.any(np.isnan(w)):
-            raise ValueError("Found non-finite values in `a`, `b` or `weights`.")
+        non_finite = "Found non-finite values in `a`, `b` or `weights`."
+        if w is not None and np.any(np.isnan(w)):
+            raise ValueError(non_finite)
         if n == 0:
             if return_sensitivity:
                 return Rotation.identity(), np.float64(0.0), np.full((3, 3), np.nan)
             return Rotation.identity(), np.float64(0.0)
-        w = np.ascontiguousarray(np.broadcast_to(w, (n,)), dtype=np.float64)
-        if return_sensitivity:
-            q, rssd, sens = _native.align_vectors_sensitivity(rows(a2, 3), rows(b2, 3), w)
-            return Rotation._from_raw_quat(q), np.float64(rssd), sens
-        q, rssd = _native.align_vectors(rows(a2, 3), rows(b2, 3), w)
+        if w is not None:
+            w = np.ascontiguousarray(np.broadcast_to(w, (n,)), dtype=np.float64)
+        a2, b2 = rows(a2, 3), rows(b2, 3)
+        try:
+            # versor refuses non-finite a and b itself; scipy's message for them is made
+            # here, only when it did (a pass over the data saved on good input).
+            if return_sensitivity:
+                q, rssd, sens = _native.align_vectors_sensitivity(a2, b2, w)
+                return Rotation._from_raw_quat(q), np.float64(rssd), sens
+            q, rssd = _native.align_vectors(a2, b2, w)
+        except ValueError:
+            if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))):
+                raise ValueError(non_finite) from None
+            raise
         return Rotation._from_raw_quat(q), np.float64(rssd)
 
     # ---- containers ---------------------------------------------------------------------
