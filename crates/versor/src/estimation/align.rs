@@ -198,7 +198,7 @@ fn refine<T: Real>(
         }
         let Some(theta) = solve_spd3(h, g) else { break };
         let size = theta.max_abs_element();
-        if !(size < last) {
+        if size.is_nan() || size >= last {
             break;
         }
         q = (Quat::from_rotation_vector(theta) * q).normalize();
@@ -220,7 +220,7 @@ fn solve_spd3<T: Real>(h: [[T; 3]; 3], g: Vec3<T>) -> Option<Vec3<T>> {
         for k in 0..j {
             d -= l[j][k] * l[j][k];
         }
-        if !(d > T::ZERO) {
+        if d.is_nan() || d <= T::ZERO {
             return None;
         }
         l[j][j] = d.sqrt();
@@ -733,6 +733,20 @@ mod tests {
             (fit.rotation * v).max_abs_diff(Vec3::Z) < 4.0 * f64::EPSILON,
             "{fit:?}"
         );
+    }
+
+    #[test]
+    fn mirror_symmetric_data_gives_one_of_the_minimisers() {
+        // B = diag(1, 1, -1): s2 + s3 sign(det B) = 0, max tr(B^T R) = 1 on a whole family
+        // (the identity, half turns about axes in the xy-plane, ...), so rssd^2 = 6 - 2 = 4.
+        // Also rotated, so that the flat direction is not a coordinate axis.
+        let r = Quat::from_axis_angle(Vec3::new(0.3, -0.5, 0.8), 1.1).unwrap();
+        for turn in [Quat::IDENTITY, r] {
+            let b = [Vec3::X, Vec3::Y, -Vec3::Z];
+            let a = [Vec3::X, Vec3::Y, Vec3::Z].map(|v| turn * v);
+            let fit = Quat::align_vectors(&a, &b, None).unwrap();
+            assert!((fit.rssd - 2.0f64).abs() < 1e-14, "{fit:?}");
+        }
     }
 
     #[test]
