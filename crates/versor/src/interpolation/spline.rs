@@ -37,9 +37,10 @@ const TOL: f64 = 1e-13;
 /// ```
 ///
 /// (`N` the quadratic term of the angular acceleration), by scipy's fixed-point iteration
-/// (with a linear solve by block Thomas elimination per pass), run to convergence: up to 200
-/// passes to a relative change of 1e-13, where scipy stops after 10 passes at 1e-9 and, on
-/// keyframes with large turns, leaves the acceleration discontinuous at the knots.
+/// (the matrix, the same for every pass, factored once by block Thomas elimination; each pass
+/// then costs two substitutions), run to convergence: up to 200 passes to a relative change of
+/// 1e-13, where scipy stops after 10 passes at 1e-9 and, on keyframes with large turns, leaves
+/// the acceleration discontinuous at the knots.
 /// [`converged`](Self::converged) reports whether the iteration converged. The end rates
 /// are fixed to the average rates of the first and last segments, as scipy does. Two keys give
 /// slerp.
