@@ -74,12 +74,32 @@ fn wahba<T: Real>(n: usize, pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>)) -> Qu
             .unwrap_or(core::cmp::Ordering::Equal)
     });
     let l = order.map(|i| values[i]);
+    let q = Quat::from_array(vectors[order[0]])
+        .try_normalize()
+        .unwrap_or(Quat::IDENTITY);
     // With singular values s1 >= s2 >= s3 of B, the eigenvalues are s1 + s2 + s3', s1 - s2 - s3',
-    // -s1 + s2 - s3', -s1 - s2 + s3' (s3' = s3 sign(det B)), so (l1 - l2) + (l3 - l4) = 4 s2 and
-    // l1 - l4 = 2 (s1 + s2): rank one exactly when s2 vanishes.
-    let rank_one = (l[0] - l[1]) + (l[2] - l[3]) <= T::from_f64(128.0) * T::EPSILON * (l[0] - l[3]);
-    if rank_one {
-        // B = s1 u v^T: every rotation taking v to u is optimal; take the shortest arc.
+    // -s1 + s2 - s3', -s1 - s2 + s3' (s3' = s3 sign(det B)), so l1 - l4 = 2 (s1 + s2) and
+    // l1 - l2 = 2 (s2 + s3'): the eigenvector's error is about eps kappa for kappa = (l1 - l4) /
+    // (l1 - l2) = (s1 + s2) / (s2 + s3'). Below 8 it is a few ulps and final.
+    if l[0] - l[3] <= T::from_f64(8.0) * (l[0] - l[1]) {
+        return q;
+    }
+    let scaled = |i| {
+        let (w, a, b) = pair(i);
+        (w, a * ia, b * ib)
+    };
+    if let Some(p) = dominant_pair(n, scaled) {
+        // Deflation: pair p outweighs all others together by more than 1 / eps, so the optimum
+        // aligns it to within rounding and the problem is the constrained one.
+        let (_, a, b) = scaled(p);
+        if let Ok(fit) = align_constrained(a, b, n, |i| i != p, scaled) {
+            return fit.rotation;
+        }
+    }
+    // (l1 - l2) + (l3 - l4) = 4 s2: B may be of rank one.
+    if (l[0] - l[1]) + (l[2] - l[3]) <= T::from_f64(128.0) * T::EPSILON * (l[0] - l[3]) {
+        // B = s1 u v^T when all a_i lie along u, or all b_i along v: every rotation taking v
+        // to u is optimal; take the shortest arc.
         let (mut cu, mut rv) = (m.col(0), m.row(0));
         for j in 1..3 {
             if m.col(j).length_squared() > cu.length_squared() {
@@ -90,13 +110,148 @@ fn wahba<T: Real>(n: usize, pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>)) -> Qu
             }
         }
         let v = if cu.dot(m * rv) < T::ZERO { -rv } else { rv };
-        if let Ok(q) = Quat::from_rotation_arc(v, cu) {
-            return q;
+        let along = |x: Vec3<T>, d: Vec3<T>| {
+            x.cross_precise(d).length() <= T::from_f64(64.0) * T::EPSILON * x.length() * d.length()
+        };
+        let all_along = |side: usize, d: Vec3<T>| {
+            (0..n).all(|i| {
+                let (w, a, b) = scaled(i);
+                w == T::ZERO || along([a, b][side], d)
+            })
+        };
+        let collinear = all_along(0, cu) || all_along(1, v);
+        if collinear {
+            if let Ok(q) = Quat::from_rotation_arc(v, cu) {
+                return q;
+            }
         }
     }
-    Quat::from_array(vectors[order[0]])
-        .try_normalize()
-        .unwrap_or(Quat::IDENTITY)
+    refine(q, n, scaled)
+}
+
+/// The index `p` of a pair with `w_p |a_p| |b_p| * eps > sum_{i != p} w_i |a_i| |b_i|`, if any.
+/// The optimum then misaligns that pair by at most about the ratio of the two sides, below
+/// rounding (the other pairs' torque over the pair's stiffness).
+fn dominant_pair<T: Real>(
+    n: usize,
+    pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>),
+) -> Option<usize> {
+    let size = |i| {
+        let (w, a, b) = pair(i);
+        w * a.length() * b.length()
+    };
+    let (mut p, mut top) = (0, T::ZERO);
+    for i in 0..n {
+        let s = size(i);
+        if s > top {
+            (p, top) = (i, s);
+        }
+    }
+    let mut rest = T::ZERO;
+    for i in (0..n).filter(|&i| i != p) {
+        rest += size(i);
+    }
+    (top * T::EPSILON > rest).then_some(p)
+}
+
+/// Largest number of Newton steps in [`refine`]. One or two suffice when the q-method's answer
+/// is already accurate; the contraction factor of the refinement is about
+/// `eps s1 / (s2 + s3')`, so weight ratios near `1 / eps` need a few tens.
+const MAX_REFINEMENTS: usize = 40;
+
+/// Newton's method on SO(3) for `max f(R) = sum_i w_i a_i . (R b_i)` started at `q`, run as
+/// fixed-precision iterative refinement (Higham 2002, "Accuracy and Stability of Numerical
+/// Algorithms", 2nd ed., section 12.2): the residual, here the gradient, is computed from the
+/// pairs themselves and accurately, while the correction may be solved less accurately.
+///
+/// With `c_i = R b_i` and `R <- exp([theta]x) R`, `f = f0 + theta . g - theta^T H theta / 2 +
+/// O(theta^3)` for the torque `g = sum_i w_i c_i x a_i` and `H = sum_i w_i ((a_i . c_i) I -
+/// (a_i c_i^T + c_i a_i^T) / 2)`, so each step is `theta = H^-1 g`. The q-method's eigenvector
+/// is only as accurate as `K` is conditioned (its error is `eps s1 / (s2 + s3')`, which a
+/// dominant weight makes large); the torque is not: each `c_i x a_i` is computed within
+/// ulps of its exact value ([`Vec3::cross_precise`]), so a heavy pair that is already aligned
+/// contributes its own tiny torque, and none about its own axis, instead of `w_i eps`. The
+/// error of `H` (`eps w_max`) only slows the convergence. The loop stops when a step no longer
+/// shrinks (the rounding level is reached), when `H` is not positive definite (no unique
+/// optimum: the q-method's answer is kept), or after [`MAX_REFINEMENTS`] steps.
+fn refine<T: Real>(
+    mut q: Quat<T>,
+    n: usize,
+    pair: impl Fn(usize) -> (T, Vec3<T>, Vec3<T>),
+) -> Quat<T> {
+    let mut last = T::MAX;
+    for _ in 0..MAX_REFINEMENTS {
+        let (mut g, mut h) = (Vec3::ZERO, [[T::ZERO; 3]; 3]);
+        for i in 0..n {
+            let (w, a, b) = pair(i);
+            let c = q.rotate(b);
+            g += c.cross_precise(a) * w;
+            let (a, c) = (a.to_array(), c.to_array());
+            for k in 0..3 {
+                // (a . c) - a_k c_k, summed without the cancelling a_k c_k terms.
+                let (k1, k2) = ((k + 1) % 3, (k + 2) % 3);
+                h[k][k] += w * (a[k1] * c[k1] + a[k2] * c[k2]);
+                for l in (k + 1)..3 {
+                    h[k][l] -= w * T::HALF * (a[k] * c[l] + a[l] * c[k]);
+                }
+            }
+        }
+        let Some(theta) = solve_spd3(h, g) else { break };
+        let size = theta.max_abs_element();
+        if size.is_nan() || size >= last {
+            break;
+        }
+        q = (Quat::from_rotation_vector(theta) * q).normalize();
+        last = size;
+        if size <= T::from_f64(4.0) * T::EPSILON {
+            break;
+        }
+    }
+    q
+}
+
+/// The solution of `H x = g` for a symmetric 3x3 `H` (upper triangle read) by Cholesky
+/// factorisation `H = L L^T` (Golub & Van Loan, Matrix Computations, 4th ed., Algorithm
+/// 4.2.1); `None` unless `H` is positive definite and the solution finite.
+fn solve_spd3<T: Real>(h: [[T; 3]; 3], g: Vec3<T>) -> Option<Vec3<T>> {
+    let mut l = [[T::ZERO; 3]; 3];
+    for j in 0..3 {
+        let mut d = h[j][j];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        if d.is_nan() || d <= T::ZERO {
+            return None;
+        }
+        l[j][j] = d.sqrt();
+        for i in (j + 1)..3 {
+            let mut s = h[j][i];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            l[i][j] = s / l[j][j];
+        }
+    }
+    // L y = g, then L^T x = y.
+    let g = g.to_array();
+    let mut y = [T::ZERO; 3];
+    for i in 0..3 {
+        let mut s = g[i];
+        for k in 0..i {
+            s -= l[i][k] * y[k];
+        }
+        y[i] = s / l[i][i];
+    }
+    let mut x = [T::ZERO; 3];
+    for i in (0..3).rev() {
+        let mut s = y[i];
+        for k in (i + 1)..3 {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s / l[i][i];
+    }
+    let x = Vec3::new(x[0], x[1], x[2]);
+    x.is_finite().then_some(x)
 }
 
 /// Validates the inputs of an alignment; returns `1 / max weight`.
@@ -115,9 +270,11 @@ fn check_inputs<T: Real>(a: &[Vec3<T>], b: &[Vec3<T>], weights: Option<&[T]>) ->
 }
 
 /// `(sqrt(sum w r^2), sqrt(sum w r^2 / sum w))` for the residuals `r_i = a_i - f(b_i)` and the
-/// weights as given (`inv_max` is one over the largest), computed with the residuals scaled by
-/// their largest coordinate and the weights by theirs, so that no square overflows or
-/// underflows.
+/// weights as given (`inv_max` is one over the largest), in one pass with a running scale, so
+/// that no square overflows or underflows: the sum is kept as `scale^2 ssq` with `scale` the
+/// largest residual coordinate so far, and rescaled when it grows (Hammarling's scaled sum of
+/// squares, LAPACK's `dlassq`; Anderson 2017, "Algorithm 978: Safe scaling in the Level 1
+/// BLAS", ACM TOMS 44(1)).
 fn residuals<T: Real>(
     a: &[Vec3<T>],
     b: &[Vec3<T>],
@@ -125,22 +282,25 @@ fn residuals<T: Real>(
     inv_max: T,
     f: impl Fn(Vec3<T>) -> Vec3<T>,
 ) -> (T, T) {
-    let mut scale = T::ZERO;
+    let (mut scale, mut inv, mut ssq, mut total) = (T::ZERO, T::ZERO, T::ZERO, T::ZERO);
     for i in 0..a.len() {
-        scale = scale.max((a[i] - f(b[i])).max_abs_element());
+        let w = weight(weights, i, inv_max);
+        let r = a[i] - f(b[i]);
+        let m = r.max_abs_element();
+        if m > scale {
+            // (scale / m)^2, 0 on the first non-zero residual.
+            let ratio = scale / m;
+            ssq *= ratio * ratio;
+            (scale, inv) = (m, T::ONE / m);
+        }
+        ssq += w * (r * inv).length_squared();
+        total += w;
     }
     if scale == T::ZERO || !scale.is_finite() {
         return (scale, scale);
     }
-    let inv = T::ONE / scale;
-    let (mut ssd, mut total) = (T::ZERO, T::ZERO);
-    for i in 0..a.len() {
-        let w = weight(weights, i, inv_max);
-        ssd += w * ((a[i] - f(b[i])) * inv).length_squared();
-        total += w;
-    }
-    let rssd = scale * ssd.sqrt() / inv_max.sqrt();
-    (rssd, scale * (ssd / total).sqrt())
+    let rssd = scale * ssq.sqrt() / inv_max.sqrt();
+    (rssd, scale * (ssq / total).sqrt())
 }
 
 impl<T: Real> Quat<T> {
@@ -152,10 +312,24 @@ impl<T: Real> Quat<T> {
     /// problem up with `B = sum_i w_i a_i b_i^T`; Davenport's `K` matrix has `q^T K q =
     /// tr(B^T R(q))`, so the optimal quaternion is the eigenvector of its largest eigenvalue,
     /// found by a cyclic Jacobi iteration). This is equivalent to the Kabsch (1976) SVD
-    /// solution with its determinant correction, and accurate to a few ulps when the problem is
-    /// well conditioned (the error grows as `eps / (s2 + s3 sign(det B))` for singular values
-    /// `s1 >= s2 >= s3` of `B`). The vectors' lengths act as weights, as in scipy; the vectors
-    /// are scaled internally so that huge or tiny inputs do not overflow.
+    /// solution with its determinant correction. The vectors' lengths act as weights, as in
+    /// scipy; the vectors are scaled internally so that huge or tiny inputs do not overflow.
+    ///
+    /// Precision: a few ulps for any weight scaling up to about `1 / eps` between the
+    /// weights, and beyond. The eigenvector alone has the error `eps kappa`, `kappa = (s1 +
+    /// s2) / (s2 + s3 sign(det B))` for singular values `s1 >= s2 >= s3` of `B`, which one
+    /// dominant weight makes large (`2.5e-6` for weights `[1e10, 1]`). When `kappa > 8` it is
+    /// refined by Newton's method on SO(3) as iterative refinement (Higham 2002, section
+    /// 12.2): the gradient, the torque `sum_i w_i (R b_i) x a_i`, is computed from the pairs
+    /// with error-free cross products, so a heavy aligned pair adds no rounding about its own
+    /// axis, and each step `H^-1 g` contracts the error by about `eps kappa`. A pair whose
+    /// `w |a| |b|` exceeds `1 / eps` times the sum over all others is aligned to within
+    /// rounding by the optimum, and the problem is solved as the constrained one instead (as
+    /// [`align_vectors_primary`](Self::align_vectors_primary)). Tested against a 400-digit
+    /// mpmath SVD at weight ratios `1e10`, `1e15` and `1e300` (within `16 eps`). Not covered:
+    /// several heavy pairs, none dominant alone, with `kappa` above `1 / eps` (heavy vectors
+    /// within `eps` of one line): the refinement does not contract and the error stays about
+    /// `eps kappa`.
     ///
     /// Degenerate inputs have documented answers instead of arbitrary ones:
     ///
@@ -163,8 +337,9 @@ impl<T: Real> Quat<T> {
     ///   rotation about `a` is free, and the shortest arc from `b` to `a` is returned
     ///   ([`Quat::from_rotation_arc`], as scipy does); antiparallel vectors give an exact half
     ///   turn, never the identity (scipy issue #20660);
-    /// - all pairs along one line (`B` of rank one, `s2 <= 64 eps s1`): again the shortest arc
-    ///   taking the common direction of the `b_i` to that of the `a_i`;
+    /// - `B = s1 u v^T` of rank one (every `a_i`, or every `b_i`, within `64 eps` of one
+    ///   direction): every rotation taking `v` to `u` is optimal, and the shortest arc is
+    ///   returned;
     /// - `B = 0` (all vectors or weights zero, or contributions that cancel): every rotation is
     ///   equally good and the identity is returned;
     /// - `s2 + s3 sign(det B) = 0` otherwise (mirror-symmetric data): the minimiser is not
@@ -204,7 +379,8 @@ impl<T: Real> Quat<T> {
         }
         let inv_max = check_inputs(a, b, weights)?;
         let rotation = wahba(a.len(), |i| (weight(weights, i, inv_max), a[i], b[i])).canonical();
-        let (rssd, rms) = residuals(a, b, weights, inv_max, |v| rotation.rotate(v));
+        let matrix = *rotation.to_rotation_matrix().as_mat3();
+        let (rssd, rms) = residuals(a, b, weights, inv_max, |v| matrix * v);
         Ok(Alignment {
             rotation,
             rms,
@@ -538,6 +714,39 @@ mod tests {
             Quat::align_vectors(&v, &v, Some(&[0.0])).unwrap_err(),
             Error::ZeroWeights
         );
+    }
+
+    #[test]
+    fn rank_one_with_parallel_a_only_is_the_shortest_arc() {
+        // All a_i along (1, 1, 1), the b_i not parallel: B = u v^T with v = (1, 1, 1) / sqrt 3
+        // as well, so the identity is optimal (scipy's answer too).
+        let a = [Vec3::splat(1.0f64); 3];
+        let fit = Quat::align_vectors(&a, &[Vec3::X, Vec3::Y, Vec3::Z], None).unwrap();
+        assert!(
+            fit.rotation.angle_to(Quat::IDENTITY) < 4.0 * f64::EPSILON,
+            "{fit:?}"
+        );
+        let b = [Vec3::X, Vec3::Y];
+        let fit = Quat::align_vectors(&[Vec3::Z, Vec3::Z * 2.0], &b, None).unwrap();
+        let v = Vec3::new(1.0, 2.0, 0.0).normalize(); // B = Z (X + 2 Y)^T
+        assert!(
+            (fit.rotation * v).max_abs_diff(Vec3::Z) < 4.0 * f64::EPSILON,
+            "{fit:?}"
+        );
+    }
+
+    #[test]
+    fn mirror_symmetric_data_gives_one_of_the_minimisers() {
+        // B = diag(1, 1, -1): s2 + s3 sign(det B) = 0, max tr(B^T R) = 1 on a whole family
+        // (the identity, half turns about axes in the xy-plane, ...), so rssd^2 = 6 - 2 = 4.
+        // Also rotated, so that the flat direction is not a coordinate axis.
+        let r = Quat::from_axis_angle(Vec3::new(0.3, -0.5, 0.8), 1.1).unwrap();
+        for turn in [Quat::IDENTITY, r] {
+            let b = [Vec3::X, Vec3::Y, -Vec3::Z];
+            let a = [Vec3::X, Vec3::Y, Vec3::Z].map(|v| turn * v);
+            let fit = Quat::align_vectors(&a, &b, None).unwrap();
+            assert!((fit.rssd - 2.0f64).abs() < 1e-14, "{fit:?}");
+        }
     }
 
     #[test]
