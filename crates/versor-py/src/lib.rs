@@ -8,10 +8,10 @@
 //! wrong call raises `ValueError` instead of panicking. Quaternion signs follow scipy's
 //! formulas wherever scipy is not canonical (see `scipy_sign`).
 
-use numpy::ndarray::{Array1, Array2};
+use numpy::ndarray::{Array1, Array2, ArrayViewD, IxDyn};
 use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
-    PyUntypedArrayMethods,
+    IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray1,
+    PyReadonlyArray2, PyReadonlyArrayDyn, PyUntypedArrayMethods, ToPyArray,
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -105,6 +105,93 @@ fn batch1<'py>(
     f: impl Fn(usize) -> f64 + Sync + Send,
 ) -> Bound<'py, PyArray1<f64>> {
     fill_array(py, PyArray1::zeros(py, [n], false), |i| [f(i)])
+}
+
+/// A float64 input of shape `(..., *tail)` (for example `(..., 4)` quaternions or `(..., 3, 3)`
+/// matrices) as flat rows of `tail`'s size, with its leading (stack) shape.
+///
+/// Long C-contiguous inputs are borrowed from numpy; short ones are copied, which costs less
+/// than rust-numpy's borrow tracking, and so are strided or broadcast views (read in logical
+/// order, so they need not be made contiguous by the caller).
+struct Input<'py> {
+    data: InputData<'py>,
+    lead: Vec<usize>,
+}
+
+enum InputData<'py> {
+    Borrowed(PyReadonlyArrayDyn<'py, f64>),
+    Copied(Vec<f64>),
+}
+
+impl<'py> Input<'py> {
+    /// # Errors
+    /// `ValueError` naming `name` if the trailing axes are not `tail`.
+    fn new(a: &Bound<'py, PyArrayDyn<f64>>, tail: &[usize], name: &str) -> PyResult<Self> {
+        let shape = a.shape();
+        let split = shape.len().checked_sub(tail.len());
+        let Some(split) = split.filter(|&s| shape[s..] == *tail) else {
+            return Err(PyValueError::new_err(format!(
+                "Expected `{name}` to have shape (..., {}), got {shape:?}.",
+                tail.iter()
+                    .map(|d| d.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        };
+        let lead = shape[..split].to_vec();
+        let n: usize = lead.iter().product();
+        // Logical (row-major) order, whatever the strides.
+        let copy = || a.to_owned_array().iter().copied().collect();
+        let data = if !a.is_c_contiguous() {
+            InputData::Copied(copy())
+        } else if n < GIL_ROWS {
+            InputData::Copied(a.to_vec().unwrap_or_else(|_| copy()))
+        } else {
+            let r = a
+                .try_readonly()
+                .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
+            match r.as_slice() {
+                Ok(_) => InputData::Borrowed(r),
+                Err(_) => InputData::Copied(copy()), // misaligned
+            }
+        };
+        Ok(Self { data, lead })
+    }
+
+    /// The elements in row-major order.
+    fn flat(&self) -> &[f64] {
+        match &self.data {
+            InputData::Borrowed(a) => a.as_slice().expect("checked in `new`"),
+            InputData::Copied(v) => v,
+        }
+    }
+
+    /// The rows as fixed-size arrays (`K` is the size of `tail`).
+    fn rows<const K: usize>(&self) -> &[[f64; K]] {
+        bytemuck::cast_slice(self.flat())
+    }
+}
+
+/// A fresh array of shape `lead + tail` whose rows (of `O` elements, `tail`'s size) are
+/// `out[i] = f(i)`: short batches built in a `Vec` and copied into numpy's array (cheaper than
+/// a zeroed array and a tracked borrow), long ones written in place as by [`fill_array`].
+fn batch_nd<'py, const O: usize>(
+    py: Python<'py>,
+    lead: &[usize],
+    tail: &[usize],
+    f: impl Fn(usize) -> [f64; O] + Sync + Send,
+) -> Bound<'py, PyArrayDyn<f64>> {
+    let n: usize = lead.iter().product();
+    let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
+    if n < GIL_ROWS {
+        let mut out = vec![[0.0; O]; n];
+        fill(&mut out, f);
+        ArrayViewD::from_shape(IxDyn(&shape), out.as_flattened())
+            .expect("the rows fill the shape")
+            .to_pyarray(py)
+    } else {
+        fill_array(py, PyArrayDyn::zeros(py, IxDyn(&shape), false), f)
+    }
 }
 
 fn quat(r: &[f64; 4]) -> Quat<f64> {
@@ -212,18 +299,19 @@ fn scipy_matrix_quat(r: &[f64; 9], assume_valid: bool) -> [f64; 4] {
     }
 }
 
-/// Normalises quaternions (rows `x, y, z, w`).
+/// Normalises quaternions (shape `(..., 4)`, `x, y, z, w`).
 ///
 /// # Errors
 /// `ValueError` (scipy's message) if any quaternion has zero or NaN norm.
 #[pyfunction]
 pub fn quat_normalize<'py>(
     py: Python<'py>,
-    q: PyReadonlyArray2<'py, f64>,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let q = rows::<4>(&q, "quat")?;
+    q: &Bound<'py, PyArrayDyn<f64>>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let input = Input::new(q, &[4], "quat")?;
+    let q = input.rows::<4>();
     let bad = Flag::new();
-    let out = batch(py, q.len(), |i| {
+    let out = batch_nd(py, &input.lead, &[4], |i| {
         let r = q[i];
         let n2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
         // Zero and NaN norms, as scipy's check.
@@ -258,15 +346,16 @@ impl Flag {
     }
 }
 
-/// Rotation matrices `(N, 3, 3)` of unit quaternions, by [`Quat::to_rotation_matrix`].
+/// Rotation matrices `(..., 3, 3)` of unit quaternions `(..., 4)`, by
+/// [`Quat::to_rotation_matrix`].
 #[pyfunction]
 pub fn quat_to_matrix<'py>(
     py: Python<'py>,
-    q: PyReadonlyArray2<'py, f64>,
-) -> PyResult<Bound<'py, PyArray3<f64>>> {
-    let q = rows::<4>(&q, "quat")?;
-    let n = q.len();
-    Ok(fill_array(py, PyArray3::zeros(py, [n, 3, 3], false), |i| {
+    q: &Bound<'py, PyArrayDyn<f64>>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let input = Input::new(q, &[4], "quat")?;
+    let q = input.rows::<4>();
+    Ok(batch_nd(py, &input.lead, &[3, 3], |i| {
         rows_of(&quat(&q[i]).to_rotation_matrix())
     }))
 }
@@ -277,7 +366,7 @@ fn non_finite_matrix(i: usize) -> PyErr {
     PyValueError::new_err(format!("Found non-finite elements in rotation matrix {i}."))
 }
 
-/// Quaternions of matrices (rows of 9, row-major) with scipy's sign (`scipy_sign`).
+/// Quaternions `(..., 4)` of matrices `(..., 3, 3)` with scipy's sign (`scipy_sign`).
 ///
 /// # Errors
 /// `ValueError` for a matrix with a NaN or infinite element.
@@ -291,12 +380,13 @@ fn non_finite_matrix(i: usize) -> PyErr {
 #[pyfunction]
 pub fn matrix_to_quat<'py>(
     py: Python<'py>,
-    m: PyReadonlyArray2<'py, f64>,
+    m: &Bound<'py, PyArrayDyn<f64>>,
     assume_valid: bool,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, i64)> {
-    let m = rows::<9>(&m, "matrix")?;
+) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, i64)> {
+    let input = Input::new(m, &[3, 3], "matrix")?;
+    let m = input.rows::<9>();
     let (non_finite, bad_det) = (Flag::new(), Flag::new());
-    let out = batch(py, m.len(), |i| {
+    let out = batch_nd(py, &input.lead, &[4], |i| {
         let r = &m[i];
         if r.iter().any(|c| !c.is_finite()) {
             non_finite.set(i);
@@ -319,11 +409,12 @@ pub fn matrix_to_quat<'py>(
 #[pyfunction]
 pub fn rotvec_to_quat<'py>(
     py: Python<'py>,
-    v: PyReadonlyArray2<'py, f64>,
+    v: &Bound<'py, PyArrayDyn<f64>>,
     scale: f64,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let v = rows::<3>(&v, "rotvec")?;
-    Ok(batch(py, v.len(), |i| {
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let input = Input::new(v, &[3], "rotvec")?;
+    let v = input.rows::<3>();
+    Ok(batch_nd(py, &input.lead, &[4], |i| {
         arr(Quat::from_rotation_vector(vec3(&v[i]) * scale))
     }))
 }
@@ -333,11 +424,12 @@ pub fn rotvec_to_quat<'py>(
 #[pyfunction]
 pub fn quat_to_rotvec<'py>(
     py: Python<'py>,
-    q: PyReadonlyArray2<'py, f64>,
+    q: &Bound<'py, PyArrayDyn<f64>>,
     scale: f64,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let q = rows::<4>(&q, "quat")?;
-    Ok(batch(py, q.len(), |i| {
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let input = Input::new(q, &[4], "quat")?;
+    let q = input.rows::<4>();
+    Ok(batch_nd(py, &input.lead, &[3], |i| {
         let r = quat(&q[i]).to_rotation_vector().r * scale;
         [r.x, r.y, r.z]
     }))
@@ -347,6 +439,9 @@ pub fn quat_to_rotvec<'py>(
 /// for extrinsic or all upper case for intrinsic, consecutive axes distinct, checked by the
 /// front-end): shorter sequences are padded with axes whose angles are zero.
 fn convention(seq: &str) -> PyResult<EulerConvention> {
+    if let Ok(conv) = seq.parse() {
+        return Ok(conv); // three axes
+    }
     let bad = || PyValueError::new_err(format!("Invalid Euler sequence {seq:?}."));
     let lower = seq.to_ascii_lowercase();
     let mut s: Vec<char> = lower.chars().collect();
@@ -366,25 +461,20 @@ fn convention(seq: &str) -> PyResult<EulerConvention> {
     name.parse().map_err(|_| bad())
 }
 
-/// Quaternions of Euler angles `(N, k)` (`k` = the length of `seq`) scaled by `scale`, by
+/// Quaternions `(..., 4)` of Euler angles `(..., k)` (`k` = the length of `seq`) scaled by `scale`, by
 /// [`Quat::from_euler`]: the product of the axis quaternions, with the sign of that formula.
 #[pyfunction]
 pub fn euler_to_quat<'py>(
     py: Python<'py>,
     seq: &str,
-    angles: PyReadonlyArray2<'py, f64>,
+    angles: &Bound<'py, PyArrayDyn<f64>>,
     scale: f64,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let conv = convention(seq)?;
     let k = seq.len();
-    if angles.shape()[1] != k {
-        return Err(PyValueError::new_err("angles do not match the sequence"));
-    }
-    let a = angles
-        .as_slice()
-        .map_err(|_| PyValueError::new_err("`angles` must be C-contiguous."))?;
-    let n = angles.shape()[0];
-    Ok(batch(py, n, |i| {
+    let input = Input::new(angles, &[k], "angles")?;
+    let a = input.flat();
+    Ok(batch_nd(py, &input.lead, &[4], |i| {
         let mut t = [0.0; 3];
         for j in 0..k {
             t[j] = a[i * k + j] * scale;
@@ -400,11 +490,12 @@ pub fn euler_to_quat<'py>(
 #[pyfunction]
 pub fn quat_to_euler<'py>(
     py: Python<'py>,
-    q: PyReadonlyArray2<'py, f64>,
+    q: &Bound<'py, PyArrayDyn<f64>>,
     seq: &str,
     scale: f64,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, usize)> {
-    let q = rows::<4>(&q, "quat")?;
+) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, usize)> {
+    let input = Input::new(q, &[4], "quat")?;
+    let q = input.rows::<4>();
     if seq.len() != 3 {
         return Err(PyValueError::new_err(format!(
             "Expected 3 axes, got {seq}."
@@ -416,7 +507,7 @@ pub fn quat_to_euler<'py>(
     let locked = AtomicUsize::new(0);
     // scipy's ranges: versor's +pi for the outer angles is scipy's -pi.
     let wrap = |x: f64| if x >= pi { x - 2.0 * pi } else { x };
-    let out = batch(py, q.len(), |i| {
+    let out = batch_nd(py, &input.lead, &[3], |i| {
         let [a, b, c] = quat(&q[i]).to_euler(conv).angles;
         let near = if proper {
             b.abs() <= 1e-7 || (b - pi).abs() <= 1e-7
@@ -431,31 +522,39 @@ pub fn quat_to_euler<'py>(
     Ok((out, locked.into_inner()))
 }
 
-/// Hamilton products `p * q`, normalised, broadcasting a single row against many.
+/// Hamilton products `p * q`, normalised, broadcasting a single row against many (the
+/// result has the leading shape of the longer operand).
 #[pyfunction]
 pub fn quat_compose<'py>(
     py: Python<'py>,
-    p: PyReadonlyArray2<'py, f64>,
-    q: PyReadonlyArray2<'py, f64>,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let (p, q) = (rows::<4>(&p, "p")?, rows::<4>(&q, "q")?);
-    let n = broadcast_len(p.len(), q.len())?;
-    Ok(batch(py, n, |i| {
+    p: &Bound<'py, PyArrayDyn<f64>>,
+    q: &Bound<'py, PyArrayDyn<f64>>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let (pi, qi) = (Input::new(p, &[4], "p")?, Input::new(q, &[4], "q")?);
+    let (p, q) = (pi.rows::<4>(), qi.rows::<4>());
+    broadcast_len(p.len(), q.len())?;
+    let lead = if q.len() == 1 { &pi.lead } else { &qi.lead };
+    Ok(batch_nd(py, lead, &[4], |i| {
         normalized(arr(quat(&p[bi(i, p.len())]) * quat(&q[bi(i, q.len())])))
     }))
 }
 
 /// Rotated vectors `q v q*` (or `q* v q` when `inverse`), broadcasting a single rotation or a
-/// single vector.
+/// single vector (the result has the leading shape of the longer operand).
 #[pyfunction]
 pub fn quat_apply<'py>(
     py: Python<'py>,
-    q: PyReadonlyArray2<'py, f64>,
-    v: PyReadonlyArray2<'py, f64>,
+    q: &Bound<'py, PyArrayDyn<f64>>,
+    v: &Bound<'py, PyArrayDyn<f64>>,
     inverse: bool,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let (q, v) = (rows::<4>(&q, "quat")?, rows::<3>(&v, "vectors")?);
-    let n = broadcast_len(q.len(), v.len())?;
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let (qi, vi) = (
+        Input::new(q, &[4], "quat")?,
+        Input::new(v, &[3], "vectors")?,
+    );
+    let (q, v) = (qi.rows::<4>(), vi.rows::<3>());
+    broadcast_len(q.len(), v.len())?;
+    let lead = if v.len() == 1 { &qi.lead } else { &vi.lead };
     if q.len() == 1 {
         // One rotation: its matrix once, as scipy (and as fast as a product can be).
         let mut r = quat(&q[0]);
@@ -463,12 +562,12 @@ pub fn quat_apply<'py>(
             r = r.conjugate();
         }
         let m = r.to_rotation_matrix();
-        return Ok(batch(py, n, |i| {
+        return Ok(batch_nd(py, lead, &[3], |i| {
             let o = m * vec3(&v[bi(i, v.len())]);
             [o.x, o.y, o.z]
         }));
     }
-    Ok(batch(py, n, |i| {
+    Ok(batch_nd(py, lead, &[3], |i| {
         let mut r = quat(&q[i]);
         if inverse {
             r = r.conjugate();
@@ -482,20 +581,24 @@ pub fn quat_apply<'py>(
 #[pyfunction]
 pub fn quat_inv<'py>(
     py: Python<'py>,
-    q: PyReadonlyArray2<'py, f64>,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let q = rows::<4>(&q, "quat")?;
-    Ok(batch(py, q.len(), |i| arr(quat(&q[i]).conjugate())))
+    q: &Bound<'py, PyArrayDyn<f64>>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let input = Input::new(q, &[4], "quat")?;
+    let q = input.rows::<4>();
+    Ok(batch_nd(py, &input.lead, &[4], |i| {
+        arr(quat(&q[i]).conjugate())
+    }))
 }
 
-/// Rotation angles in [0, pi], by [`Quat::angle`].
+/// Rotation angles in [0, pi] (shape `(...)` for quaternions `(..., 4)`), by [`Quat::angle`].
 #[pyfunction]
 pub fn quat_magnitude<'py>(
     py: Python<'py>,
-    q: PyReadonlyArray2<'py, f64>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let q = rows::<4>(&q, "quat")?;
-    Ok(batch1(py, q.len(), |i| quat(&q[i]).angle()))
+    q: &Bound<'py, PyArrayDyn<f64>>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let input = Input::new(q, &[4], "quat")?;
+    let q = input.rows::<4>();
+    Ok(batch_nd(py, &input.lead, &[], |i| [quat(&q[i]).angle()]))
 }
 
 /// The angles of `q * p^-1` (scipy's `approx_equal` measure), broadcasting.
@@ -536,11 +639,12 @@ pub fn quat_pow<'py>(
 #[pyo3(signature = (q, groups, weights=None))]
 pub fn quat_mean<'py>(
     py: Python<'py>,
-    q: PyReadonlyArray2<'py, f64>,
+    q: &Bound<'py, PyArrayDyn<f64>>,
     groups: usize,
     weights: Option<PyReadonlyArray1<'py, f64>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let q = rows::<4>(&q, "quat")?;
+    let input = Input::new(q, &[4], "quat")?;
+    let q = input.rows::<4>();
     let w = match &weights {
         Some(w) => Some(slice1(w, "weights")?),
         None => None,

@@ -1,18 +1,25 @@
 """Argument handling shared by the compatible classes: float64 promotion, flat row views.
 
-Every array handed to ``versor._native`` goes through :func:`rows`, which makes it a
-C-contiguous ``(N, k)`` float64 array (copying only when the input is not one already), so the
-Rust side never sees a strided, read-only-by-accident or object array.
+Every array handed to ``versor._native`` is float64 (:func:`promote`). The rotation kernels take
+``(..., k)`` arrays of any strides and return the same leading shape (they copy strided or
+broadcast views themselves); the others take flat rows from :func:`rows`, a C-contiguous
+``(N, k)`` array (copying only when the input is not one already). So the Rust side never sees
+an object array or a wrong dtype.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+_FLOAT64 = np.dtype(np.float64)
+
+
 def promote(x) -> np.ndarray:
     """``x`` as a float64 array, as scipy's ``_promote`` (integers, booleans and float32
     become float64). Refused: ``None``, complex, string and other non-numeric arrays
     (``TypeError``) and object arrays (``ValueError``, as scipy's Cython entry points)."""
+    if type(x) is np.ndarray and x.dtype is _FLOAT64:
+        return x  # the common case, without numpy calls
     if x is None:
         raise TypeError("expected an array of numbers, got None")
     a = np.asarray(x)

@@ -31,11 +31,22 @@ _GIMBAL_MESSAGE = (
     "reproduce the rotation exactly; the third angle is set to zero only at lock itself."
 )
 
+_RAD2DEG = 180.0 / np.pi
+
 _SEQ_AXES = "Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {}"
 
 
+# (seq, exact3) -> intrinsic, for the sequences that passed _check_seq.
+_CHECKED_SEQS: dict = {}
+
+
 def _check_seq(seq: str, exact3: bool) -> bool:
-    """scipy's checks of an Euler sequence; returns whether it is intrinsic."""
+    """scipy's checks of an Euler sequence; returns whether it is intrinsic (remembered for
+    the valid sequences, at most a few dozen)."""
+    if type(seq) is str:
+        intrinsic = _CHECKED_SEQS.get((seq, exact3))
+        if intrinsic is not None:
+            return intrinsic
     if not isinstance(seq, str):
         raise ValueError(f"Expected `seq` to be a string, got {type(seq)}")
     n = len(seq)
@@ -52,6 +63,8 @@ def _check_seq(seq: str, exact3: bool) -> bool:
         raise ValueError(_SEQ_AXES.format(seq))
     if any(seq[i] == seq[i + 1] for i in range(n - 1)):
         raise ValueError(f"Expected consecutive axes to be different, got {seq}")
+    if type(seq) is str:
+        _CHECKED_SEQS[seq, exact3] = intrinsic
     return intrinsic
 
 
@@ -66,19 +79,18 @@ def _davenport_order(order) -> bool:
         f"intrinsic sequences, got {order}")
 
 
-def _normalize(quat: np.ndarray) -> np.ndarray:
-    shape = quat.shape
-    return _native.quat_normalize(rows(quat, 4)).reshape(shape)
-
-
 def _compose(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Normalised Hamilton products with numpy broadcasting of the leading shapes."""
+    if p.ndim == 2 and q.ndim == 2:
+        pn, qn = p.shape[0], q.shape[0]
+        if pn == qn or pn == 1 or qn == 1:
+            return _native.quat_compose(p, q)  # the shape of the longer operand
     shape = np.broadcast_shapes(p.shape, q.shape)
     pn, qn = p.size // 4, q.size // 4
     if not (pn == qn and p.shape == q.shape) and pn != 1 and qn != 1:
         p = np.broadcast_to(p, shape)
         q = np.broadcast_to(q, shape)
-    return _native.quat_compose(rows(p, 4), rows(q, 4)).reshape(shape)
+    return _native.quat_compose(p, q).reshape(shape)
 
 
 def _shape_arg(num, shape):
@@ -109,7 +121,7 @@ class Rotation:
         if scalar_first:
             quat = np.roll(quat, -1, axis=-1)
         if normalize:
-            quat = _normalize(quat)
+            quat = _native.quat_normalize(quat)
         elif copy:
             quat = np.array(quat, dtype=np.float64, copy=True)
         self._quat = quat
@@ -119,6 +131,14 @@ class Rotation:
         rot = cls.__new__(cls)
         rot._single = quat.ndim == 1
         rot._quat = quat[None, :] if rot._single else quat
+        return rot
+
+    @staticmethod
+    def _wrap(quat: np.ndarray, single: bool) -> "Rotation":
+        """A rotation holding ``quat`` (``(1, 4)`` when ``single``) as it is."""
+        rot = object.__new__(Rotation)
+        rot._quat = quat
+        rot._single = single
         return rot
 
     # ---- constructors -------------------------------------------------------------------
@@ -133,13 +153,13 @@ class Rotation:
             raise ValueError(
                 f"Expected `matrix` to have shape (..., 3, 3), got {matrix.shape}")
         lead = matrix.shape[:-2]
-        quat, bad = _native.matrix_to_quat(rows(matrix, 9), bool(assume_valid))
+        quat, bad = _native.matrix_to_quat(matrix, bool(assume_valid))
         if bad >= 0:
             flat = matrix.reshape(-1, 3, 3)
             raise ValueError(
                 "Non-positive determinant (left-handed or null coordinate frame) in "
                 f"rotation matrix {bad}: {flat[bad]}.")
-        return Rotation._from_raw_quat(quat.reshape(lead + (4,)))
+        return Rotation._from_raw_quat(quat)
 
     @staticmethod
     def from_rotvec(rotvec, degrees: bool = False) -> "Rotation":
@@ -148,8 +168,7 @@ class Rotation:
             raise ValueError(
                 f"Expected `rot_vec` to have shape (..., 3), got {rotvec.shape}")
         scale = np.pi / 180.0 if degrees else 1.0
-        quat = _native.rotvec_to_quat(rows(rotvec, 3), scale)
-        return Rotation._from_raw_quat(quat.reshape(rotvec.shape[:-1] + (4,)))
+        return Rotation._from_raw_quat(_native.rotvec_to_quat(rotvec, scale))
 
     @staticmethod
     def from_euler(seq: str, angles, degrees: bool = False) -> "Rotation":
@@ -163,9 +182,7 @@ class Rotation:
                 "Expected last dimension of `angles` to match number of sequence axes "
                 f"specified, got {angles.shape[-1]}.")
         scale = np.pi / 180.0 if degrees else 1.0
-        quat = _native.euler_to_quat(seq, rows(angles, k), scale)
-        lead = angles.shape[:-1]
-        return Rotation._from_raw_quat(quat.reshape(lead + (4,)))
+        return Rotation._from_raw_quat(_native.euler_to_quat(seq, angles, scale))
 
     @staticmethod
     def from_mrp(mrp) -> "Rotation":
@@ -224,22 +241,20 @@ class Rotation:
         return self._out(q)
 
     def as_matrix(self) -> np.ndarray:
-        m = _native.quat_to_matrix(rows(self._quat, 4))
-        return self._out(m.reshape(self._quat.shape[:-1] + (3, 3)))
+        m = _native.quat_to_matrix(self._quat)
+        return m[0] if self._single else m
 
     def as_rotvec(self, degrees: bool = False) -> np.ndarray:
-        scale = 180.0 / np.pi if degrees else 1.0
-        r = _native.quat_to_rotvec(rows(self._quat, 4), scale)
-        return self._out(r.reshape(self._quat.shape[:-1] + (3,)))
+        r = _native.quat_to_rotvec(self._quat, _RAD2DEG if degrees else 1.0)
+        return r[0] if self._single else r
 
     def as_euler(self, seq: str, degrees: bool = False, *,
                  suppress_warnings: bool = False) -> np.ndarray:
-        _check_seq(seq, exact3=True)
-        scale = 180.0 / np.pi if degrees else 1.0
-        angles, locked = _native.quat_to_euler(rows(self._quat, 4), seq, scale)
+        _check_seq(seq, True)
+        angles, locked = _native.quat_to_euler(self._quat, seq, _RAD2DEG if degrees else 1.0)
         if locked and not suppress_warnings:
             warnings.warn(_GIMBAL_MESSAGE, UserWarning, stacklevel=2)
-        return self._out(angles.reshape(self._quat.shape[:-1] + (3,)))
+        return angles[0] if self._single else angles
 
     def as_mrp(self) -> np.ndarray:
         p = _native.quat_to_mrp(rows(self._quat, 4))
@@ -286,6 +301,14 @@ class Rotation:
 
     def apply(self, vectors, inverse: bool = False) -> np.ndarray:
         vectors = promote(vectors)
+        q = self._quat
+        nd = vectors.ndim
+        if q.ndim == 2 and (nd == 1 or nd == 2) and vectors.shape[-1] == 3:
+            nq, nv = q.shape[0], vectors.shape[0] if nd == 2 else 1
+            if nq == nv or nq == 1 or nv == 1:
+                # (N, 3): the shape of the longer operand.
+                out = _native.quat_apply(q, vectors, bool(inverse))
+                return out[0] if self._single and nd == 1 else out
         single_vector = vectors.ndim == 1
         if vectors.ndim == 0 or vectors.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {vectors.shape}.")
@@ -299,7 +322,7 @@ class Rotation:
         if not (qs == vs) and nq != 1 and nv != 1:
             q = np.broadcast_to(q, shape + (4,))
             v = np.broadcast_to(v, shape + (3,))
-        out = _native.quat_apply(rows(q, 4), rows(v, 3), bool(inverse))
+        out = _native.quat_apply(q, v, bool(inverse))
         out = out.reshape(shape + (3,))
         if self._single and single_vector:
             return out[0]
@@ -312,10 +335,8 @@ class Rotation:
             raise ValueError(
                 f"Cannot broadcast {self._quat.shape[:-1]} rotations in first to "
                 f"{other._quat.shape[:-1]} rotations in second object.")
-        quat = _compose(self._quat, other._quat)
-        if self._single and other._single:
-            quat = quat[0]
-        return Rotation._from_raw_quat(quat)
+        return Rotation._wrap(_compose(self._quat, other._quat),
+                              self._single and other._single)
 
     def __pow__(self, n, modulus=None) -> "Rotation":
         if modulus is not None:
@@ -332,7 +353,7 @@ class Rotation:
             quat = np.zeros_like(q)
             quat[..., 3] = 1.0
         elif n == -1:
-            quat = _native.quat_inv(rows(q, 4)).reshape(q.shape)
+            quat = _native.quat_inv(q)
         elif n == 1:
             quat = q.copy()
         else:
@@ -340,11 +361,10 @@ class Rotation:
         return Rotation._from_raw_quat(quat[0] if self._single else quat)
 
     def inv(self) -> "Rotation":
-        q = _native.quat_inv(rows(self._quat, 4)).reshape(self._quat.shape)
-        return Rotation._from_raw_quat(q[0] if self._single else q)
+        return Rotation._wrap(_native.quat_inv(self._quat), self._single)
 
     def magnitude(self):
-        m = _native.quat_magnitude(rows(self._quat, 4)).reshape(self._quat.shape[:-1])
+        m = _native.quat_magnitude(self._quat)
         return m[0] if self._single else m
 
     def approx_equal(self, other: "Rotation", atol=None, degrees: bool = False):
@@ -374,6 +394,8 @@ class Rotation:
 
     def mean(self, weights=None, axis=None) -> "Rotation":
         q = self._quat
+        if weights is None and axis is None and q.ndim == 2 and q.shape[0] > 0:
+            return Rotation._wrap(_native.quat_mean(q, 1, None), True)
         if q.shape[0] == 0:
             raise ValueError("Mean of an empty rotation set is undefined.")
         nd = q.ndim - 1
