@@ -631,7 +631,7 @@ pub fn quat_pow<'py>(
 }
 
 /// Chordal means of `groups` consecutive groups of equal size, optionally weighted, by
-/// [`Quat::chordal_mean`].
+/// [`Quat::chordal_mean`] ([`Quat::par_chordal_mean`], the same bits, for long groups).
 ///
 /// # Errors
 /// `ValueError` for versor's errors (empty groups, non-finite input, negative weights).
@@ -653,27 +653,33 @@ pub fn quat_mean<'py>(
         return Err(PyValueError::new_err("mean: inconsistent group sizes"));
     }
     let k = q.len() / groups;
-    let quats: Vec<Quat<f64>> = q.iter().map(quat).collect();
-    let means: Vec<Result<[f64; 4], versor::Error>> = py.detach(|| {
-        (0..groups)
-            .map(|g| {
-                let ws = w.map(|w| &w[g * k..(g + 1) * k]);
-                let all_zero = ws.is_some_and(|ws| ws.iter().all(|&x| x == 0.0));
-                if all_zero {
-                    // scipy's eigenvector of the zero matrix.
-                    return Ok([0.0, 0.0, 0.0, 1.0]);
-                }
-                Quat::chordal_mean(&quats[g * k..(g + 1) * k], ws).map(arr)
-            })
-            .collect()
-    });
+    let quats: &[Quat<f64>] = bytemuck::cast_slice(q);
+    let mean = |g: usize| {
+        let ws = w.map(|w| &w[g * k..(g + 1) * k]);
+        if ws.is_some_and(|ws| ws.iter().all(|&x| x == 0.0)) {
+            // scipy's eigenvector of the zero matrix.
+            return Ok([0.0, 0.0, 0.0, 1.0]);
+        }
+        let group = &quats[g * k..(g + 1) * k];
+        // The same bits either way; long groups sum their blocks on rayon's pool.
+        if k >= PAR_ROWS {
+            Quat::par_chordal_mean(group, ws).map(arr)
+        } else {
+            Quat::chordal_mean(group, ws).map(arr)
+        }
+    };
+    let means: Vec<Result<[f64; 4], versor::Error>> = if q.len() < GIL_ROWS {
+        (0..groups).map(mean).collect()
+    } else {
+        py.detach(|| (0..groups).map(mean).collect())
+    };
     let mut flat = Vec::with_capacity(groups * 4);
     for m in means {
         flat.extend_from_slice(&m.map_err(|e| PyValueError::new_err(e.to_string()))?);
     }
     Ok(Array2::from_shape_vec((groups, 4), flat)
-        .expect("4 groups elements")
-        .into_pyarray(py))
+        .expect("4 elements per group")
+        .to_pyarray(py))
 }
 
 /// Spherical linear interpolation along a keyframe sequence: for each time `t`, the segment

@@ -338,7 +338,11 @@ mod par {
     use rayon::prelude::*;
 
     use super::{apply_in_place, apply_into, check_len, rotate_matrix, PAR_CHUNK};
-    use crate::{Quat, Real, Vec3};
+    use crate::estimation::mean::{
+        chordal_add, chordal_block_sum, chordal_check, chordal_finish, CHORDAL_BLOCK,
+    };
+    use crate::{Error, Quat, Real, Vec3};
+    use alloc::vec::Vec;
 
     impl<T: Real> Quat<T> {
         /// [`rotate_slice`](Self::rotate_slice) on rayon's thread pool, in chunks of
@@ -376,6 +380,34 @@ mod par {
                 .par_chunks_mut(PAR_CHUNK)
                 .zip(rotations.par_chunks(PAR_CHUNK))
                 .for_each(|(p, r)| Self::rotate_each(r, p));
+        }
+
+        /// [`chordal_mean`](Self::chordal_mean) with the sums of its blocks of 16384 rotations
+        /// computed on rayon's thread pool and added in order; the same result bit for bit,
+        /// and the same error (that of the first bad rotation).
+        ///
+        /// # Errors
+        /// As [`chordal_mean`](Self::chordal_mean).
+        ///
+        /// ```
+        /// use versor::Quat;
+        /// let q: Vec<_> = (0..40_000).map(|i| Quat::from_rotation_z(1e-5 * i as f64)).collect();
+        /// let m = Quat::par_chordal_mean(&q, None).unwrap();
+        /// assert_eq!(m, Quat::chordal_mean(&q, None).unwrap());
+        /// assert!(m.eq_rotation(Quat::from_rotation_z(1e-5 * 39_999.0 / 2.0), 1e-12));
+        /// ```
+        pub fn par_chordal_mean(rotations: &[Self], weights: Option<&[T]>) -> Result<Self, Error> {
+            let inv_max = chordal_check(rotations, weights)?;
+            let sums: Vec<Result<[[T; 4]; 4], Error>> =
+                (0..rotations.len().div_ceil(CHORDAL_BLOCK))
+                    .into_par_iter()
+                    .map(|block| chordal_block_sum(rotations, weights, inv_max, block))
+                    .collect();
+            let mut m = [[T::ZERO; 4]; 4];
+            for sum in sums {
+                chordal_add(&mut m, &sum?);
+            }
+            chordal_finish(m)
         }
     }
 }
@@ -450,5 +482,31 @@ mod tests {
     #[test]
     fn dispatched_and_portable_loops_agree_f64() {
         every_path_gives_the_same_bits::<f64>();
+    }
+
+    /// The parallel chordal mean adds the same block sums in the same order as the serial one
+    /// (three blocks and part of a fourth, with and without weights) and reports the same
+    /// first error.
+    #[cfg(feature = "rayon")]
+    #[test]
+    fn par_chordal_mean_is_the_serial_one() {
+        use crate::estimation::mean::CHORDAL_BLOCK;
+        use crate::Error;
+        let (_, points) = inputs::<f64>(3 * CHORDAL_BLOCK + 17);
+        let q: Vec<Quat<f64>> = points
+            .iter()
+            .map(|p| Quat::new(p.x, p.y, p.z, 0.5))
+            .collect();
+        let w: Vec<f64> = points.iter().map(|p| p.x.abs()).collect();
+        for weights in [None, Some(&w[..])] {
+            let serial = Quat::chordal_mean(&q, weights).unwrap();
+            assert_eq!(Quat::par_chordal_mean(&q, weights), Ok(serial));
+        }
+        let mut bad = q.clone();
+        bad[2 * CHORDAL_BLOCK + 5] = Quat::new(0.0, 0.0, 0.0, 0.0);
+        bad[3 * CHORDAL_BLOCK + 1] = Quat::new(f64::NAN, 0.0, 0.0, 1.0);
+        let serial = Quat::chordal_mean(&bad, None);
+        assert_eq!(serial, Err(Error::ZeroNorm));
+        assert_eq!(Quat::par_chordal_mean(&bad, None), serial);
     }
 }

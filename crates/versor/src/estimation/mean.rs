@@ -40,6 +40,71 @@ pub(crate) fn weight<T: Real>(weights: Option<&[T]>, i: usize, inv_max: T) -> T 
     weights.map_or(T::ONE, |w| w[i] * inv_max)
 }
 
+/// Rotations per block of the chordal mean's sum `M = sum_i w_i q_i q_i^T`: each block is
+/// summed in order and the block sums are added in order, so that the parallel version
+/// (`Quat::par_chordal_mean`, feature `rayon`) gives the same bits. Blocked summation also
+/// bounds the rounding error by about `(n / B + B) eps` instead of `n eps`.
+pub(crate) const CHORDAL_BLOCK: usize = 1 << 14;
+
+/// The checks of [`Quat::chordal_mean`] (empty input, the weights) and the scale `1 / max`
+/// of the weights.
+pub(crate) fn chordal_check<T: Real>(
+    rotations: &[Quat<T>],
+    weights: Option<&[T]>,
+) -> Result<T, Error> {
+    if rotations.is_empty() {
+        return Err(Error::EmptyInput);
+    }
+    Ok(T::ONE / check_weights(rotations.len(), weights)?)
+}
+
+/// The upper triangle of `sum_i w_i a_i a_i^T` over block `block` (of [`CHORDAL_BLOCK`]
+/// rotations) of `rotations`, the `a_i` normalised and the weights scaled by `inv_max`.
+///
+/// # Errors
+/// [`Error::ZeroNorm`] or [`Error::NonFinite`] for the first bad rotation of the block.
+pub(crate) fn chordal_block_sum<T: Real>(
+    rotations: &[Quat<T>],
+    weights: Option<&[T]>,
+    inv_max: T,
+    block: usize,
+) -> Result<[[T; 4]; 4], Error> {
+    let start = block * CHORDAL_BLOCK;
+    let end = (start + CHORDAL_BLOCK).min(rotations.len());
+    let mut m = [[T::ZERO; 4]; 4];
+    for (i, q) in rotations.iter().enumerate().take(end).skip(start) {
+        let a = q.try_normalize()?.to_array();
+        let w = weight(weights, i, inv_max);
+        for r in 0..4 {
+            for c in r..4 {
+                m[r][c] += w * a[r] * a[c];
+            }
+        }
+    }
+    Ok(m)
+}
+
+/// `m += b` for the upper triangles of two block sums.
+pub(crate) fn chordal_add<T: Real>(m: &mut [[T; 4]; 4], b: &[[T; 4]; 4]) {
+    for r in 0..4 {
+        for c in r..4 {
+            m[r][c] += b[r][c];
+        }
+    }
+}
+
+/// The chordal mean from the upper triangle of `M`: its top eigenvector, normalised and
+/// canonical.
+pub(crate) fn chordal_finish<T: Real>(mut m: [[T; 4]; 4]) -> Result<Quat<T>, Error> {
+    for r in 0..4 {
+        for c in 0..r {
+            m[r][c] = m[c][r];
+        }
+    }
+    let (v, _) = top_eigenvector4(m);
+    Ok(Quat::from_array(v).try_normalize()?.canonical())
+}
+
 /// Options of [`Quat::karcher_mean`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KarcherOptions<T> {
@@ -81,7 +146,8 @@ impl<T: Real> Quat<T> {
     /// and Dynamics 30(4), 1193-1197): the minimiser is the unit eigenvector of the largest
     /// eigenvalue of `M = sum_i w_i q_i q_i^T` (4x4), which does not depend on the signs of
     /// the `q_i`. The inputs are normalised; the weights are scaled by their maximum (so any
-    /// finite scale works without overflow); the eigenvector comes from a cyclic Jacobi
+    /// finite scale works without overflow); `M` is summed in blocks of 16384 rotations (the
+    /// block sums added in order); the eigenvector comes from a cyclic Jacobi
     /// iteration (accurate to a few ulps when the top eigenvalue is well separated). Without
     /// weights every rotation has weight 1.
     ///
@@ -104,28 +170,15 @@ impl<T: Real> Quat<T> {
     /// assert!(w.eq_rotation(q[0], 1e-15));
     /// ```
     pub fn chordal_mean(rotations: &[Self], weights: Option<&[T]>) -> Result<Self, Error> {
-        if rotations.is_empty() {
-            return Err(Error::EmptyInput);
-        }
-        let max = check_weights(rotations.len(), weights)?;
-        let inv_max = T::ONE / max;
+        let inv_max = chordal_check(rotations, weights)?;
         let mut m = [[T::ZERO; 4]; 4];
-        for (i, q) in rotations.iter().enumerate() {
-            let a = q.try_normalize()?.to_array();
-            let w = weight(weights, i, inv_max);
-            for r in 0..4 {
-                for c in r..4 {
-                    m[r][c] += w * a[r] * a[c];
-                }
-            }
+        for block in 0..rotations.len().div_ceil(CHORDAL_BLOCK) {
+            chordal_add(
+                &mut m,
+                &chordal_block_sum(rotations, weights, inv_max, block)?,
+            );
         }
-        for r in 0..4 {
-            for c in 0..r {
-                m[r][c] = m[c][r];
-            }
-        }
-        let (v, _) = top_eigenvector4(m);
-        Ok(Self::from_array(v).try_normalize()?.canonical())
+        chordal_finish(m)
     }
 
     /// The weighted geodesic (Karcher, or Riemannian L2) mean: the rotation `R` minimising

@@ -81,10 +81,6 @@ def _davenport_order(order) -> bool:
 
 def _compose(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Normalised Hamilton products with numpy broadcasting of the leading shapes."""
-    if p.ndim == 2 and q.ndim == 2:
-        pn, qn = p.shape[0], q.shape[0]
-        if pn == qn or pn == 1 or qn == 1:
-            return _native.quat_compose(p, q)  # the shape of the longer operand
     shape = np.broadcast_shapes(p.shape, q.shape)
     pn, qn = p.size // 4, q.size // 4
     if not (pn == qn and p.shape == q.shape) and pn != 1 and qn != 1:
@@ -331,6 +327,13 @@ class Rotation:
     def __mul__(self, other):
         if not isinstance(other, Rotation):
             return NotImplemented
+        p, q = self._quat, other._quat
+        if p.ndim == 2 and q.ndim == 2:
+            pn, qn = p.shape[0], q.shape[0]
+            if pn == qn or pn == 1 or qn == 1:
+                # (N, 4): the shape of the longer operand.
+                return Rotation._wrap(_native.quat_compose(p, q),
+                                      self._single and other._single)
         if not broadcastable(self._quat.shape, other._quat.shape):
             raise ValueError(
                 f"Cannot broadcast {self._quat.shape[:-1]} rotations in first to "
