@@ -8,7 +8,7 @@
 //! wrong call raises `ValueError` instead of panicking. Quaternion signs follow scipy's
 //! formulas wherever scipy is not canonical (see `scipy_sign`).
 
-use numpy::ndarray::{Array1, Array2, ArrayViewD, IxDyn};
+use numpy::ndarray::{Array1, Array2, ArrayD, IxDyn};
 use numpy::{
     IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray1,
     PyReadonlyArray2, PyReadonlyArrayDyn, PyUntypedArrayMethods, ToPyArray,
@@ -172,9 +172,30 @@ impl<'py> Input<'py> {
     }
 }
 
+/// Output arrays of at least this many bytes are numpy's own allocation, which asks the kernel
+/// for huge pages from 4 MiB on (see [`fill_array`]); shorter ones are collected in a `Vec`
+/// that numpy takes over, so they are neither zeroed first nor copied.
+const NUMPY_ALLOC_BYTES: usize = 1 << 22;
+
+/// `out[i] = f(i)` for `i < n`, collected, in parallel for long batches (chunks of at least
+/// [`PAR_ROWS`] rows, as [`fill`]).
+fn collect_rows<const O: usize>(
+    n: usize,
+    f: impl Fn(usize) -> [f64; O] + Sync + Send,
+) -> Vec<[f64; O]> {
+    if n < PAR_ROWS {
+        (0..n).map(f).collect()
+    } else {
+        (0..n)
+            .into_par_iter()
+            .with_min_len(PAR_ROWS)
+            .map(f)
+            .collect()
+    }
+}
+
 /// A fresh array of shape `lead + tail` whose rows (of `O` elements, `tail`'s size) are
-/// `out[i] = f(i)`: short batches built in a `Vec` and copied into numpy's array (cheaper than
-/// a zeroed array and a tracked borrow), long ones written in place as by [`fill_array`].
+/// `out[i] = f(i)`, the GIL released for long batches.
 fn batch_nd<'py, const O: usize>(
     py: Python<'py>,
     lead: &[usize],
@@ -183,15 +204,17 @@ fn batch_nd<'py, const O: usize>(
 ) -> Bound<'py, PyArrayDyn<f64>> {
     let n: usize = lead.iter().product();
     let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
-    if n < GIL_ROWS {
-        let mut out = vec![[0.0; O]; n];
-        fill(&mut out, f);
-        ArrayViewD::from_shape(IxDyn(&shape), out.as_flattened())
-            .expect("the rows fill the shape")
-            .to_pyarray(py)
-    } else {
-        fill_array(py, PyArrayDyn::zeros(py, IxDyn(&shape), false), f)
+    if n * O * size_of::<f64>() >= NUMPY_ALLOC_BYTES {
+        return fill_array(py, PyArrayDyn::zeros(py, IxDyn(&shape), false), f);
     }
+    let rows = if n < GIL_ROWS {
+        collect_rows(n, f)
+    } else {
+        py.detach(|| collect_rows(n, f))
+    };
+    ArrayD::from_shape_vec(IxDyn(&shape), bytemuck::cast_vec(rows))
+        .expect("the rows fill the shape")
+        .into_pyarray(py)
 }
 
 fn quat(r: &[f64; 4]) -> Quat<f64> {
