@@ -1,12 +1,19 @@
 """versor.transform against scipy.spatial.transform, interleaved, on the same inputs.
 
-    python crates/versor-py/bench/bench.py [--write BENCHMARKS.md] [--quick]
+    python crates/versor-py/bench/bench.py [--write BENCHMARKS.md] [--quick] [--rows a,b]
 
-For N = 1, 1e3 and 1e6 rotations each row is timed alternately for versor and scipy (five
-rounds, the best of each kept; small N loop many calls per round), with versor using what a
-user gets by default (rayon's pool: both cores here). A child process repeats versor's 1e6
-column with ``RAYON_NUM_THREADS=1`` for the single-thread figures. ``--write`` replaces the
-section between the ``<!-- versor-py bench -->`` markers of the given file.
+For N = 1, 1e3 and 1e6 rotations each row is timed alternately for versor and scipy (seven
+rounds, five at 1e6, the best of each kept; small N loop many calls per round), with versor
+using what a user gets by default (rayon's pool: both cores here). A child process repeats
+versor's 1e6 column with ``RAYON_NUM_THREADS=1`` for the single-thread figures. ``--write``
+replaces the section between the ``<!-- versor-py bench -->`` markers of the given file;
+``--rows`` times only the named rows (no table).
+
+Memory references at N = 1e6 put the cheap rows in proportion: a numpy copy of the ``(N, 4)``
+quaternions (32 MB read and 32 MB written, what ``inv`` and ``from_quat`` must move at least),
+and a fresh ``(N, 3, 3)`` array written once (72 MB, what ``as_matrix`` must produce; the
+kernel's first-touch page faults of a fresh allocation included) next to the same array
+rewritten in place (no page faults).
 """
 
 from __future__ import annotations
@@ -22,7 +29,8 @@ import time
 import numpy as np
 
 SIZES = [1, 1000, 1_000_000]
-ROUNDS = 5
+ROUNDS = 7
+ROUNDS_1E6 = 5
 KEYS = 1000
 MARK_BEGIN, MARK_END = "<!-- versor-py bench -->", "<!-- /versor-py bench -->"
 
@@ -80,7 +88,27 @@ def time_once(f, k: int) -> float:
     return (time.perf_counter() - t0) / k
 
 
-def run(with_scipy: bool, sizes) -> dict:
+def memory_references(n: int = 1_000_000) -> dict:
+    """Best-of-rounds times of numpy operations that move as many bytes as the cheap rows."""
+    q = np.random.default_rng(0).normal(size=(n, 4))
+    m = np.empty((n, 3, 3))
+    m.fill(0.0)
+    refs = {
+        "numpy copy of the (N, 4) quaternions (32 MB read, 32 MB written)": q.copy,
+        "a fresh (N, 3, 3) array written once (72 MB, page faults included)":
+            lambda: np.empty((n, 3, 3)).fill(1.0),
+        "the same (N, 3, 3) array rewritten in place (72 MB, no page faults)":
+            lambda: m.fill(1.0),
+    }
+    out = {}
+    for name, f in refs.items():
+        f()
+        out[name] = min(time_once(f, 1) for _ in range(ROUNDS))
+        print(f"memory reference: {name}: {out[name]:.3e} s", file=sys.stderr, flush=True)
+    return out
+
+
+def run(with_scipy: bool, sizes, only=None) -> dict:
     import versor.transform as vt
     if with_scipy:
         import scipy.spatial.transform as sst
@@ -89,6 +117,8 @@ def run(with_scipy: bool, sizes) -> dict:
         vc = cases(vt, n)
         sc = cases(sst, n) if with_scipy else {}
         for row in vc:
+            if only is not None and row not in only:
+                continue
             k = loops(n)
             if row.startswith("RotationSpline build") and n > 1:
                 k = max(1, k // 10)
@@ -96,7 +126,7 @@ def run(with_scipy: bool, sizes) -> dict:
             vc[row]()  # warm up
             if with_scipy:
                 sc[row]()
-            for _ in range(ROUNDS if n < 1_000_000 else 3):
+            for _ in range(ROUNDS if n < 1_000_000 else ROUNDS_1E6):
                 best_v = min(best_v, time_once(vc[row], k))
                 if with_scipy:
                     best_s = min(best_s, time_once(sc[row], k))
@@ -153,14 +183,21 @@ def main():
     ap.add_argument("--write", help="markdown file whose marked section is replaced")
     ap.add_argument("--single-thread-child", action="store_true")
     ap.add_argument("--quick", action="store_true", help="N = 1 and 1e3 only")
+    ap.add_argument("--rows", help="comma-separated rows to time (no table)")
     args = ap.parse_args()
     sizes = SIZES[:2] if args.quick else SIZES
     if args.single_thread_child:
         print(json.dumps(run(False, [1_000_000])))
         return
+    if args.rows:
+        run(True, sizes, set(args.rows.split(",")))
+        if not args.quick:
+            memory_references()
+        return
     res = run(True, sizes)
     if args.quick:
         return
+    refs = memory_references()
     env = dict(os.environ, RAYON_NUM_THREADS="1")
     child = subprocess.run([sys.executable, __file__, "--single-thread-child"], env=env,
                            capture_output=True, text=True, check=True)
@@ -189,6 +226,9 @@ def main():
         "call no slower than scipy's). Not met: "
         + (", ".join(f"{r} ({ratio:.1f}x of {t}x{'' if one else ', N=1 slower'})"
                      for r, ok, ratio, t, one in met if not ok) or "none") + ".",
+        "",
+        "Memory references at N=1e6 (numpy, same run): "
+        + "; ".join(f"{name}: {fmt_t(t)}" for name, t in refs.items()) + ".",
         MARK_END,
     ])
     print(text)

@@ -8,9 +8,9 @@
 //! wrong call raises `ValueError` instead of panicking. Quaternion signs follow scipy's
 //! formulas wherever scipy is not canonical (see `scipy_sign`).
 
-use numpy::ndarray::{Array1, Array2, ArrayD, IxDyn};
+use numpy::ndarray::{Array1, Array2, ArrayD, Dimension, Ix1, Ix2, IxDyn};
 use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray1,
+    IntoPyArray, PyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray1,
     PyReadonlyArray2, PyReadonlyArrayDyn, PyUntypedArrayMethods, ToPyArray,
 };
 use pyo3::exceptions::PyValueError;
@@ -66,11 +66,27 @@ fn fill<const O: usize>(out: &mut [[f64; O]], f: impl Fn(usize) -> [f64; O] + Sy
     }
 }
 
+/// A fresh C-ordered float64 array of `shape` for an output whose every element is then
+/// written: numpy's `empty` from [`NUMPY_ALLOC_BYTES`] on (numpy's allocator asks the kernel for
+/// huge pages for large buffers, where a `Vec` handed to numpy would take a page fault every
+/// 4 KiB, and nothing is zeroed before it is written), `zeros` below (cheaper to create from
+/// Rust) or should `empty` fail.
+fn output<'py, D: Dimension>(py: Python<'py>, shape: D) -> Bound<'py, PyArray<f64, D>> {
+    if shape.size() * size_of::<f64>() >= NUMPY_ALLOC_BYTES {
+        let empty = py
+            .import("numpy")
+            .and_then(|np| np.getattr("empty"))
+            .and_then(|empty| empty.call1((shape.slice().to_vec(),)))
+            .and_then(|a| Ok(a.cast_into::<PyArray<f64, D>>()?));
+        if let Ok(a) = empty {
+            return a;
+        }
+    }
+    PyArray::zeros(py, shape, false)
+}
+
 /// Fills a fresh numpy array with rows of width `O` (`out[i] = f(i)`), the GIL released for
 /// long batches.
-///
-/// The array is numpy's own allocation, which asks the kernel for huge pages for large
-/// buffers; a `Vec` handed to numpy would take a page fault every 4 KiB.
 fn fill_array<'py, D: numpy::ndarray::Dimension, const O: usize>(
     py: Python<'py>,
     out: Bound<'py, numpy::PyArray<f64, D>>,
@@ -95,7 +111,7 @@ fn batch<'py, const O: usize>(
     n: usize,
     f: impl Fn(usize) -> [f64; O] + Sync + Send,
 ) -> Bound<'py, PyArray2<f64>> {
-    fill_array(py, PyArray2::zeros(py, [n, O], false), f)
+    fill_array(py, output(py, Ix2(n, O)), f)
 }
 
 /// One value per row, as an `(n,)` array.
@@ -104,7 +120,7 @@ fn batch1<'py>(
     n: usize,
     f: impl Fn(usize) -> f64 + Sync + Send,
 ) -> Bound<'py, PyArray1<f64>> {
-    fill_array(py, PyArray1::zeros(py, [n], false), |i| [f(i)])
+    fill_array(py, output(py, Ix1(n)), |i| [f(i)])
 }
 
 /// A float64 input of shape `(..., *tail)` (for example `(..., 4)` quaternions or `(..., 3, 3)`
@@ -205,7 +221,7 @@ fn batch_nd<'py, const O: usize>(
     let n: usize = lead.iter().product();
     let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
     if n * O * size_of::<f64>() >= NUMPY_ALLOC_BYTES {
-        return fill_array(py, PyArrayDyn::zeros(py, IxDyn(&shape), false), f);
+        return fill_array(py, output(py, IxDyn(&shape)), f);
     }
     let rows = if n < GIL_ROWS {
         collect_rows(n, f)
