@@ -27,6 +27,9 @@
 //! that of the sequential function, bit for bit.
 
 use crate::kernels::backend::{prefetch_read, prefetch_write};
+use crate::rotation::rotvec::{
+    exp_factors, in_exp_kernel_range, plain_angle, quat_from_exp_factors, AngleRange,
+};
 use crate::{EulerAngles, EulerConvention, Mat3, Mat4, Quat, Real, RotationMatrix, Vec3};
 
 /// The chunk length (elements) of the `par_` functions: large enough that the work of a chunk
@@ -161,6 +164,46 @@ fn compose_quats<T: Real>(a: &[Quat<T>], b: &[Quat<T>], out: &mut [Quat<T>]) {
     }
 }
 
+/// Rows per block of [`rotation_vectors_to_quats`]: the block's angles, 2 KiB, stay in L1.
+const EXP_BLOCK: usize = 256;
+
+/// `out[i] <- Quat::from_rotation_vector(src[i])` (lengths already checked), bit for bit, in
+/// blocks of [`EXP_BLOCK`] rows and three passes, each a loop without branches that LLVM
+/// vectorises across rows (so the square roots, polynomials and divisions of neighbouring
+/// rows overlap instead of waiting on each other): the angles by their plain square root
+/// ([`plain_angle`], NaN where the sum of squares is not normal), then the exponential map's
+/// factors by the polynomials alone and the products ([`exp_factors`] with
+/// [`AngleRange::InKernelRange`], [`quat_from_exp_factors`]); finally the rows whose angle is
+/// not [`in_exp_kernel_range`] (NaN: tiny, huge or non-finite inputs; or beyond `pi/2` half
+/// angle) are redone by the single-value function. Each row is thus the single-value
+/// function's formula on the same values.
+/// This is the body before dispatch; [`rotation_vectors_to_quats`] is the dispatched one.
+#[inline(always)]
+fn rotation_vectors_to_quats_portable<T: Real>(src: &[Vec3<T>], out: &mut [Quat<T>]) {
+    let mut theta = [0.0f64; EXP_BLOCK];
+    for (src, out) in src.chunks(EXP_BLOCK).zip(out.chunks_mut(EXP_BLOCK)) {
+        let theta = &mut theta[..src.len()];
+        for (t, r) in theta.iter_mut().zip(src) {
+            *t = plain_angle(*r);
+        }
+        for ((o, r), t) in out.iter_mut().zip(src).zip(theta.iter()) {
+            let (k, c) = exp_factors::<T>(*t, AngleRange::InKernelRange);
+            *o = quat_from_exp_factors(*r, k, c);
+        }
+        for ((o, r), t) in out.iter_mut().zip(src).zip(theta.iter()) {
+            if !in_exp_kernel_range(*t) {
+                *o = Quat::from_rotation_vector(*r);
+            }
+        }
+    }
+}
+
+/// [`rotation_vectors_to_quats_portable`], dispatched as [`apply_in_place`] is.
+#[cfg_attr(feature = "std", multiversion::multiversion(targets = "simd"))]
+fn rotation_vectors_to_quats<T: Real>(src: &[Vec3<T>], out: &mut [Quat<T>]) {
+    rotation_vectors_to_quats_portable(src, out);
+}
+
 /// `out[i] <- quats[i].to_rotation_matrix()` (lengths already checked).
 #[inline]
 fn quats_to_matrices<T: Real>(quats: &[Quat<T>], out: &mut [RotationMatrix<T>]) {
@@ -243,6 +286,32 @@ impl<T: Real> Quat<T> {
         check_len("Quat::compose_slices", a.len(), out.len());
         check_len("Quat::compose_slices", b.len(), out.len());
         compose_quats(a, b, out);
+    }
+
+    /// Writes `out[i] = Quat::from_rotation_vector(src[i])`
+    /// ([`from_rotation_vector`](Self::from_rotation_vector), the exponential map
+    /// `(r sin(theta/2) / theta, cos(theta/2))` with `theta = |r|`, bit for bit, special
+    /// values included: zero gives the identity, tiny vectors the series, NaN or infinite
+    /// coordinates NaN, as the single-value function documents).
+    ///
+    /// Faster than a loop over the single-value function: the rows are processed in blocks,
+    /// each step for the whole block at once, so that the work of neighbouring rows overlaps
+    /// and vectorises.
+    ///
+    /// # Panics
+    /// If the slices have different lengths.
+    ///
+    /// ```
+    /// use versor::{Quat, Vec3};
+    /// let r = [Vec3::new(0.0, 0.0, core::f64::consts::FRAC_PI_2), Vec3::ZERO];
+    /// let mut q = [Quat::IDENTITY; 2];
+    /// Quat::from_rotation_vectors(&r, &mut q);
+    /// assert_eq!(q, [Quat::from_rotation_vector(r[0]), Quat::IDENTITY]);
+    /// ```
+    #[inline]
+    pub fn from_rotation_vectors(src: &[Vec3<T>], out: &mut [Self]) {
+        check_len("Quat::from_rotation_vectors", src.len(), out.len());
+        rotation_vectors_to_quats(src, out);
     }
 
     /// Writes `out[i] = quats[i].to_rotation_matrix()` ([`to_rotation_matrix`](Self::to_rotation_matrix),
@@ -365,6 +434,18 @@ mod par {
                 .for_each(|(d, s)| apply_into(&m, s, d));
         }
 
+        /// [`from_rotation_vectors`](Self::from_rotation_vectors) on rayon's thread pool, in
+        /// chunks of [`PAR_CHUNK`](crate::PAR_CHUNK) rows; the same result bit for bit.
+        ///
+        /// # Panics
+        /// If the slices have different lengths.
+        pub fn par_from_rotation_vectors(src: &[Vec3<T>], out: &mut [Self]) {
+            check_len("Quat::par_from_rotation_vectors", src.len(), out.len());
+            out.par_chunks_mut(PAR_CHUNK)
+                .zip(src.par_chunks(PAR_CHUNK))
+                .for_each(|(o, s)| Self::from_rotation_vectors(s, o));
+        }
+
         /// [`rotate_each`](Self::rotate_each) on rayon's thread pool; the same result bit for
         /// bit.
         ///
@@ -383,6 +464,7 @@ mod par {
 #[cfg(all(test, feature = "std"))]
 mod tests {
     use super::*;
+    use crate::RotationVector;
     use alloc::{vec, vec::Vec};
 
     /// The body of [`apply_in_place`] with only the x86-64-v3 (AVX2 + FMA) clone, so that the
@@ -390,6 +472,155 @@ mod tests {
     #[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
     fn apply_in_place_avx2<T: Real>(m: &Mat3<T>, points: &mut [Vec3<T>]) {
         apply_in_place_portable(m, points);
+    }
+
+    /// [`rotation_vectors_to_quats_portable`] with only the x86-64-v3 clone, as
+    /// [`apply_in_place_avx2`].
+    #[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
+    fn rotation_vectors_to_quats_avx2<T: Real>(src: &[Vec3<T>], out: &mut [Quat<T>]) {
+        rotation_vectors_to_quats_portable(src, out);
+    }
+
+    /// Rotation vectors for the exponential map's paths: a scatter of angles up to `4 pi`
+    /// (both sides of `pi`, where the kernels' range ends at `theta = 3.1416`, and of `2 pi`),
+    /// then every special case of the single-value function (zero, the series threshold,
+    /// the end of the kernels' range to the ulp, tiny and subnormal coordinates whose squares
+    /// underflow, huge ones whose squares overflow, infinities and NaN), in `T`.
+    fn rotation_vectors<T: Real>(n: usize) -> Vec<Vec3<T>> {
+        let mut rng = crate::testing::rng::Lcg(17);
+        let t = RotationVector::<f64>::series_threshold();
+        let end = 2.0 * 1.5708;
+        let mut angles = vec![
+            0.0,
+            5e-324,
+            1e-310,
+            1e-300,
+            1e-200,
+            1e-160,
+            1e-154,
+            1e-45,
+            1e-38,
+            1e-30,
+            1e-20,
+            1e-8,
+            t,
+            t * (1.0 - 1e-15),
+            t * (1.0 + 1e-15),
+            0.019,
+            0.5,
+            1.0,
+            3.0,
+            core::f64::consts::PI,
+            end,
+            6.0,
+            core::f64::consts::TAU,
+            7.0,
+            30.0,
+            1e10,
+            1e19,
+            1e20,
+            1e38,
+            1e39,
+            1e150,
+            1e154,
+            1e155,
+            1e200,
+            1e300,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        for k in 1..=4 {
+            let d = k as f64 * f64::EPSILON;
+            angles.extend([end * (1.0 - d), end * (1.0 + d)]);
+            angles.extend([
+                core::f64::consts::PI * (1.0 - d),
+                core::f64::consts::PI * (1.0 + d),
+            ]);
+        }
+        let mut v: Vec<Vec3<T>> = Vec::new();
+        for &a in &angles {
+            for axis in [
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(0.0, -1.0, 0.0),
+                Vec3::new(0.6, -0.8, 0.0),
+                Vec3::new(0.48, 0.6, -0.64),
+            ] {
+                let r = axis * a;
+                v.push(Vec3::new(
+                    T::from_f64(r.x),
+                    T::from_f64(r.y),
+                    T::from_f64(r.z),
+                ));
+            }
+        }
+        v.push(Vec3::new(T::from_f64(-0.0), T::ZERO, T::from_f64(-0.0)));
+        v.push(Vec3::new(T::ONE, T::NAN, T::ZERO));
+        v.push(Vec3::new(
+            T::from_f64(f64::INFINITY),
+            T::ONE,
+            T::from_f64(-f64::INFINITY),
+        ));
+        v.push(Vec3::new(
+            T::from_f64(f64::MAX),
+            T::from_f64(f64::MAX),
+            T::ONE,
+        ));
+        v.push(Vec3::new(T::from_f64(1e-300), T::from_f64(1e300), T::ZERO));
+        while v.len() < n {
+            let axis = Vec3::new(rng.signed(), rng.signed(), rng.signed());
+            let r = axis * (rng.unit() * 4.0 * core::f64::consts::PI / axis.length());
+            v.push(Vec3::new(
+                T::from_f64(r.x),
+                T::from_f64(r.y),
+                T::from_f64(r.z),
+            ));
+        }
+        // Interleave the special cases with the scatter, so that they fall in every block and
+        // lane position.
+        let mut shuffled = v.clone();
+        for (i, r) in v.into_iter().enumerate() {
+            shuffled[(i * 7919) % n] = r;
+        }
+        shuffled
+    }
+
+    fn bits<T: Real>(q: &[Quat<T>]) -> Vec<[u64; 4]> {
+        q.iter()
+            .map(|q| q.to_array().map(|c| c.to_f64().to_bits()))
+            .collect()
+    }
+
+    fn rotation_vectors_are_the_single_value_function<T: Real>() {
+        let all = rotation_vectors::<T>(20_011);
+        let expected: Vec<Quat<T>> = all.iter().map(|r| Quat::from_rotation_vector(*r)).collect();
+        // The special values must reach the fallback: some results are NaN, some exact.
+        assert!(expected.iter().any(|q| q.w.is_nan()));
+        assert!(expected.contains(&Quat::IDENTITY));
+        // Lengths around the block of 256 rows and the vector widths, and the whole set.
+        for n in [0, 1, 3, 4, 5, 8, 17, 255, 256, 257, 513, 1000, all.len()] {
+            let (src, expected) = (&all[..n], bits(&expected[..n]));
+            let run = |f: fn(&[Vec3<T>], &mut [Quat<T>])| {
+                let mut out = vec![Quat::new(T::ONE, T::ONE, T::ONE, T::ONE); n];
+                f(src, &mut out);
+                bits(&out)
+            };
+            assert_eq!(run(rotation_vectors_to_quats_portable), expected, "n = {n}");
+            assert_eq!(run(rotation_vectors_to_quats_avx2), expected, "n = {n}");
+            assert_eq!(run(Quat::from_rotation_vectors), expected, "n = {n}");
+            #[cfg(feature = "rayon")]
+            assert_eq!(run(Quat::par_from_rotation_vectors), expected, "n = {n}");
+        }
+    }
+
+    #[test]
+    fn rotation_vectors_bit_for_bit_f32() {
+        rotation_vectors_are_the_single_value_function::<f32>();
+    }
+
+    #[test]
+    fn rotation_vectors_bit_for_bit_f64() {
+        rotation_vectors_are_the_single_value_function::<f64>();
     }
 
     /// A deterministic scatter of points and a rotation-like matrix (any matrix will do: the

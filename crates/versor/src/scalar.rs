@@ -97,6 +97,20 @@ pub(crate) mod sealed {
     hooks!(f64);
 }
 
+/// `v_0^2 + v_1^2 + ... + v_(N-1)^2`, summed from the left: the sum whose square root is
+/// [`scaled_length`] when [`is_normal_sum_of_squares`] holds.
+#[inline(always)]
+pub(crate) fn sum_of_squares<T: Real, const N: usize>(v: [T; N]) -> T {
+    v[1..].iter().fold(v[0] * v[0], |s, &x| s + x * x)
+}
+
+/// Whether a [`sum_of_squares`] is finite and normal (neither overflowed nor near
+/// underflow), so that its square root is [`scaled_length`]'s result (false for NaN).
+#[inline(always)]
+pub(crate) fn is_normal_sum_of_squares<T: Real>(s: T) -> bool {
+    s.is_finite() && s >= T::MIN_POSITIVE
+}
+
 /// The Euclidean length `sqrt(v_0^2 + ... + v_(N-1)^2)` of the coordinates `v` (a vector's or
 /// a quaternion's), without overflow or underflow: the plain formula when the sum of squares is
 /// finite and normal, otherwise the coordinates are divided by the largest `|v_i|` first and
@@ -105,9 +119,8 @@ pub(crate) mod sealed {
 /// NaN when one is NaN.
 #[inline]
 pub(crate) fn scaled_length<T: Real, const N: usize>(v: [T; N]) -> T {
-    let sum_of_squares = |v: [T; N]| v[1..].iter().fold(v[0] * v[0], |s, &x| s + x * x);
     let s = sum_of_squares(v);
-    if s.is_finite() && s >= T::MIN_POSITIVE {
+    if is_normal_sum_of_squares(s) {
         return s.sqrt();
     }
     let m = v[1..].iter().fold(v[0].abs(), |m, &x| m.max(x.abs()));

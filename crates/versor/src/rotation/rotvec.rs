@@ -81,33 +81,12 @@ impl<T: Real> RotationVector<T> {
     /// itself (`1 + z Q(z)`), with no division and no series branch.
     #[inline]
     pub fn to_quat(&self) -> Quat<T> {
-        let r = Vec3::new(self.r.x.to_f64(), self.r.y.to_f64(), self.r.z.to_f64());
         // The angle in the caller's precision, as `angle()` gives it: for f32 the rounded
         // f32 norm, so that the sign of w near a half turn (|r| within f32 rounding of pi)
         // is the one the f32 angle implies, as consistent with f32 arithmetic elsewhere.
         let theta = self.angle().to_f64();
-        let precision = Precision::for_epsilon(T::EPSILON.to_f64());
-        let (k, c) = if precision == Precision::F32 {
-            // sin(theta/2) / theta straight from the polynomial, no division, no series.
-            let (sinc, c) = trig::sinc_cos_for_f32(0.5 * theta);
-            (0.5 * sinc, c)
-        } else {
-            let (s, c) = trig::sin_cos(0.5 * theta, precision);
-            let inv = 1.0 / theta;
-            let k = if theta < RotationVector::<f64>::series_threshold() {
-                0.5 - theta * theta / 48.0
-            } else {
-                s * inv
-            };
-            (k, c)
-        };
-        let v = r * k;
-        Quat::new(
-            T::from_f64(v.x),
-            T::from_f64(v.y),
-            T::from_f64(v.z),
-            T::from_f64(c),
-        )
+        let (k, c) = exp_factors::<T>(theta, AngleRange::Any);
+        quat_from_exp_factors(self.r, k, c)
     }
 
     /// The logarithm of a unit quaternion: the rotation vector with `|r| <= pi`.
@@ -303,6 +282,84 @@ impl<T: Real> Quat<T> {
     #[inline]
     pub fn from_rotation_vector(r: Vec3<T>) -> Self {
         RotationVector::new(r).to_quat()
+    }
+}
+
+/// What [`exp_factors`] may assume of the angle.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum AngleRange {
+    /// Any angle, NaN included: the kernels test the range and fall back to the library
+    /// functions beyond it.
+    Any,
+    /// [`in_exp_kernel_range`] holds (the caller has tested it or redoes the other angles):
+    /// the polynomials alone.
+    InKernelRange,
+}
+
+/// Whether [`exp_factors`] at `theta` is its polynomial path, `theta/2` within the sine and
+/// cosine kernels' range (false for NaN): there `AngleRange::InKernelRange` gives the same
+/// bits as `AngleRange::Any`.
+#[inline(always)]
+pub(crate) fn in_exp_kernel_range(theta: f64) -> bool {
+    trig::in_sin_range(0.5 * theta)
+}
+
+/// The factors of the exponential map in `f64`, `(k, c) = (sin(theta/2) / theta, cos(theta/2))`
+/// for the angle `theta = |r|` (non-negative or NaN), to the precision of `T`, as
+/// [`RotationVector::to_quat`] documents them: for `f64` the sine and cosine kernel and `1 /
+/// theta` beside it (or the series `1/2 - theta^2 / 48` below the
+/// [`series_threshold`](RotationVector::series_threshold)), for `f32` half the `sin(x) / x`
+/// of the short polynomial. `range` says whether the range test and fallback are needed.
+#[inline(always)]
+pub(crate) fn exp_factors<T: Real>(theta: f64, range: AngleRange) -> (f64, f64) {
+    let precision = Precision::for_epsilon(T::EPSILON.to_f64());
+    let x = 0.5 * theta;
+    if precision == Precision::F32 {
+        // sin(theta/2) / theta straight from the polynomial, no division, no series.
+        let (sinc, c) = match range {
+            AngleRange::Any => trig::sinc_cos_for_f32(x),
+            AngleRange::InKernelRange => trig::sinc_cos_for_f32_in_range(x),
+        };
+        (0.5 * sinc, c)
+    } else {
+        let (s, c) = match range {
+            AngleRange::Any => trig::sin_cos(x, precision),
+            AngleRange::InKernelRange => trig::sin_cos_in_range(x, precision),
+        };
+        let inv = 1.0 / theta;
+        let k = if theta < RotationVector::<f64>::series_threshold() {
+            0.5 - theta * theta / 48.0
+        } else {
+            s * inv
+        };
+        (k, c)
+    }
+}
+
+/// The unit quaternion `(r k, c)` from the [`exp_factors`] `(k, c)` of `r`'s angle, the
+/// products in `f64` and each coefficient rounded once to `T`.
+#[inline(always)]
+pub(crate) fn quat_from_exp_factors<T: Real>(r: Vec3<T>, k: f64, c: f64) -> Quat<T> {
+    let v = Vec3::new(r.x.to_f64(), r.y.to_f64(), r.z.to_f64()) * k;
+    Quat::new(
+        T::from_f64(v.x),
+        T::from_f64(v.y),
+        T::from_f64(v.z),
+        T::from_f64(c),
+    )
+}
+
+/// The angle `|r|` as [`RotationVector::angle`] computes it when the sum of squares is finite
+/// and normal (its plain square root, in `T`, widened), NaN otherwise (where `angle` rescales
+/// or the input is not finite): the branch-free part of the norm, for batches that redo
+/// the NaN rows.
+#[inline(always)]
+pub(crate) fn plain_angle<T: Real>(r: Vec3<T>) -> f64 {
+    let s = crate::scalar::sum_of_squares(r.to_array());
+    if crate::scalar::is_normal_sum_of_squares(s) {
+        s.sqrt().to_f64()
+    } else {
+        f64::NAN
     }
 }
 

@@ -831,11 +831,28 @@ pub(crate) const SLERP_F32_X2_RANGE: (f64, f64) = (7.888609052210118e-31, 1.2676
 /// Beyond, and for infinities and NaN, the library `sin` and `cos` and a division.
 #[inline(always)]
 pub(crate) fn sinc_cos_for_f32(x: f64) -> (f64, f64) {
-    let ax = x.abs();
-    if ax > SIN_RANGE || ax.is_nan() {
+    if !in_sin_range(x) {
         let (s, c) = sin_cos_library(x);
         return (s / x, c);
     }
+    sinc_cos_for_f32_in_range(x)
+}
+
+/// Whether `x` is in the range of the `sin` and `cos` polynomials, `|x| <= 1.5708` (false for
+/// NaN): where [`sin_cos`] and [`sinc_cos_for_f32`] are [`sin_cos_in_range`] and
+/// [`sinc_cos_for_f32_in_range`].
+#[inline(always)]
+pub(crate) fn in_sin_range(x: f64) -> bool {
+    x.abs() <= SIN_RANGE
+}
+
+/// [`sinc_cos_for_f32`] for `x` [`in_sin_range`]: the polynomials alone, without the test
+/// and the library fallback (for callers that test the range themselves, such as a batch
+/// that evaluates a block unconditionally and redoes the rows out of range). Outside the
+/// range the result is unspecified (but no UB).
+#[inline(always)]
+pub(crate) fn sinc_cos_for_f32_in_range(x: f64) -> (f64, f64) {
+    let ax = x.abs();
     let v = F64x2::new(ax, (PIO2_HI - ax) + PIO2_LO);
     let z = v * v;
     let q = z * poly(z, &SIN_F32);
@@ -855,10 +872,18 @@ pub(crate) fn sinc_cos_for_f32(x: f64) -> (f64, f64) {
 /// `0.7`, plus `PIO2_LO`): relative errors near `1e-10`.
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64, precision: Precision) -> (f64, f64) {
-    let ax = x.abs();
-    if ax > SIN_RANGE || ax.is_nan() {
+    if !in_sin_range(x) {
         return sin_cos_library(x);
     }
+    sin_cos_in_range(x, precision)
+}
+
+/// [`sin_cos`] for `x` [`in_sin_range`]: the polynomials alone, as
+/// [`sinc_cos_for_f32_in_range`] is for [`sinc_cos_for_f32`]. Outside the range the result is
+/// unspecified (but no UB).
+#[inline(always)]
+pub(crate) fn sin_cos_in_range(x: f64, precision: Precision) -> (f64, f64) {
+    let ax = x.abs();
     match precision {
         Precision::F32 => {
             let [s, c] = sin_poly(F64x2::new(x, (PIO2_HI - ax) + PIO2_LO), &SIN_F32).to_array();
