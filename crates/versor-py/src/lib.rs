@@ -342,17 +342,54 @@ pub fn matrix_to_quat<'py>(
 }
 
 /// Quaternions of rotation vectors scaled by `scale` (1, or pi/180 for degrees), by
-/// [`Quat::from_rotation_vector`] (`w = cos(|r|/2)`, negative beyond a half turn, as scipy).
+/// [`Quat::from_rotation_vectors`], the batch form of [`Quat::from_rotation_vector`] with its
+/// bits (`w = cos(|r|/2)`, negative beyond a half turn, as scipy).
+///
+/// The batch function works on whole blocks of rows, so the rows are scaled a block at a time
+/// into a buffer on the stack and converted from there, straight into numpy's array; long
+/// batches run in chunks of [`PAR_ROWS`] on rayon's pool with the GIL released, as [`batch`]
+/// does.
 #[pyfunction]
 pub fn rotvec_to_quat<'py>(
     py: Python<'py>,
     v: PyReadonlyArray2<'py, f64>,
     scale: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    /// `out[i] = exp(scale v[i])` for one chunk (equal lengths).
+    fn convert(v: &[[f64; 3]], scale: f64, out: &mut [Quat<f64>]) {
+        const BLOCK: usize = 256;
+        let mut scaled = [Vec3::ZERO; BLOCK];
+        for (v, out) in v.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+            let scaled = &mut scaled[..v.len()];
+            for (s, r) in scaled.iter_mut().zip(v) {
+                *s = vec3(r) * scale;
+            }
+            Quat::from_rotation_vectors(scaled, out);
+        }
+    }
+    /// [`convert`] on the whole batch, in chunks of [`PAR_ROWS`] on rayon's pool if long.
+    fn convert_all(v: &[[f64; 3]], scale: f64, out: &mut [Quat<f64>]) {
+        if v.len() < PAR_ROWS {
+            convert(v, scale, out);
+        } else {
+            out.par_chunks_mut(PAR_ROWS)
+                .zip(v.par_chunks(PAR_ROWS))
+                .for_each(|(out, v)| convert(v, scale, out));
+        }
+    }
     let v = rows::<3>(&v, "rotvec")?;
-    Ok(batch(py, v.len(), |i| {
-        arr(Quat::from_rotation_vector(vec3(&v[i]) * scale))
-    }))
+    let out = PyArray2::<f64>::zeros(py, [v.len(), 4], false);
+    {
+        let mut rw = out.readwrite();
+        let flat: &mut [Quat<f64>] =
+            bytemuck::cast_slice_mut(rw.as_slice_mut().expect("a fresh array is C-contiguous"));
+        if v.len() < GIL_ROWS {
+            convert_all(v, scale, flat);
+        } else {
+            py.detach(|| convert_all(v, scale, flat));
+        }
+    }
+    Ok(out)
 }
 
 /// Rotation vectors (`|r| <= pi`) of unit quaternions, scaled by `scale`, by
