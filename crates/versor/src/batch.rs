@@ -28,7 +28,7 @@
 
 use crate::kernels::backend::{prefetch_read, prefetch_write};
 use crate::rotation::rotvec::{
-    exp_factors, in_exp_kernel_range, plain_angle, quat_from_exp_factors, AngleRange,
+    exp_factors, in_exp_kernel_range, plain_angle, quat_from_exp_factors, widen, AngleRange,
 };
 use crate::{EulerAngles, EulerConvention, Mat3, Mat4, Quat, Real, RotationMatrix, Vec3};
 
@@ -188,7 +188,7 @@ fn rotation_vectors_to_quats_portable<T: Real>(src: &[Vec3<T>], out: &mut [Quat<
         }
         for ((o, r), t) in out.iter_mut().zip(src).zip(theta.iter()) {
             let (k, c) = exp_factors::<T>(*t, AngleRange::InKernelRange);
-            *o = quat_from_exp_factors(*r, k, c);
+            *o = quat_from_exp_factors::<T>(widen(*r), k, c);
         }
         for ((o, r), t) in out.iter_mut().zip(src).zip(theta.iter()) {
             if !in_exp_kernel_range(*t) {

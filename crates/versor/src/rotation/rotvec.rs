@@ -84,9 +84,10 @@ impl<T: Real> RotationVector<T> {
         // The angle in the caller's precision, as `angle()` gives it: for f32 the rounded
         // f32 norm, so that the sign of w near a half turn (|r| within f32 rounding of pi)
         // is the one the f32 angle implies, as consistent with f32 arithmetic elsewhere.
+        let r = widen(self.r);
         let theta = self.angle().to_f64();
         let (k, c) = exp_factors::<T>(theta, AngleRange::Any);
-        quat_from_exp_factors(self.r, k, c)
+        quat_from_exp_factors::<T>(r, k, c)
     }
 
     /// The logarithm of a unit quaternion: the rotation vector with `|r| <= pi`.
@@ -336,11 +337,17 @@ pub(crate) fn exp_factors<T: Real>(theta: f64, range: AngleRange) -> (f64, f64) 
     }
 }
 
-/// The unit quaternion `(r k, c)` from the [`exp_factors`] `(k, c)` of `r`'s angle, the
-/// products in `f64` and each coefficient rounded once to `T`.
+/// `r` in `f64` (exact).
 #[inline(always)]
-pub(crate) fn quat_from_exp_factors<T: Real>(r: Vec3<T>, k: f64, c: f64) -> Quat<T> {
-    let v = Vec3::new(r.x.to_f64(), r.y.to_f64(), r.z.to_f64()) * k;
+pub(crate) fn widen<T: Real>(r: Vec3<T>) -> Vec3<f64> {
+    Vec3::new(r.x.to_f64(), r.y.to_f64(), r.z.to_f64())
+}
+
+/// The unit quaternion `(r k, c)` in `T` from the [`widen`]ed rotation vector `r` and the
+/// [`exp_factors`] `(k, c)` of its angle: the products in `f64`, each coefficient rounded once.
+#[inline(always)]
+pub(crate) fn quat_from_exp_factors<T: Real>(r: Vec3<f64>, k: f64, c: f64) -> Quat<T> {
+    let v = r * k;
     Quat::new(
         T::from_f64(v.x),
         T::from_f64(v.y),

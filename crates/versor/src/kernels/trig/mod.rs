@@ -831,7 +831,8 @@ pub(crate) const SLERP_F32_X2_RANGE: (f64, f64) = (7.888609052210118e-31, 1.2676
 /// Beyond, and for infinities and NaN, the library `sin` and `cos` and a division.
 #[inline(always)]
 pub(crate) fn sinc_cos_for_f32(x: f64) -> (f64, f64) {
-    if !in_sin_range(x) {
+    let ax = x.abs();
+    if ax > SIN_RANGE || ax.is_nan() {
         let (s, c) = sin_cos_library(x);
         return (s / x, c);
     }
@@ -840,7 +841,8 @@ pub(crate) fn sinc_cos_for_f32(x: f64) -> (f64, f64) {
 
 /// Whether `x` is in the range of the `sin` and `cos` polynomials, `|x| <= 1.5708` (false for
 /// NaN): where [`sin_cos`] and [`sinc_cos_for_f32`] are [`sin_cos_in_range`] and
-/// [`sinc_cos_for_f32_in_range`].
+/// [`sinc_cos_for_f32_in_range`]. (Those two keep their own form of the test, `|x| > 1.5708`
+/// or NaN, the same condition, which compiles to shorter code in their callers.)
 #[inline(always)]
 pub(crate) fn in_sin_range(x: f64) -> bool {
     x.abs() <= SIN_RANGE
@@ -872,7 +874,8 @@ pub(crate) fn sinc_cos_for_f32_in_range(x: f64) -> (f64, f64) {
 /// `0.7`, plus `PIO2_LO`): relative errors near `1e-10`.
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64, precision: Precision) -> (f64, f64) {
-    if !in_sin_range(x) {
+    let ax = x.abs();
+    if ax > SIN_RANGE || ax.is_nan() {
         return sin_cos_library(x);
     }
     sin_cos_in_range(x, precision)
