@@ -33,6 +33,9 @@
 //! - [`coming_from`]: the names you know from glam, nalgebra and scipy, and versor's.
 //! - [`axis_conventions`]: ROS, OpenCV, OpenGL, Unity, Unreal, glTF, ENU and NED axes, with
 //!   a picture of each, and exact conversions between them.
+//! - [`hostile_input`]: what every fallible entry point returns for NaN, infinities, zero,
+//!   huge and subnormal numbers, reflections, gimbal lock, bad keyframe times and the like (a
+//!   table the tests assert row by row).
 //! - The types: [`Quat`], [`RotationMatrix`], [`EulerAngles`] with [`EulerConvention`],
 //!   [`DavenportAngles`], [`RotationVector`], [`AxisAngle`], [`Mrp`], [`GibbsVector`] and
 //!   [`SymmetryGroup`] for rotations; [`Vec3`], [`Mat3`], [`Mat4`], [`Affine3`],
@@ -162,7 +165,7 @@ mod scalar;
 mod testing;
 mod transform;
 
-pub use docs::{axis_conventions, coming_from, guide};
+pub use docs::{axis_conventions, coming_from, guide, hostile_input};
 
 #[cfg(feature = "rayon")]
 pub use batch::PAR_CHUNK;

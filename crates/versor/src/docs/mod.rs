@@ -4,3 +4,4 @@
 pub mod axis_conventions;
 pub mod coming_from;
 pub mod guide;
+pub mod hostile_input;

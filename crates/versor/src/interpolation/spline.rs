@@ -122,7 +122,11 @@ impl<T: Real> RotationSpline<T> {
     ///
     /// # Errors
     /// [`Error::Singular`] if the linear system for the knot rates is singular (it is not for
-    /// any keyframes we know of; the check guards against overflow on absurd time spacing).
+    /// any keyframes we know of; the check guards against overflow on absurd time spacing), or
+    /// if a gap `h` between consecutive key times has a cube `h^3` (the denominator of the
+    /// segment's cubic) that overflows or is subnormal: in `f64` gaps beyond about `5e102` or
+    /// below about `3e-103`, where the cubic's coefficients or its powers of the local time
+    /// would not be finite.
     pub fn new(track: KeyframeTrack<T>) -> Result<Self, Error> {
         let q = track.rotations();
         let times = track.times();
@@ -137,6 +141,12 @@ impl<T: Real> RotationSpline<T> {
         }
         let m = n - 1;
         let dt: Vec<T> = (0..m).map(|k| times[k + 1] - times[k]).collect();
+        if dt
+            .iter()
+            .any(|&h| !((h * h * h).is_finite() && h * h * h >= T::MIN_POSITIVE))
+        {
+            return Err(Error::Singular);
+        }
         let th: Vec<Vec3<T>> = (0..m)
             .map(|k| RotationVector::from_quat(q[k].conjugate() * q[k + 1]).r)
             .collect();

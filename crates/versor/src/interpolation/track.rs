@@ -33,8 +33,9 @@ impl<T: Real> KeyframeTrack<T> {
     ///
     /// # Errors
     /// [`Error::EmptyTrack`] without keyframes; [`Error::LengthMismatch`] if the two lists
-    /// differ in length; [`Error::NonFinite`] for a NaN or infinite time or coefficient;
-    /// [`Error::ZeroNorm`] for a zero quaternion; [`Error::DuplicateTime`] or
+    /// differ in length; [`Error::NonFinite`] for a NaN or infinite time or coefficient, or
+    /// two consecutive times whose difference overflows (`-1e308` and `1e308`: every local
+    /// parameter `u` would round to 0); [`Error::ZeroNorm`] for a zero quaternion; [`Error::DuplicateTime`] or
     /// [`Error::UnsortedTimes`] (with the index of the offending key) unless the times strictly
     /// increase.
     pub fn new(times: Vec<T>, rotations: Vec<Quat<T>>) -> Result<Self, Error> {
@@ -54,6 +55,9 @@ impl<T: Real> KeyframeTrack<T> {
                 }
                 if *t < times[i - 1] {
                     return Err(Error::UnsortedTimes { index: i });
+                }
+                if !(*t - times[i - 1]).is_finite() {
+                    return Err(Error::NonFinite);
                 }
             }
         }
