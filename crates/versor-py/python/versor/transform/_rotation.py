@@ -374,7 +374,8 @@ class Rotation:
 
     def mean(self, weights=None, axis=None) -> "Rotation":
         q = self._quat
-        if q.shape[0] == 0:
+        if q.size == 0:
+            # Any empty stack, (0,) or (2, 0): scipy refuses them all.
             raise ValueError("Mean of an empty rotation set is undefined.")
         nd = q.ndim - 1
         axis = mean_axes(axis, nd, q.shape[:-1], "rotation")
@@ -400,11 +401,7 @@ class Rotation:
         wr = None
         if w is not None:
             wr = np.ascontiguousarray(np.moveaxis(w, order, all_axes).reshape(-1))
-        if groups == 0 or qm.size == 0:
-            out = np.zeros(kshape + (4,))
-            out[..., 3] = 1.0
-        else:
-            out = _native.quat_mean(rows(qm, 4), groups, wr).reshape(kshape + (4,))
+        out = _native.quat_mean(rows(qm, 4), groups, wr).reshape(kshape + (4,))
         if self._single:
             out = out.reshape(4)
         return Rotation._from_raw_quat(out)
@@ -498,6 +495,13 @@ class Rotation:
                 return Rotation.identity(), np.float64(0.0), np.full((3, 3), np.nan)
             return Rotation.identity(), np.float64(0.0)
         w = np.ascontiguousarray(np.broadcast_to(w, (n,)), dtype=np.float64)
+        if not return_sensitivity and not np.any(w):
+            # All weights zero, which scipy allows (the library refuses them): one pair is
+            # still the shortest arc, more pairs give the identity; the residual is zero.
+            if n == 1:
+                q, _ = _native.align_vectors(rows(a2, 3), rows(b2, 3), np.ones(1))
+                return Rotation._from_raw_quat(q), np.float64(0.0)
+            return Rotation.identity(), np.float64(0.0)
         if return_sensitivity:
             q, rssd, sens = _native.align_vectors_sensitivity(rows(a2, 3), rows(b2, 3), w)
             return Rotation._from_raw_quat(q), np.float64(rssd), sens
