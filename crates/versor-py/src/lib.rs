@@ -186,6 +186,21 @@ fn mat(r: &[f64; 9]) -> Mat3<f64> {
     )
 }
 
+/// The determinant of a row-major 3x3 matrix with finite elements, as scipy's sign test needs
+/// it: the plain cofactor formula, and where that overflows (elements near 1e103 and beyond
+/// give `inf - inf = NaN`), the same formula on the matrix scaled by a power of two that
+/// brings its largest element to [1, 2), which keeps the sign. An underflow to zero is kept,
+/// as scipy's `np.linalg.det` also gives zero there.
+fn determinant(r: &[f64; 9]) -> f64 {
+    let d = mat(r).determinant();
+    if d.is_finite() {
+        return d;
+    }
+    let big = r.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    let scale = (-(big.log2().floor())).exp2();
+    mat(&r.map(|c| c * scale)).determinant()
+}
+
 /// scipy's `from_matrix` for one matrix with a positive determinant: orthogonal matrices (to
 /// scipy's tolerance: every element of `m m^T` within `1e-12 + 1e-5 |I|` of the identity's)
 /// through [`RotationMatrix::to_quat`], others through their nearest rotation
@@ -302,7 +317,7 @@ pub fn matrix_to_quat<'py>(
             non_finite.set(i);
             return [f64::NAN; 4];
         }
-        if !assume_valid && mat(r).determinant() <= 0.0 {
+        if !assume_valid && !(determinant(r) > 0.0) {
             bad_det.set(i);
             return [f64::NAN; 4];
         }

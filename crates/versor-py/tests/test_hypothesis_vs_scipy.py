@@ -28,6 +28,8 @@ answer there (``scipy_lost``):
   refuses the axes (``ValueError``), as ``test_bad_input.py`` checks;
 - NaN or infinite input for which scipy returns NaN: versor may refuse it (``ValueError``), as
   its library refuses non-finite input with ``Error::NonFinite``;
+- finite input on which scipy's SVD or eigensolver does not converge (``LinAlgError``, vectors
+  of 1e308): versor's answer must be a rotation;
 - empty keyframes or vector sets, where scipy fails in an internal step (``IndexError``):
   versor raises ``ValueError``;
 - NaN or infinite times at which a ``Slerp`` or ``RotationSpline`` is evaluated, for which
@@ -224,6 +226,12 @@ def scipy_lost(got, want, inputs) -> bool:
     if isinstance(want, IndexError):
         assert isinstance(got, ValueError), f"scipy {want!r}, versor {got!r}"
         return True
+    if isinstance(want, np.linalg.LinAlgError) and finite_input(inputs):
+        # scipy's SVD or eigensolver gave up on finite input (1e308): versor's answer must
+        # be a rotation, or a ValueError.
+        r = got[0] if isinstance(got, tuple) else got
+        assert isinstance(got, ValueError) or is_rotation(r), repr(got)
+        return True
     if isinstance(got, ValueError) and inputs and not any(loose(x) for x in inputs) \
             and not finite_input(inputs) and has_nan(want):
         return True  # NaN or inf input: scipy returns NaN, versor refuses it
@@ -416,7 +424,8 @@ def test_davenport(axes, order, angles, degrees):
         got = outcome(vt, lambda m: m.Rotation.from_davenport(axes, order, angles, degrees=degrees))
         assert isinstance(got, ValueError), repr(got)
         return
-    pair = rotation_pair(lambda m: m.Rotation.from_davenport(axes, order, angles, degrees=degrees))
+    pair = rotation_pair(lambda m: m.Rotation.from_davenport(axes, order, angles, degrees=degrees),
+                         angles)
     if pair is None:
         return
     got = outcome(vt, lambda m: pair[0].as_davenport(axes, order, degrees=degrees))

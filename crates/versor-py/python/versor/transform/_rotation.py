@@ -386,6 +386,11 @@ class Rotation:
             if q.ndim == 2 and w.ndim != 1:
                 raise ValueError(
                     f"Expected `weights` to be 1 dimensional, got {w.shape}.")
+            if q.ndim == 2 and w.shape[0] != q.shape[0]:
+                # scipy's 2-D path does not broadcast a single weight.
+                raise ValueError(
+                    "Expected `weights` to have number of values equal to number of "
+                    f"rotations, got {w.shape[0]} values and {q.shape[0]} rotations.")
             if np.any(w < 0):
                 raise ValueError("`weights` must be non-negative.")
             if not broadcastable(q.shape[:-1], w.shape):
