@@ -317,6 +317,21 @@ fn mat(r: &[f64; 9]) -> Mat3<f64> {
     )
 }
 
+/// The determinant of a row-major 3x3 matrix with finite elements, as scipy's sign test needs
+/// it: the plain cofactor formula, and where that overflows (elements near 1e103 and beyond
+/// give `inf - inf = NaN`), the same formula on the matrix scaled by a power of two that
+/// brings its largest element to [1, 2), which keeps the sign. An underflow to zero is kept,
+/// as scipy's `np.linalg.det` also gives zero there.
+fn determinant(r: &[f64; 9]) -> f64 {
+    let d = mat(r).determinant();
+    if d.is_finite() {
+        return d;
+    }
+    let big = r.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    let scale = (-(big.log2().floor())).exp2();
+    mat(&r.map(|c| c * scale)).determinant()
+}
+
 /// Whether `m m^T` is within scipy's tolerance of the identity (numpy's `isclose` with
 /// `atol = 1e-12` and its `rtol = 1e-5`: every element within `1e-12 + 1e-5 |I_ij|` of the
 /// identity's), `m` row-major. Element `(i, j)` of `m m^T` is the dot product of rows `i` and
@@ -338,7 +353,8 @@ fn scipy_orthogonal(m: &[f64; 9]) -> bool {
 
 /// scipy's `from_matrix` for one matrix `r` (row-major), with scipy's sign:
 /// - `Err(NonFinite)` for a NaN or infinite element;
-/// - `Err(Reflection)` for a determinant below zero, and unless `assume_valid` for a zero one;
+/// - `Err(Reflection)` for a determinant below zero, and unless `assume_valid` for a zero one
+///   (its sign by [`determinant`] where the plain formula overflows);
 /// - orthogonal matrices (`assume_valid`, or [`scipy_orthogonal`]) through
 ///   [`RotationMatrix::to_quat`], the lean path: the finiteness and determinant tests of
 ///   [`RotationMatrix::from_mat3_with_tolerance`] (an infinite tolerance, which measures
@@ -352,7 +368,8 @@ fn scipy_matrix_quat_checked(r: &[f64; 9], assume_valid: bool) -> Result<[f64; 4
     if assume_valid || scipy_orthogonal(r) {
         return Ok(scipy_sign(r, arr(rm.to_quat())));
     }
-    if a.determinant() == 0.0 {
+    // The sign test again where the library's determinant overflowed (NaN passes it).
+    if determinant(r) <= 0.0 {
         return Err(versor::Error::Reflection);
     }
     let rm = RotationMatrix::from_mat3_nearest(a)?;

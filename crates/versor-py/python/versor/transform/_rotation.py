@@ -399,7 +399,8 @@ class Rotation:
         q = self._quat
         if weights is None and axis is None and q.ndim == 2 and q.shape[0] > 0:
             return Rotation._wrap(_native.quat_mean(q, 1, None), True)
-        if q.shape[0] == 0:
+        if q.size == 0:
+            # Any empty stack, (0,) or (2, 0): scipy refuses them all.
             raise ValueError("Mean of an empty rotation set is undefined.")
         nd = q.ndim - 1
         axis = mean_axes(axis, nd, q.shape[:-1], "rotation")
@@ -410,6 +411,11 @@ class Rotation:
             if q.ndim == 2 and w.ndim != 1:
                 raise ValueError(
                     f"Expected `weights` to be 1 dimensional, got {w.shape}.")
+            if q.ndim == 2 and w.shape[0] != q.shape[0]:
+                # scipy's 2-D path does not broadcast a single weight.
+                raise ValueError(
+                    "Expected `weights` to have number of values equal to number of "
+                    f"rotations, got {w.shape[0]} values and {q.shape[0]} rotations.")
             if np.any(w < 0):
                 raise ValueError("`weights` must be non-negative.")
             if not broadcastable(q.shape[:-1], w.shape):
@@ -425,11 +431,7 @@ class Rotation:
         wr = None
         if w is not None:
             wr = np.ascontiguousarray(np.moveaxis(w, order, all_axes).reshape(-1))
-        if groups == 0 or qm.size == 0:
-            out = np.zeros(kshape + (4,))
-            out[..., 3] = 1.0
-        else:
-            out = _native.quat_mean(rows(qm, 4), groups, wr).reshape(kshape + (4,))
+        out = _native.quat_mean(rows(qm, 4), groups, wr).reshape(kshape + (4,))
         if self._single:
             out = out.reshape(4)
         return Rotation._from_raw_quat(out)
@@ -525,6 +527,13 @@ class Rotation:
         if w is not None:
             w = np.ascontiguousarray(np.broadcast_to(w, (n,)), dtype=np.float64)
         a2, b2 = rows(a2, 3), rows(b2, 3)
+        if w is not None and not return_sensitivity and not np.any(w):
+            # All weights zero, which scipy allows (the library refuses them): one pair is
+            # still the shortest arc, more pairs give the identity; the residual is zero.
+            if n == 1:
+                q, _ = _native.align_vectors(a2, b2, None)
+                return Rotation._from_raw_quat(q), np.float64(0.0)
+            return Rotation.identity(), np.float64(0.0)
         try:
             # versor refuses non-finite a and b itself; scipy's message for them is made
             # here, only when it did (a pass over the data saved on good input).
