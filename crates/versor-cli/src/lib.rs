@@ -14,6 +14,8 @@ pub mod compose;
 pub mod convert;
 pub mod error;
 pub mod frames;
+#[doc(hidden)]
+pub mod fuzzing;
 pub mod gimbal;
 pub mod interpolate;
 pub mod lines;

@@ -151,6 +151,9 @@ mod docs;
 mod error;
 mod estimation;
 mod frames;
+#[cfg(feature = "fuzzing")]
+#[doc(hidden)]
+pub mod fuzzing;
 mod interop;
 mod interpolation;
 mod kernels;

@@ -27,7 +27,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("interpolation", &["interpolation"]),
     ("estimation", &["estimation"]),
     ("frames", &["frames"]),
-    ("top", &["batch", "interop", "docs"]),
+    ("top", &["batch", "interop", "docs", "fuzzing"]),
 ];
 
 fn layer_of_module(top: &str) -> Option<usize> {
