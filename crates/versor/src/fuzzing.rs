@@ -639,7 +639,14 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
         }
         Err(e) => panic!("{name}({t:?}): undocumented {e:?}"),
     };
+    // Keys closer than `1 / sqrt(MAX)` (with a margin) may overflow the rates (documented on
+    // `Motion`).
+    let short = track
+        .times()
+        .windows(2)
+        .any(|w| (w[1] - w[0]).to_f64() < 1e3 / T::MAX.to_f64().sqrt());
     let check_motion = |name: &str, r: Result<crate::Motion<T>, Error>, t: T| match r {
+        Ok(m) if short => assert_unit(m.rotation, &alloc::format!("{name} motion({t:?})")),
         Ok(m) => {
             assert_unit(m.rotation, &alloc::format!("{name} motion({t:?})"));
             assert!(finite_vec(m.angular_velocity), "{name} motion({t:?}): {m:?}");

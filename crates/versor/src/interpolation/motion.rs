@@ -15,7 +15,10 @@ use crate::{Quat, Vec3};
 /// - accelerations are their time derivatives, and `alpha = R alpha_body` (the `omega x omega`
 ///   term vanishes).
 ///
-/// Units: radians per unit of the curve's time, and per unit of time squared.
+/// Units: radians per unit of the curve's time, and per unit of time squared. On a segment
+/// between keys closer than about `1 / sqrt(T::MAX)` (`5e-20` in `f32`, `7e-155` in `f64`)
+/// a non-zero rate can overflow: the velocity and acceleration are then infinite or NaN (the
+/// rotation stays exact). A zero rate stays zero.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Motion<T> {
     /// The rotation at this time (unit quaternion).
@@ -35,10 +38,12 @@ pub struct Motion<T> {
 impl<T: Real> Motion<T> {
     /// From body-frame rates per unit of a segment parameter `u = (t - t_i) / dt`:
     /// divides by `dt` (velocity) and `dt^2` (acceleration) and rotates into the world frame.
+    /// The acceleration is divided by `dt` twice, not by `dt * dt`, so that a zero acceleration
+    /// stays zero when `dt^2` underflows (the fuzzers' `0 / 0`).
     #[inline]
     pub(crate) fn from_body_per_u(q: Quat<T>, omega_u: Vec3<T>, alpha_u: Vec3<T>, dt: T) -> Self {
         let wb = omega_u / dt;
-        let ab = alpha_u / (dt * dt);
+        let ab = alpha_u / dt / dt;
         Self {
             rotation: q,
             angular_velocity: q.rotate(wb),

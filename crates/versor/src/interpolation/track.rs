@@ -135,7 +135,13 @@ impl<T: Real> KeyframeTrack<T> {
         // segment.
         let i = self.times.partition_point(|&k| k <= t).clamp(1, n - 1) - 1;
         let (t0, t1) = (self.times[i], self.times[i + 1]);
-        Ok((i, (t - t0) / (t1 - t0)))
+        if (t1 - t0).is_finite() {
+            Ok((i, (t - t0) / (t1 - t0)))
+        } else {
+            // Keys near -MAX and +MAX: the span overflows (and `inf / inf` would be NaN), so
+            // the same ratio of halves, exact for all but subnormal times.
+            Ok((i, (t * T::HALF - t0 * T::HALF) / (t1 * T::HALF - t0 * T::HALF)))
+        }
     }
 
     /// The value at time `t` of a curve over this track defined per segment, the one plumbing
@@ -247,5 +253,31 @@ mod tests {
         let one = KeyframeTrack::new(vec![3.0], vec![Quat::from_rotation_z(1.0f64)]).unwrap();
         assert!(one.slerp(3.0).is_ok());
         assert!(one.slerp(3.1).is_err());
+    }
+
+    /// Found by the `interpolation` fuzzer: keys at -MAX/2 and +MAX made the span
+    /// `t1 - t0` overflow, so `u = inf / inf` was NaN at the last key and slerp returned NaN.
+    #[test]
+    fn regression_fuzz_segment_of_a_span_that_overflows() {
+        let (a, b) = (Quat::IDENTITY, Quat::from_rotation_z(1.0f64));
+        let t = KeyframeTrack::new(vec![-f64::MAX / 2.0, f64::MAX], vec![a, b]).unwrap();
+        assert_eq!(t.segment(f64::MAX), Ok((0, 1.0)));
+        assert_eq!(t.segment(-f64::MAX / 2.0), Ok((0, 0.0)));
+        // (MAX/4 + MAX/2) / (MAX + MAX/2) = 1/2.
+        let (_, u) = t.segment(f64::MAX / 4.0).unwrap();
+        assert_eq!(u, 0.5);
+        assert!(t.slerp(f64::MAX).unwrap().max_abs_diff(b) < 1e-15);
+    }
+
+    /// Found by the `interpolation` fuzzer: on keys `1e-38` apart in `f32`, `dt * dt`
+    /// underflowed to zero and slerp's zero angular acceleration became `0 / 0 = NaN`.
+    #[test]
+    fn regression_fuzz_slerp_motion_on_keys_closer_than_sqrt_min_positive() {
+        let q = Quat::<f32>::IDENTITY;
+        let t = KeyframeTrack::new(vec![0.0f32, 1e-38], vec![q, q]).unwrap();
+        let m = t.slerp_motion(5e-39).unwrap();
+        assert_eq!(m.angular_acceleration, crate::Vec3::ZERO);
+        assert_eq!(m.angular_velocity, crate::Vec3::ZERO);
+        assert_eq!(m.rotation, q);
     }
 }
