@@ -229,8 +229,12 @@ fn quat_normalize<T: Fuzz>(g: &mut Gen) {
             let m = n.to_rotation_matrix();
             assert_rotation(&m, "to_rotation_matrix");
             assert_close(n, m.to_quat(), 2.0, "quat -> matrix -> quat");
-            let i = q.inverse().expect("a normalisable quaternion has an inverse");
-            assert!(finite_quat(i), "inverse of {q:?}: {i:?}");
+            // ZeroNorm is documented for an inverse that overflows (a tiny q).
+            match q.inverse() {
+                Ok(i) => assert!(finite_quat(i), "inverse of {q:?}: {i:?}"),
+                Err(Error::ZeroNorm) => {}
+                Err(e) => panic!("inverse of {q:?}: undocumented {e:?}"),
+            }
         }
         Err(Error::NonFinite) => assert!(!finite, "{q:?}: NonFinite"),
         Err(Error::ZeroNorm) => assert!(
@@ -256,22 +260,41 @@ fn matrix<T: Fuzz>(g: &mut Gen) {
     }
     let m = Mat3::from_rows_array(rows);
     let finite = rows.iter().flatten().all(|x| x.is_finite());
-    for (name, r) in [
-        ("from_mat3", RotationMatrix::from_mat3(m)),
-        ("from_mat3_with_tolerance", {
-            let tol: T = g.real();
-            RotationMatrix::from_mat3_with_tolerance(m, tol)
-        }),
-        ("from_mat3_nearest", RotationMatrix::from_mat3_nearest(m)),
+    let tol: T = g.real();
+    // `from_mat3*` store the matrix as given when it is within the tolerance (documented),
+    // so only `from_mat3_nearest` has to be a rotation to the accuracy target.
+    for (name, tol, r) in [
+        (
+            "from_mat3",
+            RotationMatrix::<T>::default_tolerance(),
+            RotationMatrix::from_mat3(m),
+        ),
+        (
+            "from_mat3_with_tolerance",
+            tol,
+            RotationMatrix::from_mat3_with_tolerance(m, tol),
+        ),
+        ("from_mat3_nearest", T::ZERO, RotationMatrix::from_mat3_nearest(m)),
     ] {
         match r {
             Ok(r) => {
                 assert!(finite, "{name}: accepted {rows:?}");
-                assert_rotation(&r, name);
                 let q = r.to_quat();
-                assert_unit(q, "matrix to_quat");
-                let d = matrix_distance(&r, &q.to_rotation_matrix());
-                assert!(d <= 4.0 * T::TARGET, "{name}: matrix -> quat -> matrix {d:e}");
+                // From a tolerance of 1/3 on, the accepted matrix may be far from every
+                // rotation and its quaternion undefined (documented).
+                if tol.to_f64() < 1.0 / 3.0 {
+                    assert_unit(q, "matrix to_quat");
+                } else {
+                    assert!(finite_quat(q), "{name}: to_quat {q:?}");
+                }
+                if tol == T::ZERO {
+                    assert_rotation(&r, name);
+                    let d = matrix_distance(&r, &q.to_rotation_matrix());
+                    assert!(d <= 4.0 * T::TARGET, "{name}: matrix -> quat -> matrix {d:e}");
+                } else {
+                    let dev = r.as_mat3().orthonormality_error();
+                    assert!(dev <= tol, "{name}: deviation {dev:?} above {tol:?}");
+                }
             }
             Err(Error::NonFinite) => assert!(!finite, "{name}: NonFinite for {rows:?}"),
             Err(
@@ -421,6 +444,22 @@ fn gibbs<T: Fuzz>(g: &mut Gen) {
 /// The 6D representations (columns and rows).
 fn six_d<T: Fuzz>(g: &mut Gen) {
     let v: [T; 6] = g.array();
+    // Gram-Schmidt's documented orthogonality error, `eps / sin(angle(a1, a2))`.
+    let unit = |a: [T; 3]| {
+        let a = a.map(|x| x.to_f64());
+        let m = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let a = a.map(|x| x / m);
+        let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        a.map(|x| x / n)
+    };
+    let (a1, a2) = (unit([v[0], v[1], v[2]]), unit([v[3], v[4], v[5]]));
+    let c = [
+        a1[1] * a2[2] - a1[2] * a2[1],
+        a1[2] * a2[0] - a1[0] * a2[2],
+        a1[0] * a2[1] - a1[1] * a2[0],
+    ];
+    let sin = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+    let bound = 8.0 * T::EPSILON.to_f64() / sin + 8.0 * T::TARGET;
     for (name, r) in [
         ("from_6d", RotationMatrix::from_6d(v)),
         ("from_6d_rows", RotationMatrix::from_6d_rows(v)),
@@ -428,10 +467,13 @@ fn six_d<T: Fuzz>(g: &mut Gen) {
         match r {
             Ok(m) => {
                 assert!(all_finite(&v), "{name} accepted {v:?}");
-                assert_rotation(&m, name);
-                let again = RotationMatrix::from_6d(m.to_6d()).expect("the 6D of a rotation");
-                let d = matrix_distance(&m, &again);
-                assert!(d <= 4.0 * T::TARGET, "{name}: 6D round trip {d:e}");
+                let dev = m.as_mat3().orthonormality_error().to_f64();
+                assert!(dev <= bound, "{name}: deviation {dev:e} above {bound:e} for {v:?}");
+                assert!(m.as_mat3().determinant().to_f64() > 0.5, "{name}: {m:?}");
+                if let Ok(again) = RotationMatrix::from_6d(m.to_6d()) {
+                    let d = matrix_distance(&m, &again);
+                    assert!(d <= bound, "{name}: 6D round trip {d:e} for {v:?}");
+                }
             }
             Err(Error::NonFinite) => assert!(!all_finite(&v), "{name}: NonFinite"),
             Err(Error::ParallelVectors | Error::ZeroNorm) => {}
@@ -457,7 +499,7 @@ fn davenport<T: Fuzz>(g: &mut Gen) {
                 assert_unit(q, "from_davenport");
                 let back = q.to_davenport(&d);
                 assert!(all_finite(&back.angles), "to_davenport {back:?}");
-                assert_close(q, back.to_quat(), 8.0, "Davenport round trip");
+                assert_close(q, back.to_quat(), 8.0, &alloc::format!("Davenport {d:?} {angles:?}"));
             }
         }
         Err(Error::NonFinite) => assert!(!axes.iter().all(|a| finite_vec(*a))),
@@ -507,7 +549,8 @@ fn rigid<T: Fuzz>(g: &mut Gen) {
             }
             let d = DualQuat::from_rigid(&x);
             assert!(d.is_finite() || scale > 1e30, "dual quat of {x:?}: {d:?}");
-            if d.is_finite() {
+            // Below MAX / 4 so that `t = 2 d q*` does not overflow on the way back.
+            if d.is_finite() && scale < T::MAX.to_f64() / 4.0 {
                 let y = d.to_rigid();
                 assert_close(x.rotation, y.rotation, 4.0, "dual quat round trip");
                 let dt = x.translation.max_abs_diff(y.translation).to_f64();
@@ -706,12 +749,15 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
     }
     // Two-key slerp with fuzzed parameters.
     let (a, b, s) = (g.unit::<T>(), g.unit::<T>(), g.real::<T>());
+    // Extrapolation beyond |t| ~ 1e15 is not determined (documented).
     let q = a.slerp(b, s);
-    if s.is_finite() && s.to_f64().abs() < 1e6 {
-        assert_unit(q, "slerp");
+    let in_range = s.is_finite() && s.to_f64().abs() < 1e12;
+    if in_range {
+        assert_unit(q, &alloc::format!("slerp({s:?})"));
     }
     match a.try_slerp(b, s) {
-        Ok(q) => assert_unit(q, "try_slerp"),
+        Ok(q) if in_range => assert_unit(q, &alloc::format!("try_slerp({s:?})")),
+        Ok(q) => assert!(finite_quat(q), "try_slerp({s:?}): {q:?}"),
         Err(Error::NonFinite | Error::ZeroNorm | Error::OutOfRange { .. }) => {}
         Err(e) => panic!("try_slerp: undocumented {e:?}"),
     }

@@ -20,7 +20,8 @@ impl<T: Real> Quat<T> {
     /// threshold. Identical inputs (`phi = 0`) return `self`; antipodal inputs (`b = -a`, the
     /// same rotation) also return `self`. `t = 0` gives `self` and `t = 1` gives `other`
     /// (possibly negated) exactly. `t` outside [0, 1] extrapolates along the same great
-    /// circle. Inputs should be unit quaternions; the result is unit to a few ulps. The
+    /// circle; for `|t|` beyond about `1e15` (`f64` rounding of `t phi` reaches a turn) the
+    /// result is not determined and need not be unit. Inputs should be unit quaternions; the result is unit to a few ulps. The
     /// `atan2` and the two sines are versor's own polynomial kernels (`kernels/trig`: about an
     /// ulp in `f64`, worst measured 1.34 ulp for `atan2` and 0.79 for `sin`; library calls only
     /// for sines beyond `pi/2`, i.e. extrapolation). In `f32` the whole formula is evaluated in

@@ -108,10 +108,11 @@ impl<T: Real> DavenportAxes<T> {
     fn euler_convention(&self) -> Option<EulerConvention> {
         let mut idx = [Axis::X; 3];
         for (i, a) in self.axes.iter().enumerate() {
-            idx[i] = match a.to_array().map(|c| c == T::ONE) {
-                [true, _, _] => Axis::X,
-                [_, true, _] => Axis::Y,
-                [_, _, true] => Axis::Z,
+            let (one, zero) = (T::ONE, T::ZERO);
+            idx[i] = match a.to_array() {
+                [x, y, z] if x == one && y == zero && z == zero => Axis::X,
+                [x, y, z] if x == zero && y == one && z == zero => Axis::Y,
+                [x, y, z] if x == zero && y == zero && z == one => Axis::Z,
                 _ => return None,
             };
         }
@@ -460,5 +461,28 @@ mod tests {
         // e1 and e3 need not be perpendicular, nor different.
         assert!(n([Vec3::X, Vec3::Y, Vec3::new(1.0, 0.0, 1.0)]).is_ok());
         assert!(n([Vec3::X, Vec3::Z, -Vec3::X]).is_ok());
+    }
+
+    /// Found by the `constructors` fuzzer: an axis with one component exactly 1 was taken as
+    /// that coordinate axis whatever its other components, so `(1e-9, 0, 1)` (unit: its norm
+    /// rounds to 1) was read as `+z` and `to_davenport` lost the tilt (an error of 8e-5 in
+    /// `f32` for the tilt 8.4e-5).
+    #[test]
+    fn regression_fuzz_davenport_axis_nearly_a_coordinate_axis() {
+        let axes = [Vec3::Y, Vec3::new(1e-9f64, 0.0, 1.0), Vec3::Y];
+        let d = DavenportAxes::new(Frame::Intrinsic, axes).unwrap();
+        assert_eq!(d.axes()[1], Vec3::new(1e-9, 0.0, 1.0));
+        assert_eq!(d.euler_convention(), None);
+        let q = Quat::from_davenport(&d, [0.3, -1.2, 0.7]);
+        let back = q.to_davenport(&d).to_quat();
+        let err = q.to_rotation_matrix().max_abs_diff(&back.to_rotation_matrix());
+        assert!(err < 4e-15, "{err:e}");
+
+        let axes = [Vec3::Y, Vec3::new(8.394616e-5f32, 0.0, 1.0), Vec3::Y];
+        let d = DavenportAxes::new(Frame::Intrinsic, axes).unwrap();
+        assert_eq!(d.euler_convention(), None);
+        let q = Quat::from_davenport(&d, [2.7656583e-14, -1.5707923, 0.0]);
+        let back = q.to_davenport(&d).to_quat();
+        assert!(q.dot(back).abs() > 1.0 - 1e-6, "{q:?} {back:?}");
     }
 }

@@ -86,6 +86,19 @@ impl<T: Real> RotationVector<T> {
         // f32 norm, so that the sign of w near a half turn (|r| within f32 rounding of pi)
         // is the one the f32 angle implies, as consistent with f32 arithmetic elsewhere.
         let theta = self.angle().to_f64();
+        if theta.is_infinite() && r.is_finite() {
+            // |r| beyond the type's range (finite components near MAX): the half angle
+            // |r/2| is in range, and (r/2) sin(theta/2) / (theta/2) is the vector part.
+            let (half, h) = (r * 0.5, (r * 0.5).length());
+            let (s, c) = h.sin_cos();
+            let v = half * (s / h);
+            return Quat::new(
+                T::from_f64(v.x),
+                T::from_f64(v.y),
+                T::from_f64(v.z),
+                T::from_f64(c),
+            );
+        }
         let precision = Precision::for_epsilon(T::EPSILON.to_f64());
         let (k, c) = if precision == Precision::F32 {
             // sin(theta/2) / theta straight from the polynomial, no division, no series.
@@ -445,5 +458,27 @@ mod tests {
         let id = RotationVector::<f64>::IDENTITY
             .closest_to(&RotationVector::new(Vec3::new(6.0, 0.0, 0.0)));
         assert!(id.r.max_abs_diff(Vec3::new(2.0 * pi, 0.0, 0.0)) < 1e-15);
+    }
+
+    /// Found by the `constructors` fuzzer: a finite vector longer than the type's range
+    /// (`f64` components 1.5e308, `f32` components 3e38) had an infinite angle, and
+    /// `to_quat` (so `Quat::exp`) returned NaN.
+    #[test]
+    fn regression_fuzz_to_quat_of_a_vector_longer_than_max() {
+        let r = RotationVector::new(Vec3::new(1.5e308f64, 1.5e308, 1.5e308));
+        assert!(r.angle().is_infinite());
+        let q = r.to_quat();
+        // The angle sqrt(3) 1.5e308 about (1, 1, 1)/sqrt(3): the half angle is in range, and
+        // the platform's sin_cos reduces it exactly.
+        let h = (r.r * 0.5).length();
+        let (s, c) = h.sin_cos();
+        let want = Quat::from_parts(Vec3::new(1.0, 1.0, 1.0).normalize() * s, c);
+        assert!(q.max_abs_diff(want) < 1e-15, "{q:?} {want:?}");
+        assert!((q.length() - 1.0).abs() < 1e-15);
+
+        let r = RotationVector::new(Vec3::new(3e38f32, 3e38, -3e38));
+        let q = r.to_quat();
+        assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-6, "{q:?}");
+        assert!(Quat::exp(r.r).is_finite());
     }
 }

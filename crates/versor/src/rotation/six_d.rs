@@ -10,9 +10,11 @@ fn gram_schmidt<T: Real>(a1: Vec3<T>, a2: Vec3<T>) -> Result<[Vec3<T>; 3], Error
         return Err(Error::NonFinite);
     }
     let b1 = a1.try_normalize().map_err(|_| Error::ParallelVectors)?;
+    // a2 normalised first, so that a subnormal or huge a2 keeps its digits in the projection.
+    let a2 = a2.try_normalize().map_err(|_| Error::ParallelVectors)?;
     let u = a2 - b1 * b1.dot(a2);
-    // |u| = |a2| sin(angle between a1 and a2).
-    if u.length() <= RotationMatrix::<T>::six_d_tolerance() * a2.length() {
+    // |u| = sin(angle between a1 and a2).
+    if u.length() <= RotationMatrix::<T>::six_d_tolerance() {
         return Err(Error::ParallelVectors);
     }
     let b2 = u.try_normalize().map_err(|_| Error::ParallelVectors)?;
@@ -215,5 +217,29 @@ mod tests {
         // The quaternion shortcuts.
         let q = Quat::new(0.2, -0.1, 0.4, 0.8).normalize();
         assert!(Quat::from_6d(q.to_6d()).unwrap().eq_rotation(q, 1e-15));
+    }
+
+    /// Found by the `constructors` fuzzer: a subnormal second vector lost its digits in the
+    /// projection `a2 - b1 (b1 . a2)`, and the matrix was orthonormal only to 1e-12 (`f64`)
+    /// or 8e-4 (`f32`).
+    #[test]
+    fn regression_fuzz_from_6d_of_a_subnormal_second_vector() {
+        let v = [
+            5.964208835435795e-212,
+            5.964381072545035e-212,
+            5.964208835435843e-212,
+            6.50121e-318,
+            5.43224025742e-312,
+            4.7e-322,
+        ];
+        let m = RotationMatrix::from_6d(v).unwrap();
+        assert!(m.as_mat3().orthonormality_error() < 1e-15);
+        // The same directions at unit scale give the same rotation.
+        let scaled = RotationMatrix::from_6d([1.0, 1.0000288786, 1.0, 1.1967e-6, 1.0, 8.652e-11])
+            .unwrap();
+        assert!(m.max_abs_diff(&scaled) < 1e-5);
+        let m = RotationMatrix::from_6d([-1.3256497e-18f32, -2.4012642e-18, -1.0952618e-18, 5.84e-43, 0.0, 0.0])
+            .unwrap();
+        assert!(m.as_mat3().orthonormality_error() < 1e-6);
     }
 }
