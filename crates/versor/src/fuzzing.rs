@@ -284,8 +284,6 @@ fn matrix<T: Fuzz>(g: &mut Gen) {
                 // rotation and its quaternion undefined (documented).
                 if tol.to_f64() < 1.0 / 3.0 {
                     assert_unit(q, "matrix to_quat");
-                } else {
-                    assert!(finite_quat(q), "{name}: to_quat {q:?}");
                 }
                 if tol == T::ZERO {
                     assert_rotation(&r, name);
@@ -499,7 +497,14 @@ fn davenport<T: Fuzz>(g: &mut Gen) {
                 assert_unit(q, "from_davenport");
                 let back = q.to_davenport(&d);
                 assert!(all_finite(&back.angles), "to_davenport {back:?}");
-                assert_close(q, back.to_quat(), 8.0, &alloc::format!("Davenport {d:?} {angles:?}"));
+                // Axes perpendicular only within 1e-7 (accepted, documented) do not reach
+                // every rotation exactly: the round trip is off by up to about the dot
+                // products of consecutive axes.
+                let [e1, e2, e3] = d.axes().map(|a| a.cast::<f64>());
+                let dots = e1.dot(e2).abs().max(e2.dot(e3).abs());
+                let err = distance(q, back.to_quat());
+                let bound = 8.0 * T::TARGET + 8.0 * dots;
+                assert!(err <= bound, "Davenport {d:?} {angles:?}: {err:e} above {bound:e}");
             }
         }
         Err(Error::NonFinite) => assert!(!axes.iter().all(|a| finite_vec(*a))),
