@@ -151,8 +151,7 @@ pub fn fuzz_cli_parse(data: &[u8]) {
                 return;
             };
             let mut v = Vec::new();
-            if crate::numbers::parse_numbers(second.lines().next().unwrap_or(""), &mut v).is_ok()
-            {
+            if crate::numbers::parse_numbers(second.lines().next().unwrap_or(""), &mut v).is_ok() {
                 if let Ok(doc) = crate::show::show_json(rep, &v, opts) {
                     assert_finite_json(&doc, "show");
                 }
@@ -175,10 +174,7 @@ pub fn fuzz_cli_parse(data: &[u8]) {
 /// become `null`, which only `gibbs` at a half turn and absent options may be).
 fn assert_finite_json(v: &Value, path: &str) {
     match v {
-        Value::Number(n) => assert!(
-            n.as_f64().is_some_and(f64::is_finite),
-            "{path}: number {n}"
-        ),
+        Value::Number(n) => assert!(n.as_f64().is_some_and(f64::is_finite), "{path}: number {n}"),
         Value::Array(a) => a
             .iter()
             .enumerate()

@@ -20,8 +20,8 @@ use arbitrary::Unstructured;
 
 use crate::{
     AxisAngle, BezierSpline, CumulativeBSpline, DavenportAxes, DualQuat, Error, EulerAngles,
-    EulerConvention, Extrapolation, Frame, GibbsVector, KeyframeTrack, Mat3, Mat4, Mrp, Quat,
-    Real, RigidTransform, RotationMatrix, RotationSpline, RotationVector, Squad, Twist, Vec3,
+    EulerConvention, Extrapolation, Frame, GibbsVector, KeyframeTrack, Mat3, Mat4, Mrp, Quat, Real,
+    RigidTransform, RotationMatrix, RotationSpline, RotationVector, Squad, Twist, Vec3,
 };
 
 /// A float type the fuzzer can make from bytes.
@@ -164,19 +164,35 @@ fn all_finite<T: Real>(v: &[T]) -> bool {
 /// A unit quaternion within a few ulps.
 fn assert_unit<T: Fuzz>(q: Quat<T>, what: &str) {
     assert!(finite_quat(q), "{what}: non-finite {q:?}");
-    let n = q.to_array().iter().map(|x| x.to_f64() * x.to_f64()).sum::<f64>();
-    assert!((n - 1.0).abs() < 4.0 * T::TARGET, "{what}: |q|^2 = {n} for {q:?}");
+    let n = q
+        .to_array()
+        .iter()
+        .map(|x| x.to_f64() * x.to_f64())
+        .sum::<f64>();
+    assert!(
+        (n - 1.0).abs() < 4.0 * T::TARGET,
+        "{what}: |q|^2 = {n} for {q:?}"
+    );
 }
 
 /// A rotation matrix: finite, orthonormal within the accuracy target, determinant +1.
 fn assert_rotation<T: Fuzz>(m: &RotationMatrix<T>, what: &str) {
-    let r = m.as_mat3().to_rows_array().map(|row| row.map(|x| x.to_f64()));
-    assert!(r.iter().flatten().all(|x| x.is_finite()), "{what}: non-finite {r:?}");
+    let r = m
+        .as_mat3()
+        .to_rows_array()
+        .map(|row| row.map(|x| x.to_f64()));
+    assert!(
+        r.iter().flatten().all(|x| x.is_finite()),
+        "{what}: non-finite {r:?}"
+    );
     for i in 0..3 {
         for j in 0..3 {
             let dot: f64 = (0..3).map(|k| r[i][k] * r[j][k]).sum();
             let want = if i == j { 1.0 } else { 0.0 };
-            assert!((dot - want).abs() < 8.0 * T::TARGET, "{what}: not orthonormal {r:?}");
+            assert!(
+                (dot - want).abs() < 8.0 * T::TARGET,
+                "{what}: not orthonormal {r:?}"
+            );
         }
     }
 }
@@ -184,7 +200,10 @@ fn assert_rotation<T: Fuzz>(m: &RotationMatrix<T>, what: &str) {
 /// Two rotations equal within `k` conversions' accuracy.
 fn assert_close<T: Fuzz>(a: Quat<T>, b: Quat<T>, k: f64, what: &str) {
     let d = distance(a, b);
-    assert!(d <= k * T::TARGET, "{what}: {a:?} and {b:?} differ by {d:e}");
+    assert!(
+        d <= k * T::TARGET,
+        "{what}: {a:?} and {b:?} differ by {d:e}"
+    );
 }
 
 /// `constructors`: the first byte picks the precision (bit 7: `f32`) and the entry point; the
@@ -274,7 +293,11 @@ fn matrix<T: Fuzz>(g: &mut Gen) {
             tol,
             RotationMatrix::from_mat3_with_tolerance(m, tol),
         ),
-        ("from_mat3_nearest", T::ZERO, RotationMatrix::from_mat3_nearest(m)),
+        (
+            "from_mat3_nearest",
+            T::ZERO,
+            RotationMatrix::from_mat3_nearest(m),
+        ),
     ] {
         match r {
             Ok(r) => {
@@ -288,7 +311,10 @@ fn matrix<T: Fuzz>(g: &mut Gen) {
                 if tol == T::ZERO {
                     assert_rotation(&r, name);
                     let d = matrix_distance(&r, &q.to_rotation_matrix());
-                    assert!(d <= 4.0 * T::TARGET, "{name}: matrix -> quat -> matrix {d:e}");
+                    assert!(
+                        d <= 4.0 * T::TARGET,
+                        "{name}: matrix -> quat -> matrix {d:e}"
+                    );
                 } else {
                     let dev = r.as_mat3().orthonormality_error();
                     assert!(dev <= tol, "{name}: deviation {dev:?} above {tol:?}");
@@ -364,7 +390,12 @@ fn axis_angle<T: Fuzz>(g: &mut Gen) {
             assert!(finite_vec(a.axis()) && a.angle().is_finite(), "{a:?}");
             let q = a.to_quat();
             assert_unit(q, "AxisAngle to_quat");
-            assert_close(q, a.to_rotation_matrix().to_quat(), 4.0, "axis-angle matrix");
+            assert_close(
+                q,
+                a.to_rotation_matrix().to_quat(),
+                4.0,
+                "axis-angle matrix",
+            );
             let back = AxisAngle::from_quat(q);
             assert_close(q, back.to_quat(), 4.0, "axis-angle round trip");
         }
@@ -397,7 +428,12 @@ fn mrp<T: Fuzz>(g: &mut Gen) {
     if finite_vec(p.p) {
         let q = p.to_quat();
         assert_unit(q, "Mrp to_quat");
-        assert_close(q, p.to_rotation_matrix().to_quat(), 4.0, "Mrp: quat and matrix");
+        assert_close(
+            q,
+            p.to_rotation_matrix().to_quat(),
+            4.0,
+            "Mrp: quat and matrix",
+        );
         let back = Mrp::from_quat(q);
         assert!(finite_vec(back.p), "Mrp::from_quat {q:?}: {back:?}");
         assert_close(q, back.to_quat(), 4.0, "Mrp round trip");
@@ -466,7 +502,10 @@ fn six_d<T: Fuzz>(g: &mut Gen) {
             Ok(m) => {
                 assert!(all_finite(&v), "{name} accepted {v:?}");
                 let dev = m.as_mat3().orthonormality_error().to_f64();
-                assert!(dev <= bound, "{name}: deviation {dev:e} above {bound:e} for {v:?}");
+                assert!(
+                    dev <= bound,
+                    "{name}: deviation {dev:e} above {bound:e} for {v:?}"
+                );
                 assert!(m.as_mat3().determinant().to_f64() > 0.5, "{name}: {m:?}");
                 if let Ok(again) = RotationMatrix::from_6d(m.to_6d()) {
                     let d = matrix_distance(&m, &again);
@@ -504,7 +543,10 @@ fn davenport<T: Fuzz>(g: &mut Gen) {
                 let dots = e1.dot(e2).abs().max(e2.dot(e3).abs());
                 let err = distance(q, back.to_quat());
                 let bound = 8.0 * T::TARGET + 8.0 * dots;
-                assert!(err <= bound, "Davenport {d:?} {angles:?}: {err:e} above {bound:e}");
+                assert!(
+                    err <= bound,
+                    "Davenport {d:?} {angles:?}: {err:e} above {bound:e}"
+                );
             }
         }
         Err(Error::NonFinite) => assert!(!axes.iter().all(|a| finite_vec(*a))),
@@ -523,7 +565,10 @@ fn swing_twist<T: Fuzz>(g: &mut Gen) {
     let axis = g.vec3::<T>();
     match q.swing_twist(axis) {
         Ok((swing, twist)) => {
-            assert!(finite_quat(q) && finite_vec(axis), "accepted {q:?} {axis:?}");
+            assert!(
+                finite_quat(q) && finite_vec(axis),
+                "accepted {q:?} {axis:?}"
+            );
             assert_unit(swing, "swing");
             assert_unit(twist, "twist");
             let n = q.try_normalize().expect("accepted");
@@ -543,9 +588,16 @@ fn rigid<T: Fuzz>(g: &mut Gen) {
     let (q, t) = (g.quat::<T>(), g.vec3::<T>());
     match RigidTransform::try_new(q, t) {
         Ok(x) => {
-            assert!(finite_quat(q) && finite_vec(t), "try_new accepted {q:?} {t:?}");
+            assert!(
+                finite_quat(q) && finite_vec(t),
+                "try_new accepted {q:?} {t:?}"
+            );
             assert_unit(x.rotation, "rigid rotation");
-            let scale = 1.0 + [t.x, t.y, t.z].iter().map(|c| c.to_f64().abs()).fold(0.0, f64::max);
+            let scale = 1.0
+                + [t.x, t.y, t.z]
+                    .iter()
+                    .map(|c| c.to_f64().abs())
+                    .fold(0.0, f64::max);
             let m = x.to_mat4();
             if let Ok(y) = RigidTransform::from_mat4(&m) {
                 assert_close(x.rotation, y.rotation, 4.0, "rigid mat4 round trip");
@@ -559,7 +611,10 @@ fn rigid<T: Fuzz>(g: &mut Gen) {
                 let y = d.to_rigid();
                 assert_close(x.rotation, y.rotation, 4.0, "dual quat round trip");
                 let dt = x.translation.max_abs_diff(y.translation).to_f64();
-                assert!(dt <= 8.0 * T::TARGET * scale, "dual quat translation {dt:e}");
+                assert!(
+                    dt <= 8.0 * T::TARGET * scale,
+                    "dual quat translation {dt:e}"
+                );
                 match d.try_normalize() {
                     Ok(n) => assert!(n.is_finite()),
                     Err(Error::ZeroNorm | Error::NonFinite) => {}
@@ -576,7 +631,10 @@ fn rigid<T: Fuzz>(g: &mut Gen) {
     let rows: [[T; 4]; 4] = core::array::from_fn(|_| g.array());
     match RigidTransform::from_mat4(&Mat4::from_rows_array(rows)) {
         Ok(x) => {
-            assert!(rows.iter().flatten().all(|x| x.is_finite()), "from_mat4 accepted");
+            assert!(
+                rows.iter().flatten().all(|x| x.is_finite()),
+                "from_mat4 accepted"
+            );
             assert_unit(x.rotation, "from_mat4 rotation");
             assert!(finite_vec(x.translation));
         }
@@ -683,7 +741,10 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
         Ok(q) => assert_unit(q, &alloc::format!("{name}({t:?})")),
         Err(Error::NonFinite) => assert!(!t.is_finite(), "{name}({t:?}): NonFinite"),
         Err(Error::OutOfRange { .. }) => {
-            assert!(t < track.start() || t > track.end(), "{name}({t:?}): OutOfRange")
+            assert!(
+                t < track.start() || t > track.end(),
+                "{name}({t:?}): OutOfRange"
+            )
         }
         Err(e) => panic!("{name}({t:?}): undocumented {e:?}"),
     };
@@ -697,8 +758,14 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
         Ok(m) if short => assert_unit(m.rotation, &alloc::format!("{name} motion({t:?})")),
         Ok(m) => {
             assert_unit(m.rotation, &alloc::format!("{name} motion({t:?})"));
-            assert!(finite_vec(m.angular_velocity), "{name} motion({t:?}): {m:?}");
-            assert!(finite_vec(m.angular_acceleration), "{name} motion({t:?}): {m:?}");
+            assert!(
+                finite_vec(m.angular_velocity),
+                "{name} motion({t:?}): {m:?}"
+            );
+            assert!(
+                finite_vec(m.angular_acceleration),
+                "{name} motion({t:?}): {m:?}"
+            );
         }
         Err(Error::NonFinite | Error::OutOfRange { .. }) => {}
         Err(e) => panic!("{name} motion({t:?}): undocumented {e:?}"),
@@ -786,33 +853,41 @@ fn serde<T>(sel: u8, json: &[u8])
 where
     T: Fuzz + serde::Serialize + for<'de> serde::Deserialize<'de>,
 {
+    // The unchecked types take any number; in `f32` a JSON number beyond `f32::MAX` becomes
+    // infinity (serde's `f64 as f32`), which serde_json writes as `null` (documented in
+    // `interop/with_serde.rs`): those may not round-trip. The checked types reject it.
+    let open = true;
     match sel % 11 {
-        0 => round_trip::<Vec3<T>>(json, |_| {}),
-        1 => round_trip::<crate::Vec4<T>>(json, |_| {}),
-        2 => round_trip::<Quat<T>>(json, |q| {
+        0 => round_trip::<Vec3<T>>(json, open, |_| {}),
+        1 => round_trip::<crate::Vec4<T>>(json, open, |_| {}),
+        2 => round_trip::<Quat<T>>(json, false, |q| {
             assert!(finite_quat(*q), "{q:?}");
             q.try_normalize().expect("a decoded quaternion normalises");
         }),
-        3 => round_trip::<Mat3<T>>(json, |_| {}),
-        4 => round_trip::<Mat4<T>>(json, |_| {}),
-        5 => round_trip::<RotationMatrix<T>>(json, |m| assert_rotation(m, "decoded")),
-        6 => round_trip::<crate::Affine3<T>>(json, |_| {}),
-        7 => round_trip::<crate::Shear<T>>(json, |_| {}),
-        8 => round_trip::<AxisAngle<T>>(json, |a| {
+        3 => round_trip::<Mat3<T>>(json, open, |_| {}),
+        4 => round_trip::<Mat4<T>>(json, open, |_| {}),
+        5 => round_trip::<RotationMatrix<T>>(json, false, |m| {
+            let dev = m.as_mat3().orthonormality_error();
+            assert!(dev <= RotationMatrix::<T>::default_tolerance(), "{m:?}");
+        }),
+        6 => round_trip::<crate::Affine3<T>>(json, open, |_| {}),
+        7 => round_trip::<crate::Shear<T>>(json, open, |_| {}),
+        8 => round_trip::<AxisAngle<T>>(json, false, |a| {
             assert!(finite_vec(a.axis()) && a.angle().is_finite(), "{a:?}");
             assert_unit(a.to_quat(), "decoded axis-angle");
         }),
-        9 => round_trip::<RotationVector<T>>(json, |r| assert!(finite_vec(r.r), "{r:?}")),
+        9 => round_trip::<RotationVector<T>>(json, false, |r| assert!(finite_vec(r.r), "{r:?}")),
         _ => {
-            round_trip::<EulerConvention>(json, |_| {});
-            round_trip::<EulerAngles<T>>(json, |_| {});
+            round_trip::<EulerConvention>(json, false, |_| {});
+            round_trip::<EulerAngles<T>>(json, open, |_| {});
         }
     }
 }
 
 /// Decodes `json` as `V`; a success is checked by `valid`, serialised, and decoded again to
-/// an equal value (its JSON text equal to the first re-serialisation).
-fn round_trip<V>(json: &[u8], valid: impl Fn(&V))
+/// an equal value (its JSON text equal to the first re-serialisation). A non-finite number
+/// (written `null`) is allowed only where `may_overflow`.
+fn round_trip<V>(json: &[u8], may_overflow: bool, valid: impl Fn(&V))
 where
     V: serde::Serialize + for<'de> serde::Deserialize<'de> + core::fmt::Debug,
 {
@@ -821,6 +896,13 @@ where
     };
     valid(&v);
     let text = serde_json::to_string(&v).expect("a decoded value serialises");
+    if text.contains("null") {
+        assert!(
+            may_overflow,
+            "{v:?}: decoded with a non-finite number ({text})"
+        );
+        return;
+    }
     let again: V = serde_json::from_str(&text)
         .unwrap_or_else(|e| panic!("{v:?} re-serialised as {text} does not decode: {e}"));
     let text2 = serde_json::to_string(&again).expect("serialises");

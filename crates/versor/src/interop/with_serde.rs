@@ -15,6 +15,10 @@
 //! | `EulerConvention` | scipy's name: `"ZYX"`, `"xyz"` | a valid sequence |
 //! | `EulerAngles<T>` | `{"convention": "ZYX", "angles": [a, b, c]}` | a valid sequence |
 //!
+//! In `f32`, a number beyond `f32::MAX` becomes infinity on the way in (serde's conversion
+//! from `f64`); the checked types reject it ([`Error::NonFinite`]), the unchecked ones keep it,
+//! and serde_json writes it back as `null`.
+//!
 //! A rejected value fails deserialization with the [`Error`] message, e.g. "input has zero
 //! norm" for the zero quaternion.
 

@@ -140,7 +140,10 @@ impl<T: Real> KeyframeTrack<T> {
         } else {
             // Keys near -MAX and +MAX: the span overflows (and `inf / inf` would be NaN), so
             // the same ratio of halves, exact for all but subnormal times.
-            Ok((i, (t * T::HALF - t0 * T::HALF) / (t1 * T::HALF - t0 * T::HALF)))
+            Ok((
+                i,
+                (t * T::HALF - t0 * T::HALF) / (t1 * T::HALF - t0 * T::HALF),
+            ))
         }
     }
 

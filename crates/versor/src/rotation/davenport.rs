@@ -475,7 +475,9 @@ mod tests {
         assert_eq!(d.euler_convention(), None);
         let q = Quat::from_davenport(&d, [0.3, -1.2, 0.7]);
         let back = q.to_davenport(&d).to_quat();
-        let err = q.to_rotation_matrix().max_abs_diff(&back.to_rotation_matrix());
+        let err = q
+            .to_rotation_matrix()
+            .max_abs_diff(&back.to_rotation_matrix());
         assert!(err < 4e-15, "{err:e}");
 
         let axes = [Vec3::Y, Vec3::new(8.394616e-5f32, 0.0, 1.0), Vec3::Y];

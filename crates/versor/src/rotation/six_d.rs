@@ -235,11 +235,18 @@ mod tests {
         let m = RotationMatrix::from_6d(v).unwrap();
         assert!(m.as_mat3().orthonormality_error() < 1e-15);
         // The same directions at unit scale give the same rotation.
-        let scaled = RotationMatrix::from_6d([1.0, 1.0000288786, 1.0, 1.1967e-6, 1.0, 8.652e-11])
-            .unwrap();
+        let scaled =
+            RotationMatrix::from_6d([1.0, 1.0000288786, 1.0, 1.1967e-6, 1.0, 8.652e-11]).unwrap();
         assert!(m.max_abs_diff(&scaled) < 1e-5);
-        let m = RotationMatrix::from_6d([-1.3256497e-18f32, -2.4012642e-18, -1.0952618e-18, 5.84e-43, 0.0, 0.0])
-            .unwrap();
+        let m = RotationMatrix::from_6d([
+            -1.3256497e-18f32,
+            -2.4012642e-18,
+            -1.0952618e-18,
+            5.84e-43,
+            0.0,
+            0.0,
+        ])
+        .unwrap();
         assert!(m.as_mat3().orthonormality_error() < 1e-6);
     }
 }
