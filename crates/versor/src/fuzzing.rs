@@ -629,16 +629,13 @@ fn rigid<T: Fuzz>(g: &mut Gen) {
         Err(e) => panic!("RigidTransform::try_new: undocumented {e:?}"),
     }
     let rows: [[T; 4]; 4] = core::array::from_fn(|_| g.array());
-    match RigidTransform::from_mat4(&Mat4::from_rows_array(rows)) {
-        Ok(x) => {
-            assert!(
-                rows.iter().flatten().all(|x| x.is_finite()),
-                "from_mat4 accepted"
-            );
-            assert_unit(x.rotation, "from_mat4 rotation");
-            assert!(finite_vec(x.translation));
-        }
-        Err(_) => {}
+    if let Ok(x) = RigidTransform::from_mat4(&Mat4::from_rows_array(rows)) {
+        assert!(
+            rows.iter().flatten().all(|x| x.is_finite()),
+            "from_mat4 accepted"
+        );
+        assert_unit(x.rotation, "from_mat4 rotation");
+        assert!(finite_vec(x.translation));
     }
 }
 
@@ -738,7 +735,7 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
         })
         .collect();
     let check = |name: &str, r: Result<Quat<T>, Error>, t: T| match r {
-        Ok(q) => assert_unit(q, &alloc::format!("{name}({t:?})")),
+        Ok(q) => assert_unit(q, &alloc::format!("{name}({t:?}) on {track:?}")),
         Err(Error::NonFinite) => assert!(!t.is_finite(), "{name}({t:?}): NonFinite"),
         Err(Error::OutOfRange { .. }) => {
             assert!(

@@ -74,8 +74,8 @@ impl<T: Real> RotationMatrix<T> {
 
     /// [`from_mat3`](Self::from_mat3) with an explicit tolerance on the largest element of
     /// `|m^T m - I|`. A tolerance below 1/3 keeps `m^T m` positive definite; from 1/3 on, a
-    /// matrix far from every rotation (even a singular one, e.g. the zero matrix at tolerance
-    /// 1) can be accepted, and its conversions ([`to_quat`](Self::to_quat)) are then not
+    /// matrix far from every rotation can be accepted (even a singular one: the zero matrix
+    /// at tolerance one), and its conversions ([`to_quat`](Self::to_quat)) are then not
     /// defined (the quaternion can be zero or NaN).
     ///
     /// # Errors
