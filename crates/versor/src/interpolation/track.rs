@@ -252,4 +252,26 @@ mod tests {
         assert!(one.slerp(3.0).is_ok());
         assert!(one.slerp(3.1).is_err());
     }
+
+    /// Found by the `interpolation` fuzzer: keys at -MAX/2 and +MAX made the span
+    /// `t1 - t0` overflow, so `u = inf / inf` was NaN at the last key and slerp returned NaN;
+    /// such a track is now refused where it is made.
+    #[test]
+    fn regression_fuzz_span_that_overflows_is_refused() {
+        let (a, b) = (Quat::IDENTITY, Quat::from_rotation_z(1.0f64));
+        let t = KeyframeTrack::new(vec![-f64::MAX / 2.0, f64::MAX], vec![a, b]);
+        assert_eq!(t.unwrap_err(), Error::NonFinite);
+    }
+
+    /// Found by the `interpolation` fuzzer: on keys `1e-38` apart in `f32`, `dt * dt`
+    /// underflowed to zero and slerp's zero angular acceleration became `0 / 0 = NaN`.
+    #[test]
+    fn regression_fuzz_slerp_motion_on_keys_closer_than_sqrt_min_positive() {
+        let q = Quat::<f32>::IDENTITY;
+        let t = KeyframeTrack::new(vec![0.0f32, 1e-38], vec![q, q]).unwrap();
+        let m = t.slerp_motion(5e-39).unwrap();
+        assert_eq!(m.angular_acceleration, crate::Vec3::ZERO);
+        assert_eq!(m.angular_velocity, crate::Vec3::ZERO);
+        assert_eq!(m.rotation, q);
+    }
 }
