@@ -157,6 +157,18 @@ def test_bad_input_matches_scipy(entry, variant):
         # sensitivity is 1.3e16 of rounding noise; versor raises ValueError instead.
         assert isinstance(v_val, ValueError), repr(v_val)
         return
+    if entry == "align_vectors_a" and variant in ("int", "bool") and s_kind == "ok":
+        # All a_i equal (ones): the optimal rotation is not unique (the shortest arc then any
+        # turn about (1, 1, 1); scipy warns and returns one of them, versor the shortest arc).
+        # Both must reach the same residual.
+        b = np.eye(3)[: len(x)]
+
+        def rssd(q):
+            return np.sqrt(np.sum((b - sst.Rotation.from_quat(q).apply(x)) ** 2))
+
+        assert v_kind == "ok", repr(v_val)
+        assert abs(rssd(v_val) - rssd(s_val)) < 1e-12, (v_val, s_val)
+        return
     if entry == "as_davenport_axes" and variant in ("nan", "inf"):
         # scipy returns NaN angles for non-finite axes; versor refuses the axes (ValueError),
         # as it refuses zero and non-perpendicular ones.

@@ -154,8 +154,10 @@ def loose(x) -> bool:
     return not isinstance(x, (int, float)) and np.asarray(x).dtype.kind in "cUSO"
 
 
-def assert_same(got, want, what=""):
-    """Both exceptions of one type (or a subclass), or matching results."""
+def assert_same(got, want, what="", scale=1.0):
+    """Both exceptions of one type (or a subclass), or matching results: within ``TOL`` of the
+    largest of the result's magnitude and ``scale`` (the inputs' magnitude, where the result
+    is a difference of them and can cancel to rounding noise)."""
     if isinstance(want, Exception) or isinstance(got, Exception):
         assert isinstance(got, type(want)) or isinstance(want, type(got)), (
             f"{what}: versor {type(got).__name__}({got}) vs scipy {type(want).__name__}({want})")
@@ -163,7 +165,7 @@ def assert_same(got, want, what=""):
     if isinstance(want, tuple):
         assert isinstance(got, tuple) and len(got) == len(want), (what, got, want)
         for g, w in zip(got, want):
-            assert_same(g, w, what)
+            assert_same(g, w, what, scale)
         return
     if isinstance(want, (sst.Slerp, sst.RotationSpline)):
         assert type(got).__name__ == type(want).__name__, (what, got, want)
@@ -181,7 +183,7 @@ def assert_same(got, want, what=""):
         f"{what}: NaN at other places:\n{g}\nscipy:\n{w}")
     fin = ~np.isnan(g)
     if fin.any():
-        scale = max(1.0, float(np.max(np.abs(w[fin][np.isfinite(w[fin])]), initial=0.0)))
+        scale = max(1.0, scale, float(np.max(np.abs(w[fin][np.isfinite(w[fin])]), initial=0.0)))
         diff = np.abs(np.where(np.isinf(w[fin]) & (g[fin] == w[fin]), 0.0, g[fin] - w[fin]))
         assert np.all(diff <= TOL * scale), (
             f"{what}: max difference {np.max(diff):.3g}\nversor:\n{g}\nscipy:\n{w}")
@@ -582,5 +584,9 @@ def test_rigid_from_components_and_apply(t, q, v):
         return
     assert_same(outcome(vt, lambda m: pair[0].apply(v)), outcome(sst, lambda m: pair[1].apply(v)),
                 "apply")
+    # The composition's translation is R t + t, which cancels to rounding noise of |t| at a
+    # half turn (t = (0, 0, 6e16): scipy 8, versor the exact 0).
+    t_scale = float(np.max(np.abs(np.asarray(t, dtype=float)), initial=0.0)) \
+        if np.asarray(t).dtype.kind in "fiu" else 1.0
     assert_same(outcome(vt, lambda m: pair[0] * pair[0]), outcome(sst, lambda m: pair[1] * pair[1]),
-                "compose")
+                "compose", t_scale if np.isfinite(t_scale) else 1.0)
