@@ -811,7 +811,7 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
                         }
                     }
                 }
-                Err(Error::NonFinite) => {}
+                Err(Error::Singular) => {} // documented: gaps out of range, a diverging iteration
                 Err(e) => panic!("RotationSpline::new: undocumented {e:?}"),
             },
         }

@@ -496,6 +496,13 @@ fn library(entry: &str, input: &str) -> String {
         ("RotationSpline::new", "1e100 span") => {
             done(RotationSpline::new(track(&[-1e100, 0.0, 1e100]).unwrap()))
         }
+        ("RotationSpline::new", "half turn in a 1e-99 gap") => {
+            // Found by the interpolation fuzzer: the rates' iteration diverges.
+            let times = vec![-1.0, -6e-99, 2e-182, 0.5, PI];
+            let z = Quat::from_rotation_z(1.0);
+            let rotations = vec![Quat::IDENTITY, Quat::IDENTITY, Quat::new(0.0, 1.0, 0.0, 0.0), z, z];
+            done(RotationSpline::new(KeyframeTrack::new(times, rotations).unwrap()))
+        }
         ("RotationSpline::new", "subnormal span") => {
             done(RotationSpline::new(track(&[0.0, SUB, 2.0 * SUB, 3.0 * SUB]).unwrap()))
         }

@@ -157,7 +157,10 @@ impl<T: Real> RotationSpline<T> {
     /// if a gap `h` between consecutive key times has a cube `h^3` (the denominator of the
     /// segment's cubic) that overflows or is subnormal: in `f64` gaps beyond about `5e102` or
     /// below about `3e-103`, where the cubic's coefficients or its powers of the local time
-    /// would not be finite.
+    /// would not be finite; and if the fixed-point iteration for the rates diverges to a
+    /// non-finite rate or the cubics' coefficients overflow (a half turn across a gap many
+    /// orders of magnitude shorter than its neighbour's: times `-1, 6e-99, 2e-182, 0.5` about
+    /// a half turn in the short gap).
     pub fn new(track: KeyframeTrack<T>) -> Result<Self, Error> {
         let q = track.rotations();
         let times = track.times();
@@ -226,6 +229,13 @@ impl<T: Real> RotationSpline<T> {
                     x[j] = b0[j] - accel[j].term(th[j], jinv[j] * rates[j]);
                 }
                 system.solve(&mut x);
+                if !x.iter().all(|v| v.is_finite()) {
+                    // The iteration diverged (a half turn across a gap many orders of magnitude
+                    // shorter than its neighbour's, where the quadratic term outgrows the
+                    // linear ones). Its finite passes are no answer either: their rates are so
+                    // large that the cubics lose the keys to rounding.
+                    return Err(Error::Singular);
+                }
                 let mut done = true;
                 for j in 0..unknowns {
                     let d = (x[j] - rates[j]).abs();
@@ -251,7 +261,10 @@ impl<T: Real> RotationSpline<T> {
                 let c1 = (th[k] * three - start * (T::TWO * h) - end_dot * h) / (h * h);
                 [c0, c1, start]
             })
-            .collect();
+            .collect::<Vec<[Vec3<T>; 3]>>();
+        if !coeffs.iter().flatten().all(|c| c.is_finite()) {
+            return Err(Error::Singular);
+        }
         Ok(Self {
             track,
             coeffs,
@@ -261,7 +274,8 @@ impl<T: Real> RotationSpline<T> {
     }
 
     /// Whether the fixed-point iteration for the knot rates converged (within 200 passes); if
-    /// not, the angular acceleration may jump slightly at the knots. Always true for two keys.
+    /// not, the angular acceleration may jump slightly at the knots (an iteration that diverges
+    /// is refused by [`new`](Self::new)). Always true for two keys.
     #[inline]
     pub fn converged(&self) -> bool {
         self.converged
@@ -423,6 +437,56 @@ impl<T: Real> BlockTridiagonal<T> {
         for j in (0..n.saturating_sub(1)).rev() {
             let next = b[j + 1];
             b[j] -= self.c[j] * next;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Found by the `interpolation` fuzzer: a half turn about y in a gap of 6e-99 between gaps
+    /// of 1 and 0.5. The fixed-point iteration for the rates diverged (its quadratic term grows
+    /// with the rates, about 5e98 here) to NaN after 200 passes, and the spline evaluated to
+    /// NaN everywhere; it is now refused.
+    #[test]
+    fn regression_fuzz_rate_iteration_that_diverges_is_refused() {
+        let times = alloc::vec![
+            -1.0000000000000129f64,
+            -6.244603682175426e-99,
+            2.2127983802707615e-182,
+            0.5,
+            3.141592653589825
+        ];
+        let id = Quat::IDENTITY;
+        let rotations = alloc::vec![
+            id,
+            id,
+            Quat::new(-1.5e-171, 1.0, -9.5e-295, -0.0),
+            id,
+            Quat::new(1.0, 0.0, 0.0, 0.0)
+        ];
+        let track = KeyframeTrack::new(times, rotations).unwrap();
+        assert_eq!(RotationSpline::new(track).unwrap_err(), Error::Singular);
+    }
+
+    /// The same keys with gaps of ordinary sizes converge.
+    #[test]
+    fn the_same_half_turn_over_ordinary_gaps_converges() {
+        let times = alloc::vec![-1.0f64, -0.3, 0.2, 0.5, 3.14];
+        let id = Quat::IDENTITY;
+        let rotations = alloc::vec![
+            id,
+            id,
+            Quat::new(0.0, 1.0, 0.0, 0.0),
+            id,
+            Quat::new(1.0, 0.0, 0.0, 0.0)
+        ];
+        let s = RotationSpline::new(KeyframeTrack::new(times.clone(), rotations.clone()).unwrap())
+            .unwrap();
+        assert!(s.converged());
+        for (t, q) in times.iter().zip(&rotations) {
+            assert!(s.eval(*t).unwrap().angle_to(*q) < 1e-13);
         }
     }
 }
