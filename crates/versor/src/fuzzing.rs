@@ -805,7 +805,10 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
                     check_motion("RotationSpline", s.motion(t), t);
                     for mode in [Extrapolation::Error, Extrapolation::Continue] {
                         match s.eval_with(t, mode) {
-                            Ok(q) => assert_unit(q, "eval_with"),
+                            Ok(q) => assert_unit(
+                                q,
+                                &alloc::format!("eval_with({t:?}, {mode:?}) on {track:?}"),
+                            ),
                             Err(Error::NonFinite | Error::OutOfRange { .. }) => {}
                             Err(e) => panic!("eval_with: undocumented {e:?}"),
                         }

@@ -515,6 +515,10 @@ fn library(entry: &str, input: &str) -> String {
             spline(&[0.0, 1.0, 2.0]).eval_with(7.0, Extrapolation::Continue),
             quat,
         ),
+        ("RotationSpline::eval_with", "1e308, Continue") => outcome(
+            spline(&[0.0, 1.0, 2.0]).eval_with(HUGE, Extrapolation::Continue),
+            quat,
+        ),
         ("RotationSpline::eval_with", "+inf, Continue") => outcome(
             spline(&[0.0, 1.0, 2.0]).eval_with(INF, Extrapolation::Continue),
             quat,

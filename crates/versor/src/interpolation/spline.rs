@@ -316,7 +316,9 @@ impl<T: Real> RotationSpline<T> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite `t`; [`Error::OutOfRange`] outside the keys with
-    /// [`Extrapolation::Error`].
+    /// [`Extrapolation::Error`], and with [`Extrapolation::Continue`] so far outside that the
+    /// continued cubic or its rates overflow (a coefficient times the cube of the time past
+    /// the segment's start beyond the type's range: an `f32` spline over seconds at `8e17`).
     pub fn eval_with(&self, t: T, mode: Extrapolation) -> Result<Quat<T>, Error> {
         Ok(self.motion_with(t, mode)?.rotation)
     }
@@ -352,7 +354,23 @@ impl<T: Real> RotationSpline<T> {
             (Extrapolation::Continue, Err(Error::OutOfRange { .. })) => {
                 let last = self.track.len().saturating_sub(2);
                 let i = if t < self.track.start() { 0 } else { last };
-                Ok(self.motion_on_segment(i, t))
+                let m = self.motion_on_segment(i, t);
+                // Far enough out, the continued cubic overflows (`s^3` beyond the type's
+                // range): refused as out of range rather than a NaN rotation.
+                let finite = m.rotation.is_finite()
+                    && m.angular_velocity.is_finite()
+                    && m.angular_velocity_body.is_finite()
+                    && m.angular_acceleration.is_finite()
+                    && m.angular_acceleration_body.is_finite();
+                if finite {
+                    Ok(m)
+                } else {
+                    Err(Error::OutOfRange {
+                        t: t.to_f64(),
+                        start: self.track.start().to_f64(),
+                        end: self.track.end().to_f64(),
+                    })
+                }
             }
             (_, Err(e)) => Err(e),
         }
@@ -468,6 +486,29 @@ mod tests {
         ];
         let track = KeyframeTrack::new(times, rotations).unwrap();
         assert_eq!(RotationSpline::new(track).unwrap_err(), Error::Singular);
+    }
+
+    /// Found by the `interpolation` fuzzer: an `f32` spline continued to `t = 8e17`, where the
+    /// cubic's `s^3` overflows, returned a NaN rotation; it is now out of range.
+    #[test]
+    fn regression_fuzz_extrapolation_that_overflows_is_out_of_range() {
+        let keys = alloc::vec![
+            Quat::IDENTITY,
+            Quat::from_rotation_z(0.5f32),
+            Quat::from_rotation_z(1.0)
+        ];
+        let s = RotationSpline::new(KeyframeTrack::new(alloc::vec![0.0, 1.0, 2.0], keys).unwrap())
+            .unwrap();
+        let near = s.eval_with(1e6, Extrapolation::Continue).unwrap();
+        assert!((near.length() - 1.0).abs() < 1e-6);
+        assert!(matches!(
+            s.eval_with(7.978e17, Extrapolation::Continue),
+            Err(Error::OutOfRange { .. })
+        ));
+        assert!(matches!(
+            s.motion_with(-7.978e17, Extrapolation::Continue),
+            Err(Error::OutOfRange { .. })
+        ));
     }
 
     /// The same keys with gaps of ordinary sizes converge.
