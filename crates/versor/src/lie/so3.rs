@@ -212,7 +212,11 @@ impl<T: Real> RotationVector<T> {
     /// the derivative of `Log` with a right perturbation: `Log(R Exp(d)) = Log(R) + Jr^-1 d`, to
     /// first order, with `theta = Log(R)`. Series below 1 radian
     /// ([`jacobian_series_threshold`](Self::jacobian_series_threshold)). The inverse does
-    /// not exist at `|theta| = 2 pi k` (k >= 1), where the result is infinite or NaN; everywhere
+    /// not exist at `|theta| = 2 pi k` (k >= 1); near there the last coefficient,
+    /// `1/t^2 - cos(t/2) / (2 t sin(t/2))`, grows like `1 / (t - 2 pi k)`, and at the
+    /// floating-point neighbours of `2 pi k` the result is huge but finite (no nonzero float is
+    /// a multiple of pi, so `sin(t/2)` is not zero: at `f64`'s `2 pi` it is `1.2e-16` and the
+    /// coefficient `6.5e14`); everywhere
     /// else, in particular on the whole ball `|theta| <= pi` that [`Quat::log`] returns, it is
     /// accurate to a few ulps.
     pub fn right_jacobian_inverse(&self) -> Mat3<T> {
@@ -443,6 +447,19 @@ impl<T: Real> RotationMatrix<T> {
 
 #[cfg(test)]
 mod tests {
+    /// As documented on `right_jacobian_inverse`: huge but finite at `f64`'s `2 pi`.
+    #[test]
+    fn right_jacobian_inverse_at_two_pi_is_huge_but_finite() {
+        let two_pi = 2.0 * core::f64::consts::PI;
+        let d = super::coeff_d(two_pi);
+        assert!((d / 6.5e14 - 1.0).abs() < 0.02, "{d:e}");
+        let j =
+            crate::RotationVector::new(crate::Vec3::new(two_pi, 0.0, 0.0)).right_jacobian_inverse();
+        assert!(j.is_finite());
+        // [theta]x^2 = diag(0, -t^2, -t^2) for theta along x.
+        assert!((j.get(1, 1) / (-two_pi * two_pi * d) - 1.0).abs() < 1e-12);
+    }
+
     use super::*;
 
     fn closed_c(t: f64) -> f64 {
