@@ -757,11 +757,11 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
             assert_unit(m.rotation, &alloc::format!("{name} motion({t:?})"));
             assert!(
                 finite_vec(m.angular_velocity),
-                "{name} motion({t:?}): {m:?}"
+                "{name} motion({t:?}): {m:?} on {track:?}"
             );
             assert!(
                 finite_vec(m.angular_acceleration),
-                "{name} motion({t:?}): {m:?}"
+                "{name} motion({t:?}): {m:?} on {track:?}"
             );
         }
         Err(Error::NonFinite | Error::OutOfRange { .. }) => {}

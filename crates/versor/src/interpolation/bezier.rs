@@ -16,7 +16,8 @@ use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector, Vec3};
 /// how they place the control points:
 ///
 /// - [`shoemake`](Self::shoemake): Shoemake's 1985 construction in quaternion space,
-///   `a_n = Bisect(Double(q_n-1, q_n), q_n+1)` (the Catmull-Rom direction), taken a third of
+///   `a_n = Bisect(Double(q_n-1, q_n), q_n+1)` (the Catmull-Rom direction; `Bisect` takes
+///   the sign of its first point nearer the second, as both signs are one rotation), a third of
 ///   the way from `q_n`, and `b_n` its mirror image through `q_n`; uniform in the parameter
 ///   (key times only choose the segment);
 /// - [`catmull_rom`](Self::catmull_rom) and [`kochanek_bartels`](Self::kochanek_bartels):
@@ -48,9 +49,11 @@ fn double<T: Real>(p: Quat<T>, q: Quat<T>) -> Quat<T> {
     q * (T::TWO * p.dot(q)) - p
 }
 
-/// `Bisect(p, q) = (p + q) / |p + q|`: the midpoint on the 3-sphere.
+/// `Bisect(p, q) = (p + q) / |p + q|`: the midpoint on the 3-sphere, with `p` first given the
+/// sign nearer `q` (`p` and `-p` are one rotation, and `p = -q` has no midpoint: found by the
+/// interpolation fuzzer on the keys `I, X, I` with `X` a half turn, where `Double(I, X) = -I`).
 fn bisect<T: Real>(p: Quat<T>, q: Quat<T>) -> Quat<T> {
-    (p + q).normalize()
+    (align(p, q) + q).normalize()
 }
 
 fn align<T: Real>(q: Quat<T>, to: Quat<T>) -> Quat<T> {
@@ -199,5 +202,34 @@ impl<T: Real> BezierSpline<T> {
     /// As [`eval`](Self::eval).
     pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
         motion_segments(&self.track, t, |i, u| self.segment_eval(i, u))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Found by the `interpolation` fuzzer: keys `I, X, I` (`X` a half turn about x, at a dot
+    /// product of zero with `I`) gave `Double(I, X) = -I`, whose bisector with `I` was `0 / 0`,
+    /// so Shoemake's curve was NaN between the keys.
+    #[test]
+    fn regression_fuzz_shoemake_through_a_half_turn_and_back() {
+        let id = Quat::IDENTITY;
+        let x = Quat::new(1.0f64, 0.0, 0.0, 0.0);
+        let track = KeyframeTrack::new(alloc::vec![0.0, 1.0, 2.0, 3.0], alloc::vec![id, x, id, id])
+            .unwrap();
+        let s = BezierSpline::shoemake(track);
+        for k in 0..=30 {
+            let t = f64::from(k) / 10.0;
+            let q = s.eval(t).unwrap();
+            assert!((q.length() - 1.0).abs() < 1e-15, "{t}: {q:?}");
+            let m = s.motion(t).unwrap();
+            assert!(m.angular_velocity.is_finite() && m.angular_acceleration.is_finite());
+            // The curve stays in the plane of rotations about x.
+            assert!(q.y.abs() < 1e-15 && q.z.abs() < 1e-15, "{t}: {q:?}");
+        }
+        for (t, q) in [(0.0, id), (1.0, x), (2.0, id)] {
+            assert!(s.eval(t).unwrap().eq_rotation(q, 1e-15));
+        }
     }
 }
