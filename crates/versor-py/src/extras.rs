@@ -501,9 +501,14 @@ impl Curve {
         Ok(Self(match kind {
             "squad" => Kind::Squad(Squad::new(track)),
             "bezier" => Kind::Bezier(BezierSpline::shoemake(track)),
-            "kochanek_bartels" => Kind::Bezier(BezierSpline::kochanek_bartels(
-                track, tension, continuity, bias,
-            )),
+            "kochanek_bartels" => Kind::Bezier(
+                BezierSpline::kochanek_bartels(track, tension, continuity, bias).map_err(|_| {
+                    PyValueError::new_err(
+                        "`tension`, `continuity` and `bias` must be finite, and small enough \
+                         that the tangents are finite.",
+                    )
+                })?,
+            ),
             "bspline" => Kind::BSpline(CumulativeBSpline::new(track)),
             _ => {
                 return Err(PyValueError::new_err(format!(

@@ -366,6 +366,9 @@ def test_kochanek_bartels_parameters_must_be_finite():
     times, rots = keys()
     with pytest.raises(ValueError, match="finite"):
         versor.CatmullRom(times, rots, bias=np.nan)
+    # Finite, but the tangents' products overflow.
+    with pytest.raises(ValueError, match="finite"):
+        versor.CatmullRom(times, rots, tension=1e300, continuity=1e300, bias=1e300)
 
 
 # ---- Euler angles -----------------------------------------------------------------------

@@ -521,7 +521,7 @@ mod tests {
     fn rotation_vectors<T: Real>(n: usize) -> Vec<Vec3<T>> {
         let mut rng = crate::testing::rng::Lcg(17);
         let t = RotationVector::<f64>::series_threshold();
-        let end = 2.0 * 1.5708;
+        let end = 2.0 * crate::kernels::trig::SIN_RANGE;
         let mut angles = vec![
             0.0,
             5e-324,

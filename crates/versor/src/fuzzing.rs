@@ -789,9 +789,15 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
             }
             3 => {
                 let (a, b, c) = (g.real(), g.real(), g.real());
-                let s = BezierSpline::kochanek_bartels(track.clone(), a, b, c);
-                if a.is_finite() && b.is_finite() && c.is_finite() {
-                    check("kochanek_bartels", s.eval(t), t);
+                match BezierSpline::kochanek_bartels(track.clone(), a, b, c) {
+                    Ok(s) => {
+                        let name = alloc::format!("kochanek_bartels{:?}", (a, b, c));
+                        check(&name, s.eval(t), t);
+                        check_motion(&name, s.motion(t), t);
+                    }
+                    // Documented: non-finite parameters, or tangents that overflow.
+                    Err(Error::NonFinite) => {}
+                    Err(e) => panic!("kochanek_bartels: undocumented {e:?}"),
                 }
             }
             4 => {

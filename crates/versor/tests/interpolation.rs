@@ -52,7 +52,7 @@ impl<T: Real> Curves<T> {
             squad: Squad::new(track.clone()),
             shoemake: BezierSpline::shoemake(track.clone()),
             catmull: BezierSpline::catmull_rom(track.clone()),
-            kb: BezierSpline::kochanek_bartels(track.clone(), t(0.3), t(-0.2), t(0.25)),
+            kb: BezierSpline::kochanek_bartels(track.clone(), t(0.3), t(-0.2), t(0.25)).unwrap(),
             spline: RotationSpline::new(track.clone()).unwrap(),
             bspline: CumulativeBSpline::new(track.clone()),
             track,

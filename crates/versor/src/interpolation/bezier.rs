@@ -97,7 +97,9 @@ impl<T: Real> BezierSpline<T> {
     /// the tangent at an interior key is the mean `(d_in + d_out) / 2` of the rotation vectors
     /// from and to its neighbours, scaled for uneven spacing. One key gives the constant curve.
     pub fn catmull_rom(track: KeyframeTrack<T>) -> Self {
-        Self::kochanek_bartels(track, T::ZERO, T::ZERO, T::ZERO)
+        // Zero parameters: every tangent is a rotation vector of at most pi scaled by at most
+        // 2, so always finite.
+        Self::with_tangents(track, T::ZERO, T::ZERO, T::ZERO)
     }
 
     /// Kochanek-Bartels tangents with `tension`, `continuity` and `bias` (each usually in
@@ -112,8 +114,42 @@ impl<T: Real> BezierSpline<T> {
     /// ```
     ///
     /// scaled by `2 dt_out / (dt_in + dt_out)` and `2 dt_in / (dt_in + dt_out)` for uneven key
-    /// spacing. At the first key `T = d_out`, at the last `T = d_in` (scaled by `1 - t`).
-    pub fn kochanek_bartels(track: KeyframeTrack<T>, tension: T, continuity: T, bias: T) -> Self {
+    /// spacing (computed as `2 / (1 + dt_in / dt_out)` and its mirror, which neither overflow
+    /// nor underflow to `0 / 0`). At the first key `T = d_out`, at the last `T = d_in` (scaled
+    /// by `1 - t`).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] if a parameter is NaN or infinite, or so large that a tangent
+    /// overflows (products of three factors near `1e103` each in `f64`).
+    ///
+    /// ```
+    /// use versor::{BezierSpline, Error, KeyframeTrack, Quat};
+    /// let keys = vec![Quat::IDENTITY, Quat::from_rotation_x(1.0), Quat::from_rotation_y(1.0)];
+    /// let track = KeyframeTrack::new(vec![0.0, 1.0, 3.0], keys).unwrap();
+    /// let kb = BezierSpline::kochanek_bartels(track.clone(), 0.3, -0.2, 0.25).unwrap();
+    /// assert!(kb.eval(2.0).unwrap().is_finite());
+    /// assert_eq!(BezierSpline::kochanek_bartels(track, 1e300, 1e300, 0.0), Err(Error::NonFinite));
+    /// ```
+    pub fn kochanek_bartels(
+        track: KeyframeTrack<T>,
+        tension: T,
+        continuity: T,
+        bias: T,
+    ) -> Result<Self, Error> {
+        if !(tension.is_finite() && continuity.is_finite() && bias.is_finite()) {
+            return Err(Error::NonFinite);
+        }
+        let s = Self::with_tangents(track, tension, continuity, bias);
+        if s.controls.iter().flatten().all(|q| q.is_finite()) {
+            Ok(s)
+        } else {
+            Err(Error::NonFinite)
+        }
+    }
+
+    /// The curve with Kochanek-Bartels tangents (see
+    /// [`kochanek_bartels`](Self::kochanek_bartels)), its parameters unchecked.
+    fn with_tangents(track: KeyframeTrack<T>, tension: T, continuity: T, bias: T) -> Self {
         let q = track.rotations();
         let times = track.times();
         let n = q.len();
@@ -140,8 +176,10 @@ impl<T: Real> BezierSpline<T> {
                 let d_out = log(q[i], q[i + 1]);
                 let dt_in = times[i] - times[i - 1];
                 let dt_out = times[i + 1] - times[i];
-                let s_out = T::TWO * dt_out / (dt_in + dt_out);
-                let s_in = T::TWO * dt_in / (dt_in + dt_out);
+                // 2 dt_out / (dt_in + dt_out) and its mirror: the ratios are finite, infinite
+                // or zero but never NaN, where the sum can overflow and halves underflow.
+                let s_out = T::TWO / (one + dt_in / dt_out);
+                let s_in = T::TWO / (one + dt_out / dt_in);
                 let o = d_in * ((one - t) * (one + c) * (one + b) * half)
                     + d_out * ((one - t) * (one - c) * (one - b) * half);
                 let n_ = d_in * ((one - t) * (one - c) * (one + b) * half)
@@ -208,6 +246,37 @@ impl<T: Real> BezierSpline<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Found by the `interpolation` fuzzer: tension, continuity and bias of 1e308 overflowed
+    /// the tangents and the curve was NaN; they are now refused. Catmull-Rom on keys whose
+    /// neighbouring gaps sum beyond `MAX` (the old `2 dt / (dt_in + dt_out)` was `inf / inf`)
+    /// or are both the smallest subnormal stays finite.
+    #[test]
+    fn regression_fuzz_kochanek_bartels_parameters_that_overflow() {
+        let z = |a: f64| Quat::from_rotation_z(a);
+        let keys = alloc::vec![z(0.0), z(0.5), z(1.0)];
+        let track = KeyframeTrack::new(alloc::vec![-1e-8, 1e-308, 0.5], keys.clone()).unwrap();
+        let big = 9.999999999999805e307;
+        assert_eq!(
+            BezierSpline::kochanek_bartels(track.clone(), big, big, big),
+            Err(Error::NonFinite)
+        );
+        assert_eq!(
+            BezierSpline::kochanek_bartels(track, f64::NAN, 0.0, 0.0),
+            Err(Error::NonFinite)
+        );
+        for times in [
+            alloc::vec![-f64::MAX, 0.0, f64::MAX],
+            alloc::vec![0.0, 5e-324, 1e-323],
+        ] {
+            let cr =
+                BezierSpline::catmull_rom(KeyframeTrack::new(times.clone(), keys.clone()).unwrap());
+            for q in cr.controls.iter().flatten() {
+                assert!(q.is_finite(), "{times:?}");
+            }
+            assert!(cr.eval(times[1]).unwrap().eq_rotation(z(0.5), 1e-15));
+        }
+    }
 
     /// Found by the `interpolation` fuzzer: keys `I, X, I` (`X` a half turn about x, at a dot
     /// product of zero with `I`) gave `Double(I, X) = -I`, whose bisector with `I` was `0 / 0`,

@@ -514,7 +514,7 @@ mod tests {
     /// The same keys with gaps of ordinary sizes converge.
     #[test]
     fn the_same_half_turn_over_ordinary_gaps_converges() {
-        let times = alloc::vec![-1.0f64, -0.3, 0.2, 0.5, 3.14];
+        let times = alloc::vec![-1.0f64, -0.3, 0.2, 0.5, 3.0];
         let id = Quat::IDENTITY;
         let rotations = alloc::vec![
             id,

@@ -89,7 +89,7 @@ const SINC4_F32: [f64; 6] = {
 /// The range of the `sin` polynomials: `pi/2` rounded up a little (slerp's angles are at most
 /// `pi/2`).
 #[allow(clippy::approx_constant)] // pi/2 rounded up, not pi/2
-const SIN_RANGE: f64 = 1.5708;
+pub(crate) const SIN_RANGE: f64 = 1.5708;
 
 /// `pi/2 = PIO2_HI + PIO2_LO` to about 107 bits (Cody and Waite's reduction constant).
 const PIO2_HI: f64 = core::f64::consts::FRAC_PI_2;
