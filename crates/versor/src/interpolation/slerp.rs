@@ -21,7 +21,9 @@ impl<T: Real> Quat<T> {
     /// same rotation) also return `self`. `t = 0` gives `self` and `t = 1` gives `other`
     /// (possibly negated) exactly. `t` outside [0, 1] extrapolates along the same great
     /// circle; for `|t|` beyond about `1e15` (`f64` rounding of `t phi` reaches a turn) the
-    /// result is not determined and need not be unit. Inputs should be unit quaternions; the result is unit to a few ulps. The
+    /// result is not determined and need not be unit, and from `|t| = MAX / phi` on, where
+    /// `t phi` overflows (only for `phi > 1`, rotations by more than two radians), it is NaN
+    /// ([`try_slerp`](Self::try_slerp) reports it). Inputs should be unit quaternions; the result is unit to a few ulps. The
     /// `atan2` and the two sines are versor's own polynomial kernels (`kernels/trig`: about an
     /// ulp in `f64`, worst measured 1.34 ulp for `atan2` and 0.79 for `sin`; library calls only
     /// for sines beyond `pi/2`, i.e. extrapolation). In `f32` the whole formula is evaluated in
@@ -57,7 +59,8 @@ impl<T: Real> Quat<T> {
     /// [`slerp`](Self::slerp) that reports bad input instead of returning NaN.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] if `t` or a coefficient is NaN or infinite; [`Error::ZeroNorm`] if
+    /// [`Error::NonFinite`] if `t` or a coefficient is NaN or infinite, or `|t|` is so large
+    /// that the angle `t phi` overflows (see [`slerp`](Self::slerp)); [`Error::ZeroNorm`] if
     /// either quaternion is zero.
     pub fn try_slerp(self, other: Self, t: T) -> Result<Self, Error> {
         if !t.is_finite() {
@@ -65,7 +68,12 @@ impl<T: Real> Quat<T> {
         }
         let a = self.try_normalize()?;
         let b = other.try_normalize()?;
-        Ok(a.slerp(b, t))
+        let q = a.slerp(b, t);
+        if q.is_finite() {
+            Ok(q)
+        } else {
+            Err(Error::NonFinite)
+        }
     }
 
     /// Slerp along the great circle from `self` to `other` exactly as given, without the sign
@@ -172,8 +180,9 @@ impl<T: Real> Quat<T> {
         } else {
             trig::atan2_of_roots(d, m, d2, m2, precision)
         };
-        // phi = 2 half; the factor 2 goes on (1 - t) and t (exact).
-        let [sa, sb] = trig::sin_pair([(2.0 - 2.0 * t64) * half, (2.0 * t64) * half], precision);
+        // phi = 2 half; the factor 2 is applied last (exact), so that the angles overflow
+        // only where (1 - t) phi or t phi does.
+        let [sa, sb] = trig::sin_pair([2.0 * ((1.0 - t64) * half), 2.0 * (t64 * half)], precision);
         from_f64(match precision {
             Precision::F32 => {
                 core::array::from_fn(|k| a64[k] * (sa * inv_s) + b64[k] * (sb * inv_s))
@@ -391,6 +400,21 @@ mod tests {
     extern crate std;
     use super::*;
     use crate::Vec3;
+
+    /// Found by the `interpolation` fuzzer: `try_slerp` at `t = 1e308` returned NaN (`2 t`
+    /// overflowed before the product with the angle). The angle is now `2 (t half)`, finite
+    /// up to `|t| = MAX / phi`; beyond, `try_slerp` is `NonFinite`.
+    #[test]
+    fn regression_fuzz_try_slerp_where_the_angle_overflows() {
+        let a = Quat::IDENTITY;
+        let b = Quat::from_rotation_z(1.0f64); // phi = 1/2
+        for t in [9.999999999999805e307, f64::MAX, -f64::MAX, 1e300] {
+            assert!(a.try_slerp(b, t).unwrap().is_finite(), "{t}");
+        }
+        let far = Quat::from_rotation_z(3.0f64); // phi = 3/2: t phi overflows at MAX
+        assert_eq!(a.try_slerp(far, f64::MAX), Err(Error::NonFinite));
+        assert!(a.slerp(far, f64::MAX).x.is_nan());
+    }
 
     #[test]
     fn endpoints_exact_and_constant_speed() {
