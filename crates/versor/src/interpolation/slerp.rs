@@ -20,10 +20,12 @@ impl<T: Real> Quat<T> {
     /// threshold. Identical inputs (`phi = 0`) return `self`; antipodal inputs (`b = -a`, the
     /// same rotation) also return `self`. `t = 0` gives `self` and `t = 1` gives `other`
     /// (possibly negated) exactly. `t` outside [0, 1] extrapolates along the same great
-    /// circle; for `|t|` beyond about `1e15` (`f64` rounding of `t phi` reaches a turn) the
-    /// result is not determined and need not be unit, and from `|t| = MAX / phi` on, where
-    /// `t phi` overflows (only for `phi > 1`, rotations by more than two radians), it is NaN
-    /// ([`try_slerp`](Self::try_slerp) reports it). Inputs should be unit quaternions; the result is unit to a few ulps. The
+    /// circle, normalised: the angles `(1 - t) phi` and `t phi` are rounded separately, so the
+    /// rotation's angle is off by about `eps |t phi|` (for `|t|` beyond about `1e15` it is not
+    /// determined at all), which would otherwise show in the norm too. From `|t| = MAX / phi`
+    /// on, where `t phi` overflows (only for `phi > 1`, rotations by more than two radians),
+    /// the result is NaN ([`try_slerp`](Self::try_slerp) reports it). Inputs should be unit
+    /// quaternions; the result is unit to a few ulps. The
     /// `atan2` and the two sines are versor's own polynomial kernels (`kernels/trig`: about an
     /// ulp in `f64`, worst measured 1.34 ulp for `atan2` and 0.79 for `sin`; library calls only
     /// for sines beyond `pi/2`, i.e. extrapolation). In `f32` the whole formula is evaluated in
@@ -183,12 +185,24 @@ impl<T: Real> Quat<T> {
         // phi = 2 half; the factor 2 is applied last (exact), so that the angles overflow
         // only where (1 - t) phi or t phi does.
         let [sa, sb] = trig::sin_pair([2.0 * ((1.0 - t64) * half), 2.0 * (t64 * half)], precision);
-        from_f64(match precision {
+        let q = match precision {
             Precision::F32 => {
                 core::array::from_fn(|k| a64[k] * (sa * inv_s) + b64[k] * (sb * inv_s))
             }
             Precision::F64 => combine(a64, b64, sa, sb, inv_s),
-        })
+        };
+        if t64 > 0.0 && t64 < 1.0 {
+            return from_f64(q);
+        }
+        // Extrapolation: the two angles are rounded separately, each off by about
+        // `eps |t phi|`, which leaves the norm off by as much (1e-4 at `t = 4e11`); the
+        // direction is kept and the norm restored.
+        let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+        if n > 0.0 && n.is_finite() {
+            from_f64(q.map(|c| c / n))
+        } else {
+            from_f64(q)
+        }
     }
 }
 
@@ -414,6 +428,33 @@ mod tests {
         let far = Quat::from_rotation_z(3.0f64); // phi = 3/2: t phi overflows at MAX
         assert_eq!(a.try_slerp(far, f64::MAX), Err(Error::NonFinite));
         assert!(a.slerp(far, f64::MAX).x.is_nan());
+    }
+
+    /// Found by the `interpolation` fuzzer: an `f32` slerp extrapolated to `t = -3.8e11` had
+    /// `|q|^2 = 0.99988` (the two angles rounded separately in `f64`); extrapolation is now
+    /// normalised, in both precisions.
+    #[test]
+    fn regression_fuzz_extrapolation_stays_unit() {
+        let a = Quat::from_rotation_x(0.3f64);
+        let b = Quat::from_rotation_y(1.2f64);
+        for t in [-3.8e11, -1e6, -2.5, 3.5, 1e3, 1e9, 1e14] {
+            let q = a.slerp(b, t);
+            assert!(
+                (q.length() - 1.0).abs() < 4.0 * f64::EPSILON,
+                "{t}: {}",
+                q.length()
+            );
+            let q = Quat::<f32>::from_rotation_x(0.3).slerp(Quat::from_rotation_y(1.2), t as f32);
+            assert!(
+                (q.length() - 1.0).abs() < 4.0 * f32::EPSILON,
+                "{t}: {}",
+                q.length()
+            );
+        }
+        // The direction is the extrapolated one: at t = 2 on one axis, twice the turn.
+        let z = |a: f64| Quat::from_rotation_z(a);
+        assert!(z(0.0).slerp(z(0.4), 2.0).eq_rotation(z(0.8), 1e-15));
+        assert!(z(0.0).slerp(z(0.4), -3.0).eq_rotation(z(-1.2), 1e-15));
     }
 
     #[test]
