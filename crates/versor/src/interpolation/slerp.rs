@@ -176,20 +176,14 @@ impl<T: Real> Quat<T> {
             return if flip { -b } else { b };
         }
         let b64 = if flip { b64.map(|c| -c) } else { b64 };
-        let inv_s = 2.0 / (d * m);
-        let half = if shortest {
-            trig::atan2_first_octant_of_roots(d, m, d2, m2, precision)
+        let q = if d < TINY_ANGLE * m {
+            // phi below 2^-500 (chords only the interior formula's `n2 >= MIN_POSITIVE`
+            // excludes, e.g. a subnormal difference): sin(s phi) / sin(phi) = s to within
+            // phi^2 / 6, far below an ulp, while 1 / sin(phi) would overflow and the sines
+            // be subnormal.
+            core::array::from_fn(|k| a64[k] * (1.0 - t64) + b64[k] * t64)
         } else {
-            trig::atan2_of_roots(d, m, d2, m2, precision)
-        };
-        // phi = 2 half; the factor 2 is applied last (exact), so that the angles overflow
-        // only where (1 - t) phi or t phi does.
-        let [sa, sb] = trig::sin_pair([2.0 * ((1.0 - t64) * half), 2.0 * (t64 * half)], precision);
-        let q = match precision {
-            Precision::F32 => {
-                core::array::from_fn(|k| a64[k] * (sa * inv_s) + b64[k] * (sb * inv_s))
-            }
-            Precision::F64 => combine(a64, b64, sa, sb, inv_s),
+            Self::shoemake_weights(a64, b64, [d, m, d2, m2], t64, shortest)
         };
         if t64 > 0.0 && t64 < 1.0 {
             return from_f64(q);
@@ -202,6 +196,34 @@ impl<T: Real> Quat<T> {
             from_f64(q.map(|c| c / n))
         } else {
             from_f64(q)
+        }
+    }
+
+    /// Shoemake's `a sin((1 - t) phi) / sin(phi) + b sin(t phi) / sin(phi)` in `f64` from
+    /// the chords `d = |a - b|`, `m = |a + b|` and their squares (`phi / 2 = atan2(d, m)`,
+    /// `sin(phi) = d m / 2`), on the shorter arc's octant when `shortest`.
+    fn shoemake_weights(
+        a64: [f64; 4],
+        b64: [f64; 4],
+        [d, m, d2, m2]: [f64; 4],
+        t64: f64,
+        shortest: bool,
+    ) -> [f64; 4] {
+        let precision = precision::<T>();
+        let inv_s = 2.0 / (d * m);
+        let half = if shortest {
+            trig::atan2_first_octant_of_roots(d, m, d2, m2, precision)
+        } else {
+            trig::atan2_of_roots(d, m, d2, m2, precision)
+        };
+        // phi = 2 half; the factor 2 is applied last (exact), so that the angles overflow
+        // only where (1 - t) phi or t phi does.
+        let [sa, sb] = trig::sin_pair([2.0 * ((1.0 - t64) * half), 2.0 * (t64 * half)], precision);
+        match precision {
+            Precision::F32 => {
+                core::array::from_fn(|k| a64[k] * (sa * inv_s) + b64[k] * (sb * inv_s))
+            }
+            Precision::F64 => combine(a64, b64, sa, sb, inv_s),
         }
     }
 }
@@ -371,6 +393,10 @@ fn slerp_beyond_interior<T: Real>(
     Quat::new(ax, ay, az, aw).slerp_arc(Quat::new(bx, by, bz, bw), t, Arc::Shorter)
 }
 
+/// Below this ratio of the chords `|a - b| / |a + b|` (`phi / 2`), slerp's weights are
+/// `1 - t` and `t` to within an ulp (see [`Quat::slerp_arc`]).
+const TINY_ANGLE: f64 = 3.054936363499605e-151; // 2^-500
+
 /// Which of the two arcs between the rotations [`Quat::slerp_arc`] follows.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Arc {
@@ -455,6 +481,25 @@ mod tests {
         let z = |a: f64| Quat::from_rotation_z(a);
         assert!(z(0.0).slerp(z(0.4), 2.0).eq_rotation(z(0.8), 1e-15));
         assert!(z(0.0).slerp(z(0.4), -3.0).eq_rotation(z(-1.2), 1e-15));
+    }
+
+    /// Found by the `interpolation` fuzzer (a Catmull-Rom control point): two rotations a
+    /// subnormal `6e-313` apart, whose squared chord underflows, gave `1 / sin(phi) = inf`
+    /// and a NaN slerp; below `phi = 2^-500` the weights are `1 - t` and `t`.
+    #[test]
+    fn regression_fuzz_slerp_across_a_subnormal_difference() {
+        let a = Quat::IDENTITY;
+        let b = Quat::new(-6.32129111274e-313, 0.0, 0.0, 1.0);
+        for t in [7e-286, 1e-20, 0.3, 0.5, 1.0 - 1e-16, -2.0, 1e10] {
+            let q = a.slerp(b, t);
+            assert!((q.length() - 1.0).abs() < 4.0 * f64::EPSILON, "{t}: {q:?}");
+            let want = -6.32129111274e-313 * t;
+            assert!(
+                (q.x - want).abs() <= 1e-15 * want.abs() + 1e-323,
+                "{t}: {q:?}"
+            );
+        }
+        assert_eq!(a.slerp(b, 1.0), b);
     }
 
     #[test]
