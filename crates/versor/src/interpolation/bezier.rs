@@ -56,6 +56,17 @@ fn bisect<T: Real>(p: Quat<T>, q: Quat<T>) -> Quat<T> {
     (align(p, q) + q).normalize()
 }
 
+/// A segment's inner control points `[a, b]` after its first key `q0`, each with the sign
+/// nearer the point before it (the segment's end key then takes the sign nearer `b`, in
+/// `segment_eval`), so that no slerp of de Casteljau's construction goes the long way round.
+/// Aligning `b` to the end key instead agrees except where the keys are a half turn apart
+/// (found by the interpolation fuzzer: keys `I, Z, I` with `Z` a half turn gave `a = -b`, one
+/// rotation with both signs, and a non-unit curve between them).
+fn chain<T: Real>(q0: Quat<T>, a: Quat<T>, b: Quat<T>) -> [Quat<T>; 2] {
+    let a = align(a, q0);
+    [a, align(b, a)]
+}
+
 fn align<T: Real>(q: Quat<T>, to: Quat<T>) -> Quat<T> {
     if q.dot(to) < T::ZERO {
         -q
@@ -87,7 +98,7 @@ impl<T: Real> BezierSpline<T> {
             out.push(align(a, q[i]));
         }
         let controls = (0..n.saturating_sub(1))
-            .map(|i| [out[i], align(double(out[i + 1], q[i + 1]), q[i + 1])])
+            .map(|i| chain(q[i], out[i], double(out[i + 1], q[i + 1])))
             .collect();
         Self { track, controls }
     }
@@ -193,7 +204,7 @@ impl<T: Real> BezierSpline<T> {
             .map(|i| {
                 let a = q[i] * RotationVector::new(t_out[i] * third).to_quat();
                 let b = q[i + 1] * RotationVector::new(-(t_in[i + 1] * third)).to_quat();
-                [align(a, q[i]), align(b, q[i + 1])]
+                chain(q[i], a, b)
             })
             .collect();
         Self { track, controls }
@@ -214,7 +225,7 @@ impl<T: Real> BezierSpline<T> {
     fn segment_eval(&self, i: usize, u: T) -> Quat<T> {
         let q = self.track.rotations();
         let [a, b] = self.controls[i];
-        let p = [q[i], a, b, q[i + 1]];
+        let p = [q[i], a, b, align(q[i + 1], b)];
         let l1 = [
             p[0].slerp_long(p[1], u),
             p[1].slerp_long(p[2], u),
@@ -224,7 +235,9 @@ impl<T: Real> BezierSpline<T> {
         l2[0].slerp_long(l2[1], u)
     }
 
-    /// The rotation at time `t` (exactly the keyframe at a key time).
+    /// The rotation at time `t` (exactly the keyframe at a key time; the sign of the
+    /// quaternion can differ at the end of a segment whose control points cross a half turn,
+    /// as each control point, and the end key, takes the sign nearer the point before it).
     ///
     /// # Errors
     /// [`Error::OutOfRange`] outside the keys' times, [`Error::NonFinite`] for a non-finite `t`.
@@ -275,6 +288,37 @@ mod tests {
                 assert!(q.is_finite(), "{times:?}");
             }
             assert!(cr.eval(times[1]).unwrap().eq_rotation(z(0.5), 1e-15));
+        }
+    }
+
+    /// Found by the `interpolation` fuzzer: Catmull-Rom through `I, Z, I` (`Z` a half turn,
+    /// at a dot product of zero with `I`) made the second segment's control points `a` and
+    /// `-a`, and the curve between them was not unit (`|q|^2 = 1.125`).
+    #[test]
+    fn regression_fuzz_catmull_rom_control_points_on_one_hemisphere() {
+        let id = Quat::IDENTITY;
+        let z = Quat::new(0.0f64, 0.0, 1.0, 0.0);
+        for times in [
+            alloc::vec![0.0, 1.0, 2.0],
+            alloc::vec![3.4e-313, 6.9e-312, 2.5e59],
+        ] {
+            let track = KeyframeTrack::new(times.clone(), alloc::vec![id, z, id]).unwrap();
+            for s in [
+                BezierSpline::catmull_rom(track.clone()),
+                BezierSpline::shoemake(track),
+            ] {
+                for seg in &s.controls {
+                    assert!(seg[0].dot(seg[1]) >= 0.0, "{seg:?}");
+                }
+                for k in 0..=20 {
+                    let t = times[0] + (times[2] - times[0]) * (f64::from(k) / 20.0);
+                    let q = s.eval(t).unwrap();
+                    assert!((q.length() - 1.0).abs() < 4.0 * f64::EPSILON, "{t}: {q:?}");
+                }
+                for (t, q) in times.iter().zip([id, z, id]) {
+                    assert!(s.eval(*t).unwrap().eq_rotation(q, 1e-15));
+                }
+            }
         }
     }
 
