@@ -304,6 +304,13 @@ impl<T: Real> RotationSpline<T> {
     /// The rotation with its angular velocity and acceleration at time `t` (analytic:
     /// `omega_body = J_r(theta) theta'`, `alpha_body = J_r(theta) theta'' + N(theta, theta')`).
     ///
+    /// The spline is C2, so a fast turn in a short gap sets fast rates at its knots, and a
+    /// long neighbouring gap's cubic then turns by about `(long / short)` radians. Where the
+    /// gaps differ by more than about the cube root of the type's range (`f32`: a factor near
+    /// `1e10`, e.g. a half turn in `3e-10` s beside a gap of `2e12` s; `f64`: near `1e100`),
+    /// the velocity and acceleration can overflow to infinite or NaN there (the rotation stays
+    /// unit, though it then reproduces the keys only to about `eps` times those turns).
+    ///
     /// # Errors
     /// As [`eval`](Self::eval).
     pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
