@@ -746,17 +746,11 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
         Err(e) => panic!("{name}({t:?}): undocumented {e:?}"),
     };
     // Keys closer than `1 / sqrt(MAX)` (with a margin) may overflow the rates (documented on
-    // `Motion`).
+    // `Motion`), in a RotationSpline also on the neighbouring segments (documented there).
     let short = track
         .times()
         .windows(2)
         .any(|w| (w[1] - w[0]).to_f64() < 1e3 / T::MAX.to_f64().sqrt());
-    // A RotationSpline's rates spread from a short gap to its long neighbours, where the
-    // cubic then turns by (long / short) radians; gap ratios beyond `MAX^(1/3) / 1000` may
-    // overflow the rates there (documented on `RotationSpline::motion`).
-    let gaps = || track.times().windows(2).map(|w| (w[1] - w[0]).to_f64());
-    let ratio = gaps().fold(0.0f64, f64::max) / gaps().fold(f64::INFINITY, f64::min);
-    let ill_scaled = ratio > T::MAX.to_f64().cbrt() * 1e-3;
     let check_motion = |name: &str, r: Result<crate::Motion<T>, Error>, t: T| match r {
         Ok(m) if short => assert_unit(m.rotation, &alloc::format!("{name} motion({t:?})")),
         Ok(m) => {
@@ -772,12 +766,6 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
         }
         Err(Error::NonFinite | Error::OutOfRange { .. }) => {}
         Err(e) => panic!("{name} motion({t:?}): undocumented {e:?}"),
-    };
-    let check_spline_motion = |r: Result<crate::Motion<T>, Error>, t: T| match r {
-        Ok(m) if ill_scaled => {
-            assert_unit(m.rotation, &alloc::format!("RotationSpline motion({t:?})"))
-        }
-        r => check_motion("RotationSpline", r, t),
     };
     let which = sel & 0x1f;
     for &t in &samples {
@@ -820,7 +808,7 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
             _ => match RotationSpline::new(track.clone()) {
                 Ok(s) => {
                     check("RotationSpline", s.eval(t), t);
-                    check_spline_motion(s.motion(t), t);
+                    check_motion("RotationSpline", s.motion(t), t);
                     for mode in [Extrapolation::Error, Extrapolation::Continue] {
                         match s.eval_with(t, mode) {
                             Ok(q) => assert_unit(

@@ -104,6 +104,60 @@ fn accel_term<T: Real>(th: Vec3<T>, dth: Vec3<T>) -> Vec3<T> {
     AccelCoefficients::new(th).term(th, dth)
 }
 
+/// Above this turn `|theta|` (radians) the motion of a segment's cubic is evaluated by
+/// [`LargeTurn`]: `|theta|^4` and `|theta|^5` in [`accel_term`]'s coefficients overflow from
+/// about `1e9` in `f32` (`1e61` in `f64`), and `|theta|^2` in the Jacobian from `2e19` (`1e154`).
+const LARGE_TURN: f64 = 1048576.0; // 2^20
+
+/// `J_r(theta) w` and [`accel_term`] for a turn `theta` beyond [`LARGE_TURN`] (an ill-scaled
+/// track's long segment, or far extrapolation), on the unit axis `n = theta / x`, `x =
+/// |theta|`: the same formulas with the powers of `x` folded into bounded coefficients,
+///
+/// ```text
+/// J_r w = w - ((1 - cos x) / x) (n x w) + ((x - sin x) / x) n x (n x w)
+/// N     = (n . w) ((x^2 n1) (n x w) + (x^3 n2) n x (n x w)) + (x k2) w x (n x w)
+/// x^2 n1 = (2 - 2 cos x - x sin x) / x^2,  x^3 n2 = (3 sin x - x cos x - 2x) / x^2,
+/// x k2 = (x - sin x) / x^2
+/// ```
+///
+/// so that nothing overflows before the rates themselves do.
+struct LargeTurn<T> {
+    n: Vec3<T>,
+    /// `(1 - cos x) / x` and `(x - sin x) / x` of the Jacobian.
+    jb: T,
+    jc: T,
+    /// `x^2 n1`, `x^3 n2`, `x k2` of the acceleration's quadratic term.
+    a1: T,
+    a2: T,
+    a3: T,
+}
+
+impl<T: Real> LargeTurn<T> {
+    fn new(th: Vec3<T>) -> Self {
+        let x = th.length();
+        let (s, c) = x.sin_cos();
+        let two = T::TWO;
+        Self {
+            n: th / x,
+            jb: (T::ONE - c) / x,
+            jc: (x - s) / x,
+            a1: (two - two * c - x * s) / (x * x),
+            a2: (T::from_f64(3.0) * s - x * c - two * x) / (x * x),
+            a3: (x - s) / (x * x),
+        }
+    }
+
+    fn right_jacobian_times(&self, w: Vec3<T>) -> Vec3<T> {
+        let nw = self.n.cross(w);
+        w - nw * self.jb + self.n.cross(nw) * self.jc
+    }
+
+    fn accel_term(&self, w: Vec3<T>) -> Vec3<T> {
+        let nw = self.n.cross(w);
+        (nw * self.a1 + self.n.cross(nw) * self.a2) * self.n.dot(w) + w.cross(nw) * self.a3
+    }
+}
+
 /// The coefficients `n1`, `n2`, `k2` of [`accel_term`] for one `theta`, which the fit's
 /// fixed-point iteration reuses for every pass (its `theta_k` do not change).
 #[derive(Clone, Copy, Debug)]
@@ -304,12 +358,12 @@ impl<T: Real> RotationSpline<T> {
     /// The rotation with its angular velocity and acceleration at time `t` (analytic:
     /// `omega_body = J_r(theta) theta'`, `alpha_body = J_r(theta) theta'' + N(theta, theta')`).
     ///
-    /// The spline is C2, so a fast turn in a short gap sets fast rates at its knots, and a
-    /// long neighbouring gap's cubic then turns by about `(long / short)` radians. Where the
-    /// gaps differ by more than about the cube root of the type's range (`f32`: a factor near
-    /// `1e10`, e.g. a half turn in `3e-10` s beside a gap of `2e12` s; `f64`: near `1e100`),
-    /// the velocity and acceleration can overflow to infinite or NaN there (the rotation stays
-    /// unit, though it then reproduces the keys only to about `eps` times those turns).
+    /// The spline is C2, so a fast turn in a short gap sets fast rates at its knots, and they
+    /// carry into the neighbouring segments: the overflow of the rates that [`Motion`]
+    /// documents for keys closer than about `1 / sqrt(T::MAX)` can show there too. A long
+    /// neighbour's cubic then turns by about `(long / short)` radians (evaluated on its unit
+    /// axis beyond `2^20` radians, so nothing else overflows), and reproduces its end key
+    /// only to about `eps` times that turn.
     ///
     /// # Errors
     /// As [`eval`](Self::eval).
@@ -395,9 +449,16 @@ impl<T: Real> RotationSpline<T> {
         let dth = (c0 * (three * s) + c1 * T::TWO) * s + c2;
         let ddth = c0 * (T::from_f64(6.0) * s) + c1 * T::TWO;
         let q = self.track.rotations()[i] * RotationVector::new(th).to_quat();
-        let jr = right_jacobian(th);
-        let wb = jr * dth;
-        let ab = jr * ddth + accel_term(th, dth);
+        let (wb, ab) = if th.length() > T::from_f64(LARGE_TURN) {
+            let turn = LargeTurn::new(th);
+            (
+                turn.right_jacobian_times(dth),
+                turn.right_jacobian_times(ddth) + turn.accel_term(dth),
+            )
+        } else {
+            let jr = right_jacobian(th);
+            (jr * dth, jr * ddth + accel_term(th, dth))
+        };
         Motion::from_body_per_u(q, wb, ab, T::ONE)
     }
 }
@@ -495,27 +556,89 @@ mod tests {
         assert_eq!(RotationSpline::new(track).unwrap_err(), Error::Singular);
     }
 
-    /// Found by the `interpolation` fuzzer: an `f32` spline continued to `t = 8e17`, where the
-    /// cubic's `s^3` overflows, returned a NaN rotation; it is now out of range.
+    /// Found by the `interpolation` fuzzer: an `f32` spline continued to `t = 8e17` returned
+    /// a NaN rotation (now finite, by [`LargeTurn`]); where the cubic's `s^3` overflows
+    /// (`1e30`) it is out of range.
     #[test]
     fn regression_fuzz_extrapolation_that_overflows_is_out_of_range() {
         let keys = alloc::vec![
             Quat::IDENTITY,
             Quat::from_rotation_z(0.5f32),
-            Quat::from_rotation_z(1.0)
+            Quat::from_rotation_z(1.5)
         ];
         let s = RotationSpline::new(KeyframeTrack::new(alloc::vec![0.0, 1.0, 2.0], keys).unwrap())
             .unwrap();
         let near = s.eval_with(1e6, Extrapolation::Continue).unwrap();
         assert!((near.length() - 1.0).abs() < 1e-6);
         assert!(matches!(
-            s.eval_with(7.978e17, Extrapolation::Continue),
+            s.eval_with(1e30, Extrapolation::Continue),
             Err(Error::OutOfRange { .. })
         ));
         assert!(matches!(
-            s.motion_with(-7.978e17, Extrapolation::Continue),
+            s.motion_with(-1e30, Extrapolation::Continue),
             Err(Error::OutOfRange { .. })
         ));
+    }
+
+    /// [`LargeTurn`] is the plain formulas rescaled: at a turn of 2^20 radians both agree.
+    #[test]
+    fn large_turn_matches_the_plain_formulas() {
+        let th = Vec3::new(3.0f64, -4.0, 12.0).normalize() * 1048576.0;
+        let (w, a) = (Vec3::new(0.3, -1.2, 0.7), Vec3::new(-2.0, 0.4, 1.1));
+        let turn = LargeTurn::new(th);
+        let plain = right_jacobian(th) * w;
+        assert!((turn.right_jacobian_times(w) - plain).length() < 1e-9 * plain.length());
+        let plain = accel_term(th, a);
+        assert!((turn.accel_term(a) - plain).length() < 1e-9 * plain.length().max(1.0));
+    }
+
+    /// Found by the `interpolation` fuzzer: a 120-degree turn in `6e-99` s beside gaps of 1 s
+    /// set rates near `1e98`; the next segments' cubics turn by `1e98` radians, where
+    /// `|theta|^4` overflowed and the rates were NaN. In `f32` the same at a half turn in
+    /// `3e-10` s beside `2e12` s.
+    #[test]
+    fn regression_fuzz_rates_of_a_segment_that_turns_1e98_radians() {
+        let times = alloc::vec![
+            -6.244603682175426e-99f64,
+            2.2250738585072014e-308,
+            0.9999999999999865,
+            3.141592653589825
+        ];
+        let k = -0.5773502691896257;
+        let rotations = alloc::vec![
+            Quat::new(0.0, 0.0, 0.0, -1.0),
+            Quat::new(5.3e-39, k, k, k),
+            Quat::new(-0.0, k, k, k),
+            Quat::new(0.0, -1.0, 0.0, 0.0),
+        ];
+        let s = RotationSpline::new(KeyframeTrack::new(times, rotations).unwrap()).unwrap();
+        let m = s.motion(1.5707963267949125).unwrap();
+        assert!(
+            m.angular_velocity.is_finite() && m.angular_acceleration.is_finite(),
+            "{m:?}"
+        );
+        assert!((m.rotation.length() - 1.0).abs() < 1e-15);
+
+        let times = alloc::vec![
+            -2199157500000.0f32,
+            -143740320000.0,
+            0.0,
+            3.1650793e-10,
+            6.2831855
+        ];
+        let rotations = alloc::vec![
+            Quat::IDENTITY,
+            Quat::new(0.0, -9.232305e-39, -9.232347e-39, 1.0),
+            Quat::new(9.232347e-39, -1.0, 9.232305e-39, 9.232305e-39),
+            Quat::new(-0.5, -0.5, -0.5, -0.5),
+            Quat::new(-0.0, -0.0, -0.0, -1.0),
+        ];
+        let s = RotationSpline::new(KeyframeTrack::new(times, rotations).unwrap()).unwrap();
+        let m = s.motion(-1171448900000.0).unwrap();
+        assert!(
+            m.angular_velocity.is_finite() && m.angular_acceleration.is_finite(),
+            "{m:?}"
+        );
     }
 
     /// The same keys with gaps of ordinary sizes converge.
