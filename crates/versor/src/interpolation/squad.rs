@@ -15,7 +15,9 @@ use crate::{Error, KeyframeTrack, Motion, Quat, Real, RotationVector};
 /// s_i = q_i exp(-(log(q_i^-1 q_i+1) + log(q_i^-1 q_i-1)) / 4)
 /// ```
 ///
-/// with quaternion `log`/`exp` (half the rotation vector); at the two ends `s = q`. Squad
+/// with quaternion `log`/`exp` (half the rotation vector); at the two ends `s = q`. The
+/// slerps between the keys and the outer blend follow their ends' signs; the one between the
+/// inner points takes the shorter arc. Squad
 /// ignores the spacing of the key times (each segment is traversed as if it had unit length),
 /// so with uneven times the angular speed jumps at keys more than a time-aware spline's.
 /// Derivatives are computed numerically (central differences with Richardson extrapolation,
@@ -64,8 +66,13 @@ impl<T: Real> Squad<T> {
 
     fn segment_eval(&self, i: usize, u: T) -> Quat<T> {
         let q = self.track.rotations();
+        // The keys as given (the track made their signs continuous); the inner points on the
+        // shorter arc, as both signs are one rotation (found by the interpolation fuzzer:
+        // keys `X, I, X` with `X` a half turn put `s_i` and `s_i+1` on opposite sheets, and
+        // the long way between them gave a non-unit curve). The blend follows its ends as
+        // given: the shorter of its arcs could switch within the segment, a jump.
         let a = q[i].slerp_long(q[i + 1], u);
-        let b = self.inner[i].slerp_long(self.inner[i + 1], u);
+        let b = self.inner[i].slerp(self.inner[i + 1], u);
         a.slerp_long(b, T::TWO * u * (T::ONE - u))
     }
 
@@ -85,5 +92,46 @@ impl<T: Real> Squad<T> {
     /// As [`eval`](Self::eval).
     pub fn motion(&self, t: T) -> Result<Motion<T>, Error> {
         motion_segments(&self.track, t, |i, u| self.segment_eval(i, u))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Found by the `interpolation` fuzzer: keys `X, I, X', I, I, I` (`X`, `X'` half turns
+    /// about axes within `1e-205` of x, at a dot product of about zero with `I`) put the inner
+    /// points of the second segment on opposite sheets, and the curve had `|q|^2 = 2.79` at
+    /// `t = 0`.
+    #[test]
+    fn regression_fuzz_squad_through_half_turns() {
+        let id = Quat::IDENTITY;
+        let x = Quat::new(
+            1.0f64,
+            1.6930176214030945e-205,
+            0.0,
+            1.6930176214030945e-205,
+        );
+        let e = 1.2049943806942333e-205;
+        let x2 = Quat::new(1.0, e, e, e);
+        let times = alloc::vec![
+            -1e-8,
+            -2.7049442424493675e-11,
+            9.99999999999989e-9,
+            6.283185307179586,
+            6.283185307179591,
+            3.1867926576080983e302
+        ];
+        let keys = alloc::vec![x, id, x2, id, id, id];
+        let s = Squad::new(KeyframeTrack::new(times.clone(), keys.clone()).unwrap());
+        for t in [0.0, -1e-8, -5e-9, 5e-9, 1.0, 3.0, 6.2831853] {
+            let q = s.eval(t).unwrap();
+            assert!((q.length() - 1.0).abs() < 4.0 * f64::EPSILON, "{t}: {q:?}");
+            let m = s.motion(t).unwrap();
+            assert!((m.rotation.length() - 1.0).abs() < 4.0 * f64::EPSILON);
+        }
+        for (t, q) in times.iter().zip(keys) {
+            assert!(s.eval(*t).unwrap().eq_rotation(q, 1e-15));
+        }
     }
 }
