@@ -73,7 +73,11 @@ impl<T: Real> Squad<T> {
         // given: the shorter of its arcs could switch within the segment, a jump.
         let a = q[i].slerp_long(q[i + 1], u);
         let b = self.inner[i].slerp(self.inner[i + 1], u);
-        a.slerp_long(b, T::TWO * u * (T::ONE - u))
+        // Near half-turn keys `a` and `b` can be nearly opposite, where the long way between
+        // them loses accuracy as `1 / |a + b|`, the norm too (by 1.4e-13 on a fuzzed track):
+        // normalised.
+        let q = a.slerp_long(b, T::TWO * u * (T::ONE - u));
+        q.try_normalize().unwrap_or(q)
     }
 
     /// The rotation at time `t` (exactly the keyframe at a key time).
@@ -98,6 +102,35 @@ impl<T: Real> Squad<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Found by the `interpolation` fuzzer: the outer blend between nearly opposite points
+    /// (keys `I` then a half turn about y) was off unit by `1.4e-13`.
+    #[test]
+    fn regression_fuzz_squad_blend_between_nearly_opposite_points() {
+        let times = alloc::vec![
+            -1.6504005032597696e-22,
+            4.1863414742138755e-149,
+            6.1638856959882966e-149,
+            1.1402887557882031e-147,
+            2.8394274802213807e238,
+            2.8396254650911013e238,
+            2.8396262443943004e238
+        ];
+        let (k, h) = (0.5773453277513331, 0.7071067811865476);
+        let e = 9.220774401668401e-117;
+        let keys = alloc::vec![
+            Quat::new(k, k, 0.004137338651545356, k),
+            Quat::new(h, h, -0.0, 2.4901403224541805e-239),
+            Quat::new(0.5, 0.5, 0.5, 0.5),
+            Quat::new(0.5, 0.5, 0.5, 0.5),
+            Quat::new(0.5, 0.5, 0.5, 0.5),
+            Quat::IDENTITY,
+            Quat::new(e, 1.0, e, e),
+        ];
+        let s = Squad::new(KeyframeTrack::new(times, keys).unwrap());
+        let q = s.eval(2.8396262434810545e238).unwrap();
+        assert!((q.length() - 1.0).abs() < 4.0 * f64::EPSILON, "{q:?}");
+    }
 
     /// Found by the `interpolation` fuzzer: keys `X, I, X', I, I, I` (`X`, `X'` half turns
     /// about axes within `1e-205` of x, at a dot product of about zero with `I`) put the inner
