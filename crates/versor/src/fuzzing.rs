@@ -759,8 +759,10 @@ fn interpolation<T: Fuzz>(sel: u8, g: &mut Gen) {
                 finite_vec(m.angular_velocity),
                 "{name} motion({t:?}): {m:?} on {track:?}"
             );
+            // The acceleration holds the squared velocity (documented on `Motion`).
+            let fast = m.angular_velocity.length().to_f64() > T::MAX.to_f64().sqrt() * 1e-3;
             assert!(
-                finite_vec(m.angular_acceleration),
+                fast || finite_vec(m.angular_acceleration),
                 "{name} motion({t:?}): {m:?} on {track:?}"
             );
         }

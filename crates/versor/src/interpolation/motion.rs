@@ -18,7 +18,11 @@ use crate::{Quat, Vec3};
 /// Units: radians per unit of the curve's time, and per unit of time squared. On a segment
 /// between keys closer than about `1 / sqrt(T::MAX)` (`5e-20` in `f32`, `7e-155` in `f64`)
 /// a non-zero rate can overflow: the velocity and acceleration are then infinite or NaN (the
-/// rotation stays exact). A zero rate stays zero.
+/// rotation stays exact). The acceleration contains the squared velocity, so it can also
+/// overflow wherever `|omega|` exceeds about `sqrt(T::MAX)` (a [`RotationSpline`] can reach
+/// that on a segment next to a short fast one). A zero rate stays zero.
+///
+/// [`RotationSpline`]: crate::RotationSpline
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Motion<T> {
     /// The rotation at this time (unit quaternion).
