@@ -157,7 +157,7 @@ mod tests {
         ];
         let keys = alloc::vec![x, id, x2, id, id, id];
         let s = Squad::new(KeyframeTrack::new(times.clone(), keys.clone()).unwrap());
-        for t in [0.0, -1e-8, -5e-9, 5e-9, 1.0, 3.0, 6.28] {
+        for t in [0.0, -1e-8, -5e-9, 5e-9, 1.0, 3.0, 6.0] {
             let q = s.eval(t).unwrap();
             assert!((q.length() - 1.0).abs() < 4.0 * f64::EPSILON, "{t}: {q:?}");
             let m = s.motion(t).unwrap();
