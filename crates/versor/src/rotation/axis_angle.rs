@@ -40,7 +40,9 @@ impl<T: Real> AxisAngle<T> {
         angle: T::ZERO,
     };
 
-    /// A rotation by `angle` radians about `axis` (normalised here).
+    /// A rotation by `angle` radians about `axis` (normalised here, unless its squared length
+    /// is already within `4 eps` of one: then it is kept as given, so that rebuilding an
+    /// axis-angle from its own axis and angle gives it back exactly).
     ///
     /// The angle is wrapped into [-pi, pi] (exact for |angle| <= 2 pi, else up to the rounding
     /// of `2 pi`), and a negative angle flips the axis, so the stored angle is in [0, pi].
@@ -52,7 +54,12 @@ impl<T: Real> AxisAngle<T> {
         if !axis.is_finite() || !angle.is_finite() {
             return Err(Error::NonFinite);
         }
+        // An axis unit to within rounding is kept as given, so that a stored axis (itself
+        // normalised to within a few ulps) comes back unchanged: `new(a.axis(), a.angle())`
+        // is `a`, and serde round trips are exact (found by the serde_json fuzzer).
+        let unit = (axis.length_squared() - T::ONE).abs() <= T::from_f64(4.0) * T::EPSILON;
         let axis = match axis.try_normalize() {
+            Ok(_) if unit => axis,
             Ok(a) => a,
             Err(_) if angle == T::ZERO => return Ok(Self::IDENTITY),
             Err(_) => return Err(Error::ZeroAxis),
@@ -143,6 +150,26 @@ impl<T: Real> Quat<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Found by the `serde_json` fuzzer: decoding `{"axis": {"x": -0.0, "y": -0.4472135954999579,
+    /// "z": -0.8944271909999159}, ..}` normalised the axis again, which moved it by an ulp, so
+    /// a second round trip changed the value. Rebuilding from a stored axis is now exact.
+    #[test]
+    fn regression_fuzz_rebuilding_from_the_stored_axis_is_exact() {
+        let axis = Vec3::new(-0.0, -0.4472135954999579, -0.8944271909999159f64);
+        let a = AxisAngle::new(axis, 2.2831853071795862).unwrap();
+        assert_eq!(a.axis(), axis);
+        assert_eq!(AxisAngle::new(a.axis(), a.angle()).unwrap(), a);
+        for v in [
+            Vec3::new(1.0, 2.0, 3.0f64),
+            Vec3::new(-1e-200, 3e-201, 7e-200),
+            Vec3::new(0.3, 0.4, 1e5),
+        ] {
+            let a = AxisAngle::new(v, 1.0).unwrap();
+            assert!((a.axis().length() - 1.0).abs() < 4.0 * f64::EPSILON);
+            assert_eq!(AxisAngle::new(a.axis(), a.angle()).unwrap(), a, "{v:?}");
+        }
+    }
 
     #[test]
     fn angle_is_canonicalised() {
