@@ -242,14 +242,26 @@ pub trait Real:
 
     /// Wraps an angle into [-pi, pi] (pi stays pi; -pi stays -pi).
     ///
-    /// Computed as `self - TAU * round(self / TAU)`, which is exact for |self| <= 2 pi up to
-    /// the rounding of `TAU` itself. Non-finite input gives NaN.
+    /// Computed as the remainder `self % TAU` (exact: the floating-point remainder has no
+    /// rounding) moved once by `TAU` into [-pi, pi] (exact too, as `TAU = 2 PI`), so the
+    /// result is `self` minus an exact multiple of the rounded `TAU`, and always in range:
+    /// equal to the true angle up to the rounding of `TAU` itself times the number of turns.
+    /// (The former `self - TAU * round(self / TAU)` rounded the product, and for `f32` angles
+    /// near `1e5` and beyond could leave `|result| > pi`: found by the serde_json fuzzer.)
+    /// Non-finite input gives NaN.
     #[inline]
     fn wrap_angle(self) -> Self {
         if self.abs() <= Self::PI {
             return self;
         }
-        self - Self::TAU * (self / Self::TAU).round()
+        let r = self % Self::TAU;
+        if r > Self::PI {
+            r - Self::TAU
+        } else if r < -Self::PI {
+            r + Self::TAU
+        } else {
+            r
+        }
     }
 }
 
@@ -416,6 +428,20 @@ mod tests {
         let w = Real::wrap_angle(-7.0f32);
         assert!((w - (-7.0 + core::f32::consts::TAU)).abs() < 1e-6, "{w}");
         assert!(Real::wrap_angle(f64::INFINITY).is_nan());
+        // Found by the serde_json fuzzer (an axis-angle of 131072 radians in f32 kept that
+        // angle): large angles stay in range, and the remainder is the exact one.
+        for x in [131072.0f32, -131072.0, 1e10, 3e38, 7.0, -9.5] {
+            let w = Real::wrap_angle(x);
+            assert!(w.abs() <= core::f32::consts::PI, "{x}: {w}");
+            let exact = (f64::from(x) % f64::from(core::f32::consts::TAU)) as f32;
+            assert!(
+                w == exact || (w - exact).abs() == core::f32::consts::TAU,
+                "{x}: {w} {exact}"
+            );
+        }
+        for x in [1e300f64, -4e15, 1e6 + 0.5] {
+            assert!(Real::wrap_angle(x).abs() <= f64::PI, "{x}");
+        }
     }
 
     #[test]
