@@ -31,7 +31,7 @@ while kill -0 "$runner" 2>/dev/null; do
     fi
     if [ "$elapsed" -ge "$min" ] && [ $((elapsed - last_growth)) -ge "$flat" ]; then
         # libFuzzer prints its final statistics on SIGINT.
-        pkill -INT -f "fuzz/target/.*/release/$target " || true
+        pkill -INT -f "release/$target -" || true
         break
     fi
 done
