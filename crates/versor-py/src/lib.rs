@@ -493,7 +493,7 @@ pub fn matrix_to_quat<'py>(
 ///
 /// The batch function works on whole blocks of rows, so the rows are scaled a block at a time
 /// into a buffer on the stack and converted from there, straight into numpy's array; long
-/// batches run in chunks of [`PAR_ROWS`] on rayon's pool with the GIL released, as [`batch`]
+/// batches run in chunks of `PAR_ROWS` on rayon's pool with the GIL released, as `batch`
 /// does.
 #[pyfunction]
 pub fn rotvec_to_quat<'py>(
@@ -848,7 +848,7 @@ fn count_below_from(times: &[f64], t: f64, g: usize) -> usize {
 /// The rows are evaluated in chunks (split over rayon's pool for long batches), each
 /// remembering its last segment: a time in the same segment reuses it and its
 /// [`SlerpArc`] (the pair's chords, angle and sine, computed once), and a time elsewhere
-/// finds its segment by [`count_below_from`] the last one, so sorted times (scipy's usual
+/// finds its segment by `count_below_from` the last one, so sorted times (scipy's usual
 /// input) cost a comparison and the two sines each, and unsorted ones a hunt (at most about
 /// twice a binary search's comparisons) and a full slerp.
 #[pyfunction]

@@ -10,7 +10,7 @@
 //! element of the difference between the two rotation matrices (so `q` and `-q`, or two Euler
 //! triples of one rotation, count as equal).
 //!
-//! Numbers come from [`Gen`]: raw bit patterns half of the time, and otherwise the values
+//! Numbers come from `Gen`: raw bit patterns half of the time, and otherwise the values
 //! where float code breaks (NaN with payloads, signed zeros, subnormals, infinities, `1e308`,
 //! `1e-308`, values near 0 and near pi), each possibly moved by a few ulps.
 
