@@ -699,6 +699,9 @@ pub fn quat_apply<'py>(
 }
 
 /// Conjugates (the inverse rotations).
+///
+/// On one thread even for long batches (the GIL released): a copy with three signs flipped
+/// is memory-bound, and one thread streams it faster than rayon's two (BENCHMARKS.md).
 #[pyfunction]
 pub fn quat_inv<'py>(
     py: Python<'py>,
@@ -706,9 +709,23 @@ pub fn quat_inv<'py>(
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let input = Input::new(q, &[4], "quat")?;
     let q = input.rows::<4>();
-    Ok(batch_nd(py, &input.lead, &[4], |i| {
-        arr(quat(&q[i]).conjugate())
-    }))
+    let conjugate = |r: &[f64; 4]| [-r[0], -r[1], -r[2], r[3]];
+    if q.len() < GIL_ROWS {
+        return Ok(batch_nd(py, &input.lead, &[4], |i| conjugate(&q[i])));
+    }
+    let shape: Vec<usize> = input.lead.iter().chain(&[4]).copied().collect();
+    let out = output(py, IxDyn(&shape));
+    {
+        let mut rw = out.readwrite();
+        let flat: &mut [[f64; 4]] =
+            bytemuck::cast_slice_mut(rw.as_slice_mut().expect("a fresh array is C-contiguous"));
+        py.detach(|| {
+            for (o, r) in flat.iter_mut().zip(q) {
+                *o = conjugate(r);
+            }
+        });
+    }
+    Ok(out)
 }
 
 /// Rotation angles in [0, pi] (shape `(...)` for quaternions `(..., 4)`), by [`Quat::angle`].
