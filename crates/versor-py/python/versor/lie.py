@@ -283,8 +283,9 @@ def so3_right_jacobian_inverse(rotvec):
 
     the derivative of ``Log`` with a right perturbation, ``Log(R Exp(d)) = Log(R) + Jr^-1 d``
     to first order. Accurate to a few ulps on the ball ``|theta| <= pi`` (series below 1
-    radian). The inverse does not exist at ``|theta| = 2 pi k`` (``k >= 1``), where the
-    elements blow up (huge, about ``1 / eps``, or infinite or NaN).
+    radian). The inverse does not exist at ``|theta| = 2 pi k`` (``k >= 1``): near there the
+    elements grow like ``1 / (t - 2 pi k)``, huge but finite at the floating-point neighbours
+    of ``2 pi k`` (no nonzero float is a multiple of pi), as the Rust function documents.
 
     Parameters
     ----------
